@@ -1,0 +1,35 @@
+# Jupyter Book 1.x configuration (the book's root is the repository's top level).
+title: "msds: a magnetically suspended dual rotor with uncertain interference fits"
+author: msds developers
+copyright: "2026"
+logo: ""
+only_build_toc_files: true
+exclude_patterns: [".venv/*", "_build/*", "tests/*", "benchmarks/*", "msds/*", "README.md", ".ci/*", "scripts/*"]
+
+execute:
+  execute_notebooks: force
+  timeout: 900
+  allow_errors: false
+  stderr_output: show
+
+parse:
+  myst_enable_extensions: [dollarmath, amsmath, colon_fence, deflist, substitution]
+
+html:
+  use_repository_button: false
+  use_issues_button: false
+  home_page_in_navbar: true
+
+launch_buttons:
+  notebook_interface: jupyterlab
+  binderhub_url: ""
+
+sphinx:
+  extra_extensions: [sphinx.ext.autodoc, sphinx.ext.napoleon, sphinx.ext.mathjax]
+  config:
+    nb_execution_raise_on_error: true
+    nb_execution_show_tb: true
+    napoleon_numpy_docstring: true
+    autodoc_member_order: bysource
+    suppress_warnings: ["mystnb.unknown_mime_type"]
+    nitpicky: false

@@ -1,0 +1,13 @@
+format: jb-book
+root: book/intro
+parts:
+  - caption: The paper, section by section
+    chapters:
+      - file: notebooks/01_interference_fit
+  - caption: Reference
+    chapters:
+      - file: book/assumptions
+      - file: book/errata
+      - file: book/architecture
+      - file: book/api
+      - file: book/references

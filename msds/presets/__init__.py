@@ -1,0 +1,47 @@
+"""Presets: models as data (TOML), with the source of every assumed number.
+
+``paper.toml`` holds Table 1 of the paper exactly and, under
+``[assumptions]``, every number the paper does not give (value, unit,
+source or reasoning, plausible range): the assumptions register.
+"""
+
+from __future__ import annotations
+
+import tomllib
+from importlib import resources
+
+__all__ = ["load_preset", "assumptions_register", "paper_fit_defaults", "PRESETS"]
+
+#: Names accepted by :func:`load_preset`.
+PRESETS = ("paper",)
+
+
+def load_preset(name="paper"):
+    """Return the raw preset dictionary parsed from ``msds/presets/<name>.toml``."""
+    if name not in PRESETS:
+        from .._validate import ParameterError
+
+        raise ParameterError(f"preset must be one of {', '.join(map(repr, PRESETS))}; got {name!r}")
+    with resources.files(__package__).joinpath(f"{name}.toml").open("rb") as fh:
+        return tomllib.load(fh)
+
+
+def assumptions_register(name="paper"):
+    """The assumptions register as a list of dicts ``{name, value, unit, source, range}``."""
+    data = load_preset(name)["assumptions"]
+    return [{"name": k, **v} for k, v in data.items()]
+
+
+def paper_fit_defaults():
+    """Inputs of the AMB-sleeve fit on the paper's inner shaft (Table 1 + register), SI."""
+    d = load_preset("paper")
+    t, a = d["table1"], d["assumptions"]
+    return {
+        "shaft_inner_radius": t["inner_shaft_inner_radius"],
+        "shaft_outer_radius": t["inner_shaft_outer_radius"],
+        "sleeve_outer_radius": a["sleeve_outer_radius"]["value"],
+        "E_shaft": t["inner_shaft_E"],
+        "nu_shaft": t["inner_shaft_nu"],
+        "E_sleeve": a["sleeve_E"]["value"],
+        "nu_sleeve": a["sleeve_nu"]["value"],
+    }
