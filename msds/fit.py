@@ -38,6 +38,7 @@ import numpy as np
 
 from . import _validate as v
 from .generated import interference_fit as g
+from .parameters import Material
 
 __all__ = [
     "Material",
@@ -54,30 +55,6 @@ STIFFNESS_MODELS = ("shaft", "bonded", "partial", "contracted", "literal")
 
 #: Whether each model's K_i is dimensionally consistent (N m^2 throughout).
 CONSISTENT = {"shaft": True, "bonded": True, "partial": True, "contracted": True, "literal": False}
-
-
-@dataclass(frozen=True)
-class Material:
-    """Isotropic linear-elastic material.
-
-    Parameters
-    ----------
-    E : float
-        Young's modulus, Pa (> 0).
-    nu : float
-        Poisson ratio, in (-1, 0.5).
-    rho : float
-        Density, kg/m^3 (> 0).
-    """
-
-    E: float = 2.1e11
-    nu: float = 0.3
-    rho: float = 7850.0
-
-    def __post_init__(self):
-        v.positive("E", self.E)
-        v.in_range("nu", self.nu, -1.0, 0.5, low_open=True, high_open=True)
-        v.positive("rho", self.rho)
 
 
 @dataclass(frozen=True)
