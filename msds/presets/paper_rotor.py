@@ -8,6 +8,9 @@ from . import load_preset
 
 __all__ = ["paper_model", "PAPER_NODES"]
 
+#: Shortest element the layout may create, m: shorter ones merge two components into one point.
+MIN_ELEMENT = 0.02
+
 #: Paper node number -> (shaft, node index) in msds (shaft nodes in increasing z).
 PAPER_NODES = {1: ("inner", 0), 2: ("inner", 1), 3: ("inner", 2), 4: ("inner", 3), 5: ("inner", 4),
                6: ("outer", 3), 7: ("outer", 2), 8: ("outer", 1), 9: ("outer", 0)}
@@ -48,6 +51,12 @@ def paper_model(overrides=None, *, preset="paper"):
     if not 0 < a["outer_disc4_offset"] < a["outer_disc3_offset"] < Lo:
         raise v.ParameterError("outer disc offsets must satisfy 0 < outer_disc4_offset < outer_disc3_offset "
                                f"< {Lo}, got {a['outer_disc4_offset']!r}, {a['outer_disc3_offset']!r}")
+    for label, zs in (("inner", (0.0, a["z_disc1"], z3, z4, Li)),
+                      ("outer", (z3, z3 + a["outer_disc4_offset"], z3 + a["outer_disc3_offset"], z6))):
+        short = min(b - a_ for a_, b in zip(zs, zs[1:]))
+        if short < MIN_ELEMENT:
+            raise v.ParameterError(f"layout gives a {label}-shaft element of {short:.4g} m; every element must be "
+                                   f">= {MIN_ELEMENT} m (nodes {tuple(round(z, 4) for z in zs)})")
     inner_mat = Material(t["inner_shaft_E"], t["inner_shaft_nu"], t["inner_shaft_density"])
     outer_mat = Material(t["outer_shaft_E"], t["outer_shaft_nu"], t["outer_shaft_density"])
     inner = Shaft("inner", (0.0, a["z_disc1"], z3, z4, Li), t["inner_shaft_outer_radius"],
