@@ -123,11 +123,200 @@ def _run_stiffness(ns):
     _emit(payload, ns.json, "\n".join(lines))
 
 
+
+# ---------------------------------------------------------------- model / modes
+def _add_model_source(p):
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--preset", default=None, help="named preset (default: paper)")
+    g.add_argument("--model", default=None, metavar="FILE", help="model file (TOML; format in the book)")
+    p.add_argument("--stiffness-model", default="contracted",
+                   choices=("shaft", "bonded", "partial", "contracted", "literal"),
+                   help="how the fitted AMB sleeves stiffen the shaft (default: contracted)")
+    p.add_argument("--subdivide", type=int, default=1, help="split every element into N (mesh studies)")
+    p.add_argument("--speed-ratio", type=float, default=None, help="outer/inner speed ratio r_u (> 0)")
+
+
+def _load(ns):
+    from . import _validate as v
+    from .fe import assemble
+    from .model_file import load_model
+    from .presets import PRESETS
+
+    if ns.model is not None:
+        model = load_model(ns.model)
+    else:
+        name = ns.preset or "paper"
+        if name not in PRESETS:
+            raise v.ParameterError(f"--preset must be one of {', '.join(PRESETS)}; got {name!r}")
+        from .presets.paper_rotor import paper_model
+
+        model = paper_model()
+    if ns.speed_ratio is not None:
+        v.positive("--speed-ratio", ns.speed_ratio)
+        if len(model.shafts) < 2:
+            raise v.ParameterError("--speed-ratio needs a model with at least two shafts")
+        model = model.with_speed_ratio(ns.speed_ratio, shaft=model.shafts[1].name)
+    if ns.subdivide != 1:
+        v.in_range("--subdivide", ns.subdivide, 1, 64)
+        model = model.subdivided(ns.subdivide)
+    return model, assemble(model, ns.stiffness_model)
+
+
+def model_summary(rotor):
+    """The assembled model as plain data, complete enough to rebuild it elsewhere (SI units)."""
+    from .parameters import ShaftBearing
+
+    m, d = rotor.model, rotor.dofs
+    nodes = [{"index": d.node(s.name, i), "shaft": s.name, "shaft_node": i, "z": z}
+             for s in m.shafts for i, z in enumerate(s.nodes)]
+    span = {}
+    for j, sl in enumerate(m.sleeves):
+        for e in m.sleeve_elements(sl):
+            span[(sl.shaft, e)] = j
+    elements = []
+    for s in m.shafts:
+        for e in range(s.n_elements):
+            ro, ri = s.outer_radius[e], s.inner_radius[e]
+            EI = s.material.E * np.pi / 4 * (ro**4 - ri**4)
+            j = span.get((s.name, e))
+            elements.append({"shaft": s.name, "nodes": [d.node(s.name, e), d.node(s.name, e + 1)],
+                             "length": s.nodes[e + 1] - s.nodes[e], "outer_radius": ro, "inner_radius": ri,
+                             "E": s.material.E, "density": s.material.rho,
+                             "EI": float(rotor.sleeve_K_i[j]) if j is not None else EI,
+                             "sleeve": m.sleeves[j].name if j is not None else None})
+    discs = [{"name": x.name, "node": d.node(x.shaft, x.node), "mass": x.mass, "Id": x.Id, "Ip": x.Ip}
+             for x in m.discs]
+    sleeves = []
+    for j, sl in enumerate(m.sleeves):
+        sh = m.shaft(sl.shaft)
+        mass, Id, Ip = sl.ring(sh.outer_radius[m.sleeve_elements(sl)[0]])
+        sleeves.append({"name": sl.name, "node": d.node(sl.shaft, sl.node), "mass": mass, "Id": Id, "Ip": Ip,
+                        "length": sl.length, "outer_radius": sl.outer_radius, "interference": sl.interference,
+                        "K_i": float(rotor.sleeve_K_i[j]),
+                        "elements": [elements.index(next(el for el in elements if el["shaft"] == sl.shaft
+                                                         and el["nodes"][0] == d.node(sl.shaft, e)))
+                                     for e in m.sleeve_elements(sl)]})
+    bearings = []
+    for b in m.bearings:
+        if isinstance(b, ShaftBearing):
+            bearings.append({"kind": b.kind, "name": b.name, "nodes": [d.node(b.shaft_a, b.node_a),
+                                                                       d.node(b.shaft_b, b.node_b)],
+                             "kxx": b.k, "kyy": b.k, "cxx": b.c, "cyy": b.c})
+        else:
+            K, C = b.coefficients()
+            entry = {"kind": b.kind, "name": b.name, "nodes": [d.node(b.shaft, b.node)], "kxx": K[0, 0],
+                     "kyy": K[1, 1], "cxx": C[0, 0], "cyy": C[1, 1], "kxy": K[0, 1], "kyx": K[1, 0],
+                     "cxy": C[0, 1], "cyx": C[1, 0]}
+            if getattr(b, "physics", ()):
+                entry["physics"] = dict(b.physics)
+            bearings.append(entry)
+    return {"name": m.name, "stiffness_model": rotor.stiffness_model,
+            "dof_order": "per node [x, y, theta_x, theta_y]; nodes in the order listed",
+            "n_dof": rotor.n_dof, "nodes": nodes, "elements": elements, "discs": discs, "sleeves": sleeves,
+            "bearings": bearings, "speed_ratios": {s.name: s.speed_ratio for s in m.shafts}}
+
+
+def _add_model(sub):
+    p = sub.add_parser("model", help="the assembled rotor model (nodes, elements, discs, bearings) or its matrices",
+                       description="Print the assembled model as JSON, or write its matrices to an .npz file.")
+    _add_model_source(p)
+    p.add_argument("--matrices", metavar="FILE.npz", default=None,
+                   help="write M, K, C, G_<shaft>, disc_dofs, disc_mass to FILE.npz")
+    p.add_argument("--json", action="store_true", help="print JSON on stdout")
+    p.set_defaults(run=_run_model)
+
+
+def _run_model(ns):
+    model, rotor = _load(ns)
+    if ns.matrices:
+        from pathlib import Path
+
+        from . import _validate as v
+
+        out = Path(ns.matrices)
+        if out.suffix != ".npz":
+            raise v.ParameterError(f"--matrices must name an .npz file, got {ns.matrices!r}")
+        if not out.parent.exists():
+            raise v.ParameterError(f"--matrices: folder {str(out.parent)!r} does not exist")
+        arrays = {"M": rotor.M, "K": rotor.K, "C": rotor.C, "disc_dofs": rotor.disc_dofs,
+                  "disc_mass": rotor.disc_mass}
+        for i, s in enumerate(model.shafts):
+            arrays[f"G_{s.name}"] = rotor.G[i]
+        np.savez(out, **arrays)
+    summary = model_summary(rotor)
+    human = (f"{model.name}: {len(summary['nodes'])} nodes, {len(summary['elements'])} elements, {rotor.n_dof} DOFs, "
+             f"{len(model.discs)} discs, {len(model.sleeves)} sleeves, {len(model.bearings)} bearings"
+             + (f"; matrices written to {ns.matrices}" if ns.matrices else ""))
+    _emit(summary, ns.json, human)
+
+
+def _speeds(text):
+    from . import _validate as v
+
+    try:
+        a, b, n = text.split(":")
+        a, b, n = float(a), float(b), int(n)
+    except ValueError:
+        raise v.ParameterError(f"--speeds must be START:STOP:N (rad/s, rad/s, count), got {text!r}") from None
+    v.nonnegative("--speeds START", a)
+    if not b > a:
+        raise v.ParameterError(f"--speeds STOP must be > START={a!r}, got {b!r}")
+    v.in_range("--speeds N", n, 2, 100000)
+    return np.linspace(a, b, n)
+
+
+def _add_modes(sub):
+    p = sub.add_parser("modes", help="damped modes over speed, Campbell data, critical speeds",
+                       description="Damped natural frequencies, whirl and mode type over a speed range, the "
+                       "critical speeds where they cross the 1x inner and r_u x outer excitation lines, and the "
+                       "first bending critical.")
+    _add_model_source(p)
+    p.add_argument("--speeds", default="0:1500:151", help="START:STOP:N inner speeds, rad/s (default 0:1500:151)")
+    p.add_argument("--n-modes", type=int, default=12, help="modes tracked per speed (default 12)")
+    p.add_argument("--bending-threshold", type=float, default=0.5,
+                   help="shaft strain-energy share above which a mode is 'bending' (default 0.5)")
+    p.add_argument("--json", action="store_true", help="print JSON on stdout")
+    p.set_defaults(run=_run_modes)
+
+
+def _run_modes(ns):
+    from . import _validate as v
+    from .solvers import campbell, critical_speeds, first_bending_critical
+
+    speeds = _speeds(ns.speeds)
+    v.in_range("--n-modes", ns.n_modes, 1, 200)
+    v.in_range("--bending-threshold", ns.bending_threshold, 0.0, 1.0)
+    model, rotor = _load(ns)
+    cmp = campbell(rotor, speeds, n_modes=ns.n_modes, bending_threshold=ns.bending_threshold)
+    crit = critical_speeds(cmp)
+    fb = first_bending_critical(crit)
+    rows = []
+    for i, w in enumerate(speeds):
+        order = np.argsort(cmp.frequencies[i])
+        rows.append({"speed": float(w), "natural_frequencies": cmp.frequencies[i, order].tolist(),
+                     "damping_ratios": cmp.damping_ratios[i, order].tolist(),
+                     "whirl": [cmp.whirl[i, j] for j in order], "mode_type": [cmp.mode_type[i, j] for j in order],
+                     "shaft_energy_fraction": cmp.shaft_energy_fraction[i, order].tolist()})
+    payload = {"speed_ratio": cmp.speed_ratio, "speeds": rows,
+               "critical_speeds": [{"speed": c.speed, "frequency": c.frequency, "excitation": c.excitation,
+                                    "whirl": c.whirl, "mode_type": c.mode_type,
+                                    "shaft_energy_fraction": c.shaft_energy_fraction} for c in crit],
+               "first_bending_critical": fb.speed if fb is not None else None,
+               "bending_threshold": ns.bending_threshold}
+    lines = [f"{len(crit)} critical speeds in {speeds[0]:g}-{speeds[-1]:g} rad/s:"]
+    lines += [f"  {c.speed:8.1f} rad/s  {c.excitation:5s} {c.whirl:8s} {c.mode_type:7s} "
+              f"shaft energy {c.shaft_energy_fraction:.2f}" for c in crit]
+    lines.append("first bending critical: " + (f"{fb.speed:.1f} rad/s" if fb else "none in range"))
+    _emit(payload, ns.json, "\n".join(lines))
+
+
 # ---------------------------------------------------------------- main
 def build_parser():
     parser = _Parser(prog="python -m msds", description="msds: the magnetically suspended dual-rotor companion")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     _add_stiffness(sub)
+    _add_model(sub)
+    _add_modes(sub)
     return parser
 
 

@@ -3,3 +3,19 @@ import os
 # Small dense linear algebra is much slower with two BLAS threads on this machine.
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 os.environ.setdefault("MPLBACKEND", "Agg")
+
+import pytest
+
+
+@pytest.fixture(scope="session")
+def paper_model():
+    from msds.presets.paper_rotor import paper_model as build
+
+    return build()
+
+
+@pytest.fixture(scope="session")
+def paper_rotor(paper_model):
+    from msds.fe import assemble
+
+    return assemble(paper_model)

@@ -70,8 +70,8 @@ def _mac(a, b):
     return num / np.outer(np.sum(np.abs(a) ** 2, 0), np.sum(np.abs(b) ** 2, 0))
 
 
-def campbell(rotor: AssembledRotor, speeds, *, n_modes=8, factors=None) -> Campbell:
-    """Track the lowest ``n_modes`` modes over ``speeds`` (rad/s, increasing)."""
+def campbell(rotor: AssembledRotor, speeds, *, n_modes=8, factors=None, bending_threshold=0.5) -> Campbell:
+    """Track the lowest ``n_modes`` modes over ``speeds`` (rad/s, increasing); see :func:`msds.solvers.modes`."""
     speeds = np.asarray(speeds, dtype=float)
     if speeds.ndim != 1 or speeds.size < 2 or np.any(np.diff(speeds) <= 0):
         raise v.ParameterError("speeds must be an increasing 1-D array of at least 2 speeds")
@@ -84,7 +84,7 @@ def campbell(rotor: AssembledRotor, speeds, *, n_modes=8, factors=None) -> Campb
     mtype = np.empty((speeds.size, n_modes), dtype=object)
     prev = None
     for i, w in enumerate(speeds):
-        m = modes(rotor, w, n_modes=extra, factors=factors)
+        m = modes(rotor, w, n_modes=extra, factors=factors, bending_threshold=bending_threshold)
         if prev is None:
             sel = np.arange(n_modes)
         else:
