@@ -4,7 +4,7 @@ author: msds developers
 copyright: "2026"
 logo: ""
 only_build_toc_files: true
-exclude_patterns: [".venv/*", "_build/*", "tests/*", "benchmarks/*", "msds/*", "README.md", ".ci/*", "scripts/*"]
+exclude_patterns: [".venv/*", "_build/*", "tests/*", "benchmarks/*", "msds/*", "README.md", ".ci/*", "scripts/*", ".pytest_cache/*", "**/.ipynb_checkpoints/*", "out/*"]
 
 execute:
   execute_notebooks: force

@@ -4,6 +4,7 @@ parts:
   - caption: The paper, section by section
     chapters:
       - file: notebooks/01_interference_fit
+      - file: notebooks/02_dual_rotor_model
   - caption: Reference
     chapters:
       - file: book/assumptions

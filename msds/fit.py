@@ -20,14 +20,13 @@ one is ``delta/2`` and ``P`` halves.
 
 Stiffness models (the coefficient :math:`K_i` of Eq. 13, N m^2)
 ---------------------------------------------------------------
-``shaft``         sleeve carried as mass only: :math:`E_1 I_1` (lower bound of Sec. 4.1).
-``bonded``        shaft and sleeve as one section: :math:`E_1 I_1 + E_2 I_2` (upper bound).
-``partial``       :math:`E_1 I_1 + \eta E_2 I_2`, ``0 <= eta <= 1``.
-``contracted``    :math:`E_1 I` of the shaft section contracted by the fit (consistent, about -0.2 %).
-``literal``       Eq. (13) as printed, :math:`EI + \pi b \sigma u_o`, with ``section``
-                  ``"pi/64"`` (as printed) or ``"pi/4"``, and ``units`` ``"SI"`` or
-                  ``"mm-N-MPa"`` (the unit system the sum is evaluated in).  Flagged as
-                  dimensionally inconsistent.
+* ``shaft``: the sleeve carried as mass only, :math:`E_1 I_1` (lower bound of Sec. 4.1).
+* ``bonded``: shaft and sleeve as one section, :math:`E_1 I_1 + E_2 I_2` (upper bound).
+* ``partial``: :math:`E_1 I_1 + \eta E_2 I_2` with ``0 <= eta <= 1``.
+* ``contracted``: :math:`E_1 I` of the shaft section contracted by the fit (consistent, about -0.2 %).
+* ``literal``: Eq. (13) as printed, :math:`EI + \pi b \sigma u_o`, with ``section`` ``"pi/64"``
+  (as printed) or ``"pi/4"``, and ``units`` ``"SI"`` or ``"mm-N-MPa"`` (the unit system the sum
+  is evaluated in).  Flagged as dimensionally inconsistent.
 """
 
 from __future__ import annotations

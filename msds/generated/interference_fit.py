@@ -302,7 +302,7 @@ def stiffness_partial(a, b, c, E1, E2, eta):
 def stiffness_contracted(delta, a, b, c, E1, nu1, E2, nu2):
     r"""Bending-stiffness coefficient K_i, model ``contracted``.
 
-    Shaft section contracted by the fit, E1 pi/4 [(b+u_o)^4 - (a+u_i)^4].
+    Shaft section contracted by the fit, ``E1 pi/4 [(b+u_o)^4 - (a+u_i)^4]``.
 
     Parameters
     ----------
@@ -346,7 +346,7 @@ def stiffness_contracted(delta, a, b, c, E1, nu1, E2, nu2):
 def stiffness_literal(delta, a, b, c, E1, nu1, E2, nu2):
     r"""Bending-stiffness coefficient K_i, model ``literal``.
 
-    Eq. (13) as printed: E1 pi/64 [(b-|u_o|)^4 - (a-|u_i|)^4] + pi b |sigma| |u_o| (dimensionally inconsistent).
+    Eq. (13) as printed: ``E1 pi/64 [(b-|u_o|)^4 - (a-|u_i|)^4] + pi b |sigma| |u_o|`` (dimensionally inconsistent).
 
     Parameters
     ----------
@@ -391,7 +391,7 @@ def stiffness_literal(delta, a, b, c, E1, nu1, E2, nu2):
 def stiffness_literal_pi4(delta, a, b, c, E1, nu1, E2, nu2):
     r"""Bending-stiffness coefficient K_i, model ``literal_pi4``.
 
-    Eq. (13) with the pi/4 section: E1 I_contracted + pi b |sigma| |u_o| (dimensionally inconsistent).
+    Eq. (13) with the pi/4 section: ``E1 I_contracted + pi b |sigma| |u_o|`` (dimensionally inconsistent).
 
     Parameters
     ----------
@@ -436,7 +436,7 @@ def stiffness_literal_pi4(delta, a, b, c, E1, nu1, E2, nu2):
 def stiffness_prestress(delta, a, b, c, E1, nu1, E2, nu2):
     r"""Bending-stiffness coefficient K_i, model ``prestress``.
 
-    The term pi b |sigma_r(b)| |u_o| of Eq. (13) alone.
+    The term ``pi b |sigma_r(b)| |u_o|`` of Eq. (13) alone.
 
     Parameters
     ----------

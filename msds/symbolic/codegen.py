@@ -263,12 +263,12 @@ def _fit_module():
         "sleeve": "The sleeve's own section, E2 pi/4 (c^4 - b^4).",
         "bonded": "Shaft and sleeve perfectly bonded, E1 I1 + E2 I2.",
         "partial": "Partial composite, E1 I1 + eta E2 I2.",
-        "contracted": "Shaft section contracted by the fit, E1 pi/4 [(b+u_o)^4 - (a+u_i)^4].",
-        "literal": "Eq. (13) as printed: E1 pi/64 [(b-|u_o|)^4 - (a-|u_i|)^4] + pi b |sigma| |u_o| "
+        "contracted": "Shaft section contracted by the fit, ``E1 pi/4 [(b+u_o)^4 - (a+u_i)^4]``.",
+        "literal": "Eq. (13) as printed: ``E1 pi/64 [(b-|u_o|)^4 - (a-|u_i|)^4] + pi b |sigma| |u_o|`` "
         "(dimensionally inconsistent).",
-        "literal_pi4": "Eq. (13) with the pi/4 section: E1 I_contracted + pi b |sigma| |u_o| "
+        "literal_pi4": "Eq. (13) with the pi/4 section: ``E1 I_contracted + pi b |sigma| |u_o|`` "
         "(dimensionally inconsistent).",
-        "prestress": "The term pi b |sigma_r(b)| |u_o| of Eq. (13) alone.",
+        "prestress": "The term ``pi b |sigma_r(b)| |u_o|`` of Eq. (13) alone.",
     }
     for key, doc in k_docs.items():
         if key == "prestress":

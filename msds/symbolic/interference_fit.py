@@ -151,15 +151,16 @@ def stiffness_coefficients(staged=False):
     Returns
     -------
     dict
-        ``shaft``        E1 * pi/4 (b^4 - a^4): sleeve as mass only (lower bound of Sec. 4.1).
-        ``sleeve``       E2 * pi/4 (c^4 - b^4): the sleeve's own section.
-        ``bonded``       shaft + sleeve: perfectly bonded composite (upper bound of Sec. 4.1).
-        ``partial``      shaft + eta * sleeve, 0 <= eta <= 1 (partial composite).
-        ``contracted``   E1 * I of the contracted shaft section (pi/4, signed u): the
-                         physical section change, about -0.2 %.
-        ``literal``      Eq. (13) as printed: E1 * I_pi/64 + pi b |sigma| |u_o| (SI numbers).
-        ``literal_pi4``  the same with the pi/4 section.
-        ``prestress``    the term pi b |sigma_r(b)| |u_o| alone (N, not N m^2).
+        Keyed by model name:
+
+        * ``shaft``: E1 pi/4 (b^4 - a^4), the sleeve as mass only (lower bound of Sec. 4.1).
+        * ``sleeve``: E2 pi/4 (c^4 - b^4), the sleeve's own section.
+        * ``bonded``: shaft + sleeve, perfectly bonded composite (upper bound of Sec. 4.1).
+        * ``partial``: shaft + eta * sleeve, 0 <= eta <= 1 (partial composite).
+        * ``contracted``: E1 I of the contracted shaft section (pi/4, signed u), about -0.2 %.
+        * ``literal``: Eq. (13) as printed, E1 I_pi/64 + pi b abs(sigma) abs(u_o) (SI numbers).
+        * ``literal_pi4``: the same with the pi/4 section.
+        * ``prestress``: the term pi b abs(sigma_r(b)) abs(u_o) alone (N, not N m^2).
     """
     s = symbols()
     stages = staged_quantities()

@@ -1,0 +1,140 @@
+"""Matplotlib views of models and results.  Every function takes ``ax=`` (created when omitted) and returns it.
+
+Imported lazily: ``import msds`` does not import matplotlib.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["rotor_layout", "matrix_structure", "campbell_diagram", "mode_shape", "response_curve", "orbit"]
+
+
+def _ax(ax, figsize=(7, 4)):
+    if ax is None:
+        import matplotlib.pyplot as plt
+
+        _, ax = plt.subplots(figsize=figsize)
+    return ax
+
+
+def rotor_layout(model, ax=None):
+    """Side view: shafts as bands (radius to scale, exaggerated x5), discs, sleeves, bearings, node labels."""
+    ax = _ax(ax, (8, 3))
+    colours = {"inner": "tab:blue", "outer": "tab:orange"}
+    for k, s in enumerate(model.shafts):
+        c = colours.get(s.name, f"C{k}")
+        z = np.asarray(s.nodes)
+        for e in range(s.n_elements):
+            ro = 5 * s.outer_radius[e]
+            ax.fill_between([z[e], z[e + 1]], -ro, ro, color=c, alpha=0.35, lw=0)
+        ax.plot(z, np.zeros_like(z), "o", color=c, ms=4, label=f"{s.name} shaft (r_s = {s.speed_ratio:g})")
+    for d in model.discs:
+        z = model.shaft(d.shaft).nodes[d.node]
+        ax.plot([z, z], [-0.2, 0.2], lw=5, color="0.3", solid_capstyle="butt")
+        ax.annotate(d.name, (z, 0.21), ha="center", fontsize=8)
+    for s in model.sleeves:
+        z = model.shaft(s.shaft).nodes[s.node]
+        ax.add_patch(__import__("matplotlib.patches", fromlist=["Rectangle"]).Rectangle(
+            (z - s.length / 2, -5 * s.outer_radius), s.length, 10 * s.outer_radius, fill=False, ec="tab:green"))
+    for b in model.bearings:
+        if hasattr(b, "shaft_a"):
+            z = model.shaft(b.shaft_a).nodes[b.node_a]
+            ax.plot(z, 0, marker="X", color="tab:red", ms=10)
+            ax.annotate(b.name, (z, -0.26), ha="center", fontsize=8, color="tab:red")
+        else:
+            z = model.shaft(b.shaft).nodes[b.node]
+            ax.plot(z, -0.17, marker="^", color="tab:green", ms=10)
+            ax.annotate(b.name, (z, -0.26), ha="center", fontsize=8, color="tab:green")
+    ax.set_xlabel("axial position z (m)")
+    ax.set_yticks([])
+    ax.set_ylim(-0.3, 0.3)
+    ax.legend(loc="upper center", fontsize=8, ncol=2)
+    return ax
+
+
+def matrix_structure(A, ax=None, title=None, dofs_per_node=4):
+    """Log-magnitude image of a square matrix with node boundaries."""
+    ax = _ax(ax, (4, 4))
+    with np.errstate(divide="ignore"):
+        img = np.log10(np.abs(A))
+    img[~np.isfinite(img)] = np.nan
+    im = ax.imshow(img, cmap="viridis", interpolation="nearest")
+    n = A.shape[0]
+    for k in range(0, n + 1, dofs_per_node):
+        ax.axhline(k - 0.5, color="w", lw=0.3)
+        ax.axvline(k - 0.5, color="w", lw=0.3)
+    ax.figure.colorbar(im, ax=ax, shrink=0.8, label="log10 |entry|")
+    if title:
+        ax.set_title(title)
+    return ax
+
+
+def campbell_diagram(cmp, criticals=(), ax=None, show_backward=True):
+    """Tracked damped frequencies against inner speed, the 1x and r_u x lines, labelled critical speeds."""
+    ax = _ax(ax, (7, 5))
+    for j in range(cmp.frequencies.shape[1]):
+        fwd = np.array([w == "forward" for w in cmp.whirl[:, j]])
+        f = cmp.frequencies[:, j]
+        if fwd.any():
+            ax.plot(cmp.speeds, np.where(fwd, f, np.nan), "-", color="tab:blue", lw=1.2)
+        if show_backward and (~fwd).any():
+            ax.plot(cmp.speeds, np.where(~fwd, f, np.nan), "--", color="tab:gray", lw=1.0)
+    w = cmp.speeds
+    ax.plot(w, w, "k-", lw=0.8, label="1x inner")
+    if cmp.speed_ratio != 1.0:
+        ax.plot(w, cmp.speed_ratio * w, "k:", lw=0.8, label=f"{cmp.speed_ratio:g}x (outer)")
+    for c in criticals:
+        mk = "o" if c.mode_type == "bending" else "s"
+        ax.plot(c.speed, c.frequency, mk, mfc="none", mec="tab:red", ms=7)
+        ax.annotate(f"{c.speed:.0f}", (c.speed, c.frequency), textcoords="offset points", xytext=(4, -10),
+                    fontsize=7, color="tab:red")
+    ax.plot([], [], "-", color="tab:blue", label="forward whirl")
+    if show_backward:
+        ax.plot([], [], "--", color="tab:gray", label="backward whirl")
+    ax.plot([], [], "s", mfc="none", mec="tab:red", label="critical (rigid)")
+    ax.plot([], [], "o", mfc="none", mec="tab:red", label="critical (bending)")
+    ax.set_xlim(w[0], w[-1])
+    ax.set_ylim(0, max(np.nanmax(cmp.frequencies[0]) * 1.05, w[-1] * cmp.speed_ratio * 1.05))
+    ax.set_xlabel("inner-rotor speed ω_L (rad/s)")
+    ax.set_ylabel("damped natural frequency (rad/s)")
+    ax.legend(fontsize=8, loc="upper left")
+    return ax
+
+
+def mode_shape(rotor, shape, ax=None, label=None):
+    """Deflection magnitude along z for each shaft of a complex mode shape (n_dof,)."""
+    ax = _ax(ax, (7, 3))
+    m = rotor.model
+    for k, s in enumerate(m.shafts):
+        idx = [rotor.dofs.node(s.name, i) for i in range(len(s.nodes))]
+        x, y = shape[4 * np.array(idx)], shape[4 * np.array(idx) + 1]
+        r = np.abs(x + 1j * y) / 2 + np.abs(x - 1j * y) / 2  # orbit semi-major axis
+        ax.plot(s.nodes, r, "o-", label=f"{s.name}" + (f" ({label})" if label else ""), color=f"C{k}")
+    ax.set_xlabel("z (m)")
+    ax.set_ylabel("orbit radius (normalised)")
+    ax.legend(fontsize=8)
+    return ax
+
+
+def response_curve(speed, amplitude, ax=None, label=None, **kw):
+    """Amplitude (m) against inner speed (rad/s), plotted in micrometres."""
+    ax = _ax(ax)
+    ax.plot(speed, np.asarray(amplitude) * 1e6, label=label, **kw)
+    ax.set_xlabel("inner-rotor speed ω_L (rad/s)")
+    ax.set_ylabel("amplitude (µm)")
+    if label:
+        ax.legend(fontsize=8)
+    return ax
+
+
+def orbit(x, y, ax=None, label=None, **kw):
+    """Orbit y(x) in micrometres, equal aspect."""
+    ax = _ax(ax, (4, 4))
+    ax.plot(np.asarray(x) * 1e6, np.asarray(y) * 1e6, label=label, **kw)
+    ax.set_aspect("equal", "datalim")
+    ax.set_xlabel("x (µm)")
+    ax.set_ylabel("y (µm)")
+    if label:
+        ax.legend(fontsize=8)
+    return ax
