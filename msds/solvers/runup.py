@@ -21,11 +21,11 @@ the other way (see the errata page).
 Method
 ------
 *Ritz reduction.* The displacement is expanded on the lowest undamped modes
-of the nominal, non-rotating rotor, :math:`q = \Phi\eta`, keeping modes up to
-``cutoff`` times the largest excitation frequency, enriched with the static
-deflections under unit loads at the unbalanced and output discs.  One basis
-serves every sample (a Ritz basis need not be modal for the perturbed ones);
-``cutoff=numpy.inf`` keeps every mode and is exact.  *Time march.* Classical fourth-order Runge-Kutta with a fixed step
+of the nominal, non-rotating rotor, :math:`q = \Phi\eta`: at least
+``n_modes`` (20) and every mode below ``cutoff`` times the largest excitation
+frequency.  One basis serves every sample (a Ritz basis need not be modal for
+the perturbed ones); ``cutoff=numpy.inf`` keeps every mode and is exact (a
+test checks it against ``scipy.integrate.solve_ivp``).  *Time march.* Classical fourth-order Runge-Kutta with a fixed step
 chosen so that the largest excitation frequency gets ``steps_per_period``
 steps and the highest retained mode satisfies :math:`h\omega_{max} \le 2`
 (RK4 is stable to 2.78).  Every stage is a handful of matrix products over
@@ -100,8 +100,8 @@ def reduce(rotor: AssembledRotor, *, max_frequency=np.inf, n_modes=None, static_
     else:
         w_kept = w[keep]
     P = lambda A: X.T @ A @ X  # noqa: E731  (X is mass-normalised: X^T M X = I)
-    return ReducedRotor(X, w_kept, P(rotor.K_base), np.array([P(k) for k in rotor.K_sleeves]), P(rotor.C),
-                        P(rotor.gyroscopic(1.0)), rotor)
+    K_sl = np.array([P(k) for k in rotor.K_sleeves]).reshape(-1, X.shape[1], X.shape[1])
+    return ReducedRotor(X, w_kept, P(rotor.K_base), K_sl, P(rotor.C), P(rotor.gyroscopic(1.0)), rotor)
 
 
 @dataclass(frozen=True)
@@ -130,6 +130,7 @@ class RunUp:
     dt: float
     n_modes: int
     disc: str
+    state: np.ndarray = None  #: final modal state [eta, eta_dot], shape (..., 2 * n_modes)
 
     @property
     def radius(self):
@@ -216,8 +217,8 @@ def _load_history(rotor, unbalances, th, speed_start, alpha, forcing):
 
 
 def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0, t_end=None, speed_end=None,
-              factors=None, disc="disc1", forcing="exact", initial="rest", steps_per_period=24, cutoff=1.5,
-              n_modes=None, reduced=None, dt=None, static_correction="basis"):
+              factors=None, disc="disc1", forcing="exact", initial="rest", steps_per_period=20, cutoff=1.5,
+              n_modes=20, reduced=None, dt=None, static_correction=None, initial_state=None):
     r"""Integrate :math:`M\ddot q + (C + \omega_L(t) G_\Sigma)\dot q + K q = F(t)` for a batch of samples.
 
     Parameters
@@ -238,24 +239,30 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
         The exact run-up force (default) or Eq. (3) as printed.
     initial : {"rest", "steady"}
         Start from rest or from the steady state at ``speed_start``.
+    initial_state : (q0, v0), optional
+        Physical displacement and velocity (n_dof,) to start from instead
+        (projected mass-orthogonally on the basis).
     steps_per_period : float
-        Time steps per period of the largest excitation frequency (default 24).
+        Time steps per period of the largest excitation frequency (default 20).
     cutoff : float
         Keep Ritz modes up to ``cutoff`` times the largest excitation frequency
         (``numpy.inf`` keeps all: exact).
-    n_modes : int, optional
-        Keep at least this many modes.
+    n_modes : int
+        Keep at least this many modes (default 20: on the paper preset, 20 modes reach 6400 rad/s and keep
+        the envelope within 0.3 % of the all-mode solution over 0-1500 rad/s; see benchmarks/bench_runup.py).
     reduced : ReducedRotor, optional
         A precomputed reduction (reused across calls).
     dt : float, optional
         Override the time step, s (must satisfy the RK4 stability limit).
-    static_correction : {"basis", None}
-        ``"basis"`` (default): add to the Ritz basis the static deflections under
+    static_correction : {None, "basis"}
+        ``"basis"``: enrich the Ritz basis with the static deflections under
         unit loads at the unbalanced discs and the output disc (re-orthogonalised
-        by a Rayleigh-Ritz solve), which restores the truncated modes'
-        contribution there; ``None``: plain modal truncation.  On the paper
-        preset at 580 rad/s the default keeps the steady amplitude within 0.1 %
-        (plain truncation at the same cutoff: about 2 %; see the tests).
+        by a Rayleigh-Ritz solve).  It restores the truncated modes'
+        quasi-static part, but the enriched basis holds stiff Ritz vectors
+        (about 24,000 rad/s here) that shorten the stable step, and on this
+        rotor the truncation error is mostly dynamic coupling through the AMB
+        damping and gyroscopics, so more true modes (the default) do better
+        per unit of work.  ``None`` (default): modal truncation.
 
     Returns
     -------
@@ -282,7 +289,8 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
     w_max = max((speed_start + alpha * t_end) * max(rotor.speed_ratios.max(), 1.0), 1.0)
     if reduced is None:
         static = tuple(u.disc for u in unbalances) + (disc,) if static_correction == "basis" else ()
-        red = reduce(rotor, max_frequency=cutoff * w_max, n_modes=n_modes or 6, static_discs=static)
+        # n_modes is a floor: at low speed the cutoff alone would keep too few modes.
+        red = reduce(rotor, max_frequency=cutoff * w_max, n_modes=n_modes, static_discs=static)
     else:
         red = reduced
     wr = red.frequencies.max()
@@ -346,6 +354,13 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
         Mphi = rotor.M @ red.basis  # mass-orthogonal projection on the basis
         z[:, :r] = np.asarray(q) @ Mphi
         z[:, r:] = np.asarray(qd) @ Mphi
+    if initial_state is not None:
+        q0, v0 = (np.asarray(a, dtype=float) for a in initial_state)
+        if q0.shape[-1] != rotor.n_dof or v0.shape[-1] != rotor.n_dof:
+            raise v.ParameterError(f"initial_state must hold two arrays of length n_dof={rotor.n_dof}")
+        Mphi = rotor.M @ red.basis
+        z[:, :r] = q0 @ Mphi
+        z[:, r:] = v0 @ Mphi
     out = red.basis[rows].T  # (r, 2)
     xy = np.empty((n_steps + 1, B, 2))
     xy[0] = z[:, :r] @ out
@@ -370,7 +385,8 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
         raise FloatingPointError("the transient diverged; use a smaller dt or more steps_per_period")
     t = np.linspace(0.0, t_end, n_steps + 1)
     shape = batch + (n_steps + 1,)
-    return RunUp(t, speed_start + alpha * t, xs.reshape(shape), ys.reshape(shape), float(dt), int(r), disc)
+    return RunUp(t, speed_start + alpha * t, xs.reshape(shape), ys.reshape(shape), float(dt), int(r), disc,
+                 z.reshape(batch + (2 * r,)))
 
 
 def runup(rotor: AssembledRotor, unbalances, *, speed_start=0.0, speed_end=1500.0, alpha=500.0, **kw):

@@ -1,0 +1,185 @@
+"""Unbalance response: run-up and steady state against independent solutions."""
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from msds._validate import ParameterError
+from msds.fe import assemble
+from msds.parameters import Disc, LinearBearing, RotorModel, Shaft
+from msds.solvers.harmonic import Unbalance, harmonic_response, steady_state, unbalance_set
+from msds.solvers.runup import envelope, reduce, runup, transient
+
+
+@pytest.fixture(scope="module")
+def ub(paper_rotor):
+    return unbalance_set(paper_rotor, ("disc2", "disc3"), 2e-5)
+
+
+def full_model_ivp(rotor, ub, w0, w1, alpha, rtol=1e-9):
+    """Reference: the full model in first-order form, scipy DOP853, from the steady state at w0."""
+    n = rotor.n_dof
+    Minv = np.linalg.inv(rotor.M)
+    G = rotor.gyroscopic(1.0)
+    pats = []
+    for u in ub:
+        s = 0 if u.disc in ("disc1", "disc2") else 1
+        ix, iy = rotor.disc_dofs[rotor.disc_index(u.disc)]
+        pats.append((rotor.speed_ratios[s], ix, iy, u.moment))
+
+    def rhs(t, z):
+        q, qd = z[:n], z[n:]
+        w = w0 + alpha * t
+        F = np.zeros(n)
+        for rs, ix, iy, me in pats:
+            ph = rs * (w0 * t + 0.5 * alpha * t * t)
+            pd, pdd = rs * w, rs * alpha
+            F[ix] += me * (pd**2 * np.cos(ph) + pdd * np.sin(ph))
+            F[iy] += me * (pd**2 * np.sin(ph) - pdd * np.cos(ph))
+        return np.concatenate([qd, Minv @ (F - (rotor.C + w * G) @ qd - rotor.K @ q)])
+
+    resp = harmonic_response(rotor, [w0], ub)
+    q0 = sum(np.real(Q[0]) for _, (Om, Q) in resp.items())
+    v0 = sum(np.real(1j * Om[0] * Q[0]) for _, (Om, Q) in resp.items())
+    t_end = (w1 - w0) / alpha
+    sol = solve_ivp(rhs, (0, t_end), np.concatenate([q0, v0]), method="DOP853", rtol=rtol, atol=1e-14,
+                    dense_output=True)
+    ix, iy = rotor.disc_dofs[0]
+    return lambda t: (sol.sol(t)[ix], sol.sol(t)[iy])
+
+
+def test_runup_matches_solve_ivp_through_resonance(paper_rotor, ub):
+    """Segment 500 -> 660 rad/s through the 580 rad/s critical: within 0.5 % of the peak."""
+    r = paper_rotor
+    ref_xy = full_model_ivp(r, ub, 500.0, 660.0, 500.0)
+    ours = runup(r, ub, speed_start=500.0, speed_end=660.0, alpha=500.0, initial="steady")
+    x, y = ref_xy(ours.t)  # the reference's dense output at our time points
+    peak = np.hypot(x, y).max()
+    assert np.abs(np.hypot(ours.x, ours.y) - np.hypot(x, y)).max() < 0.005 * peak
+    assert np.abs(ours.x - x).max() < 0.005 * peak and np.abs(ours.y - y).max() < 0.005 * peak
+    from msds.solvers.runup import RunUp
+    ref = RunUp(ours.t, ours.speed, x, y, ours.dt, r.n_dof, "disc1")
+    _, a_ref = envelope(ref, speed_ratio=1.2, n_points=100)
+    _, a_our = envelope(ours, speed_ratio=1.2, n_points=100)
+    assert np.abs(a_our - a_ref).max() < 0.005 * a_ref.max()
+
+
+def test_rk4_order_four(paper_rotor, ub):
+    """Observed order of the time march (plain truncation so no stiff Ritz vectors limit the step)."""
+    red = reduce(paper_rotor, max_frequency=1500.0)
+    kw = dict(speed_start=500.0, speed_end=560.0, alpha=500.0, reduced=red, initial="steady")
+    hs = [4e-4, 2e-4, 1e-4]
+    ref = runup(paper_rotor, ub, dt=1e-5, **kw)
+    errs = []
+    for h in hs:
+        res = runup(paper_rotor, ub, dt=h, **kw)
+        errs.append(abs(res.x[..., -1] - ref.x[..., -1]) + abs(res.y[..., -1] - ref.y[..., -1]))
+    rates = np.log2(np.array(errs[:-1]) / np.array(errs[1:]))
+    assert np.all(rates > 3.5), rates
+
+
+def test_energy_conserved_without_damping():
+    """Free vibration at constant speed with C = 0: gyroscopic forces do no work, so T + U stays constant.
+
+    Our RK4 march (all modes, so the reduced energy is the full one) from a static deflection."""
+    sh = Shaft("s", tuple(np.linspace(0, 0.6, 7)), 0.015)
+    d = Disc.from_geometry("d", "s", 4, density=7800, thickness=0.03, outer_radius=0.12, inner_radius=0.015)
+    model = RotorModel((sh,), (d,), (), (LinearBearing("a", "s", 0, 1e6, 1e6), LinearBearing("b", "s", 6, 1e6, 1e6)))
+    r = assemble(model)
+    red = reduce(r)
+    q0 = np.linalg.solve(r.K, np.eye(r.n_dof)[4 * 4])  # static deflection under a unit force at the disc
+    res = transient(r, [], speed_start=800.0, alpha=0.0, t_end=0.05, reduced=red, dt=5e-6, disc="d",
+                    initial_state=(q0, np.zeros_like(q0)))
+    n = red.basis.shape[1]
+
+    def energy(z):
+        return 0.5 * z[n:] @ z[n:] + 0.5 * z[:n] @ red.K_base @ z[:n] + 0.5 * z[:n] @ red.K_sleeves.sum(0) @ z[:n]
+
+    z0 = np.concatenate([red.basis.T @ r.M @ q0, np.zeros(n)])
+    assert energy(res.state) == pytest.approx(energy(z0), rel=1e-6)
+    assert np.abs(res.x).max() > 0  # it did vibrate
+
+
+def test_steady_state_matches_long_transient(paper_rotor, ub):
+    """From rest at constant speed, long enough for the slowest excited free mode to decay by e^-6."""
+    from msds.solvers import modes
+
+    for w in (300.0, 580.0, 900.0):
+        m = modes(paper_rotor, w)
+        low = m.natural_frequencies < 3000  # the modes a 0-1080 rad/s forcing excites
+        t_end = 6.0 / np.min(m.damping_ratios[low] * m.natural_frequencies[low])
+        ss = steady_state(paper_rotor, w, ub, points_per_rev=400)
+        tr = transient(paper_rotor, ub, speed_start=w, alpha=0.0, t_end=t_end, initial="rest")
+        late = tr.radius[tr.t > t_end - 10 * 2 * np.pi / w]  # the last 10 revolutions (two common periods)
+        assert late.max() == pytest.approx(ss.amplitude, rel=0.01)
+
+
+def test_isotropic_synchronous_orbit_is_circular_and_forward(paper_rotor):
+    ub1 = unbalance_set(paper_rotor, ("disc2",), 2e-4)  # inner unbalance only: one frequency
+    ss = steady_state(paper_rotor, 580.0, ub1, points_per_rev=256)
+    rad = np.hypot(ss.x, ss.y)
+    assert np.ptp(rad) < 1e-9 * rad.max()  # circular
+    ang = np.unwrap(np.arctan2(ss.y, ss.x))
+    assert ang[-1] - ang[0] == pytest.approx(2 * np.pi, rel=1e-6)  # one forward (counter-clockwise) turn
+    rs = harmonic_response(paper_rotor, [580.0], ub1)[0][1][0]
+    ix, iy = paper_rotor.disc_dofs[0]
+    assert abs(rs[ix] - 1j * rs[iy]) < 1e-9 * abs(rs[ix])  # Y = -i X: forward
+
+
+def test_two_frequency_orbit_period(paper_rotor, ub):
+    ss = steady_state(paper_rotor, 580.0, ub, points_per_rev=100)
+    assert ss.t[-1] == pytest.approx(5 * 2 * np.pi / 580.0)  # r_u = 6/5: 5 inner revolutions
+    assert abs(ss.x[0] - ss.x[-1]) < 1e-6 * np.abs(ss.x).max()
+
+
+def test_batched_equals_looped(paper_rotor, ub):
+    f = np.array([[1.0, 1.0, 1.0], [0.6, 1.3, 0.9], [1.4, 0.7, 1.1]])
+    kw = dict(speed_start=400.0, speed_end=450.0, alpha=500.0)
+    batch = runup(paper_rotor, ub, factors=f, **kw)
+    for i in range(3):
+        one = runup(paper_rotor, ub, factors=f[i], **kw)
+        np.testing.assert_allclose(batch.x[i], one.x, rtol=1e-10, atol=1e-18)
+    hb = harmonic_response(paper_rotor, [580.0, 600.0], ub, f)
+    for i in range(3):
+        h1 = harmonic_response(paper_rotor, [580.0, 600.0], ub, f[i])
+        for s in hb:
+            np.testing.assert_allclose(hb[s][1][i], h1[s][1], rtol=1e-12)
+
+
+def test_paper_forcing_resonates_at_half_speed():
+    """Eq. (3)'s sin(w(t) t) has phase w t = 2 x (alpha t^2 / 2): a resonance at w_n shows at about w_n / 2."""
+    L, d, kb, m = 0.8, 0.02, 5e5, 12.0
+    sh = Shaft("s", tuple(np.linspace(0, L, 5)), d / 2, 0.0)
+    model = RotorModel((sh,), (Disc("d", "s", 2, m, 0.05, 0.1),),
+                       bearings=(LinearBearing("a", "s", 0, kb, kb, 150.0, 150.0),
+                                 LinearBearing("b", "s", 4, kb, kb, 150.0, 150.0)))
+    r = assemble(model)
+    from msds.solvers import modes
+
+    wn = modes(r, 0.0, n_modes=1).natural_frequencies[0]  # includes the shaft's own mass
+    u = [Unbalance("d", m, 1e-5)]
+    # A slow sweep keeps the run-up lag small: about 2.3 sqrt(alpha) / wn ~ 5 % at alpha = 5.
+    ex = runup(r, u, speed_end=1.6 * wn, alpha=5.0, disc="d", n_modes=4)
+    pp = runup(r, u, speed_end=1.6 * wn, alpha=5.0, forcing="paper", disc="d", n_modes=4)
+    ce, ae = envelope(ex, n_points=400)
+    cp, ap = envelope(pp, n_points=400)
+    assert ce[np.argmax(ae)] == pytest.approx(wn, rel=0.06)
+    # The doubled phase also sweeps the forcing frequency at 2 alpha, so its peak lags a little more.
+    assert cp[np.argmax(ap)] == pytest.approx(wn / 2, rel=0.06)
+    assert cp[np.argmax(ap)] < 0.6 * ce[np.argmax(ae)]
+
+
+@pytest.mark.parametrize("kw,needle", [
+    (dict(alpha=-1.0), "alpha"), (dict(speed_end=-5.0), "speed_end"), (dict(forcing="sin"), "forcing"),
+    (dict(dt=1.0), "dt"), (dict(factors=[1.0, 1.0]), "factors"), (dict(initial="hot"), "initial"),
+])
+def test_runup_bad_input(paper_rotor, ub, kw, needle):
+    with pytest.raises(ParameterError, match=needle):
+        runup(paper_rotor, ub, **{"speed_end": 100.0, **kw})
+
+
+def test_unknown_disc_and_negative_eccentricity(paper_rotor):
+    with pytest.raises(ParameterError, match="disc9"):
+        unbalance_set(paper_rotor, ("disc9",), 1e-5)
+    with pytest.raises(ParameterError, match="eccentricity"):
+        unbalance_set(paper_rotor, ("disc1",), -1e-5)
