@@ -100,6 +100,15 @@ def test_energy_conserved_without_damping():
     assert np.abs(res.x).max() > 0  # it did vibrate
 
 
+def test_static_enrichment_option(paper_rotor, ub):
+    """The "basis" option enriches the basis and keeps the constant-speed amplitude within 0.5 %."""
+    ss = steady_state(paper_rotor, 580.0, ub, points_per_rev=400)
+    tr = transient(paper_rotor, ub, speed_start=580.0, alpha=0.0, t_end=0.1, initial="steady", n_modes=12,
+                   static_correction="basis")
+    assert tr.n_modes == 12 + 6
+    assert tr.radius.max() == pytest.approx(ss.amplitude, rel=0.005)
+
+
 def test_steady_state_matches_long_transient(paper_rotor, ub):
     """From rest at constant speed, long enough for the slowest excited free mode to decay by e^-6."""
     from msds.solvers import modes
