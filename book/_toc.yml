@@ -5,6 +5,7 @@ parts:
     chapters:
       - file: notebooks/01_interference_fit
       - file: notebooks/02_dual_rotor_model
+      - file: notebooks/03_stiffness_verification
   - caption: Reference
     chapters:
       - file: book/assumptions

@@ -310,6 +310,169 @@ def _run_modes(ns):
     _emit(payload, ns.json, "\n".join(lines))
 
 
+
+# ---------------------------------------------------------------- response: runup / steady
+def _floats(text, flag, n=None):
+    from . import _validate as v
+
+    try:
+        vals = [float(x) for x in text.split(",")]
+    except ValueError:
+        raise v.ParameterError(f"{flag} must be comma-separated numbers, got {text!r}") from None
+    if n is not None and len(vals) not in (1, n):
+        raise v.ParameterError(f"{flag} needs 1 or {n} values (one per AMB sleeve), got {len(vals)}")
+    return vals
+
+
+def _add_response_options(p, *, samples=False):
+    _add_model_source(p)
+    p.add_argument("--unbalance", default="disc2,disc3", help="comma-separated discs carrying unbalance "
+                   "(default disc2,disc3: the Fig. 4 case)")
+    p.add_argument("--eccentricity", type=float, default=2e-5, help="e, m (default 2e-5); each disc's own mass")
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--delta", default=None, help="interference of the AMB sleeves, m: one value or d1,d2,d3 "
+                   "(default: the preset's 1.5e-5 for all)")
+    g.add_argument("--stiffness-factor", default=None, help="sleeve stiffness factors f1,f2,f3 on the nominal K_i")
+    if samples:
+        g.add_argument("--samples", default=None, metavar="FILE.csv",
+                       help="one row per sample: interference values (or factors with --factors-file)")
+        p.add_argument("--factors-file", action="store_true", help="--samples rows are stiffness factors")
+    p.add_argument("--json", action="store_true", help="print JSON on stdout")
+
+
+def _response_setup(ns):
+    from . import _validate as v
+    from .fe import assemble
+    from .solvers.harmonic import unbalance_set
+
+    v.nonnegative("--eccentricity", ns.eccentricity)
+    model, rotor = _load(ns)
+    n_sl = len(model.sleeves)
+    factors = None
+    if ns.delta is not None:
+        d = _floats(ns.delta, "--delta", n_sl)
+        d = d * n_sl if len(d) == 1 else d
+        v.positive("--delta", d)
+        rotor = assemble(model, ns.stiffness_model, interference=d)
+    elif ns.stiffness_factor is not None:
+        f = _floats(ns.stiffness_factor, "--stiffness-factor", n_sl)
+        factors = (f * n_sl if len(f) == 1 else f)
+        v.positive("--stiffness-factor", factors)
+    discs = [x.strip() for x in ns.unbalance.split(",") if x.strip()]
+    if not discs:
+        raise v.ParameterError("--unbalance must name at least one disc")
+    for d in discs:
+        if d not in rotor.disc_names:
+            raise v.ParameterError(f"--unbalance: unknown disc {d!r} (discs: {', '.join(rotor.disc_names)})")
+    ub = unbalance_set(rotor, discs, ns.eccentricity)
+    return model, rotor, ub, factors
+
+
+def _add_runup(sub):
+    p = sub.add_parser("runup", help="run-up transient of disc 1: envelope against inner speed",
+                       description="Run-up from --speed-start to --speed-end at --alpha (Sec. 4.1, Fig. 4). "
+                       "Defaults: the Fig. 4 case (unbalance on discs 2 and 3, e = 2e-5 m, r_u = 1.2, "
+                       "alpha = 500 rad/s^2, delta = 0.015 mm) with the consistent 'contracted' stiffness model.")
+    p.add_argument("--alpha", type=float, default=500.0, help="angular acceleration, rad/s^2 (> 0)")
+    p.add_argument("--speed-start", type=float, default=0.0, help="rad/s (>= 0)")
+    p.add_argument("--speed-end", type=float, default=1500.0, help="rad/s (> start)")
+    p.add_argument("--forcing", choices=("exact", "paper"), default="exact",
+                   help="exact run-up force (default) or Eq. (3) as printed")
+    p.add_argument("--points", type=int, default=300, help="envelope points (default 300)")
+    _add_response_options(p)
+    p.set_defaults(run=_run_runup)
+
+
+def _run_runup(ns):
+    from . import _validate as v
+    from .solvers.runup import envelope, runup
+
+    v.positive("--alpha", ns.alpha)
+    v.nonnegative("--speed-start", ns.speed_start)
+    if not ns.speed_end > ns.speed_start:
+        raise v.ParameterError(f"--speed-end must be > --speed-start={ns.speed_start!r}, got {ns.speed_end!r}")
+    v.in_range("--points", ns.points, 2, 100000)
+    model, rotor, ub, factors = _response_setup(ns)
+    res = runup(rotor, ub, speed_start=ns.speed_start, speed_end=ns.speed_end, alpha=ns.alpha, factors=factors,
+                forcing=ns.forcing)
+    ratio = float(rotor.speed_ratios[1]) if rotor.speed_ratios.size > 1 else 1.0
+    c, a = envelope(res, n_points=ns.points, speed_ratio=ratio)
+    k = int(np.argmax(a))
+    payload = {"speed": c, "amplitude": a, "peak_speed": float(c[k]), "peak_amplitude": float(a[k]),
+               "disc": "disc1", "stiffness_model": ns.stiffness_model, "forcing": ns.forcing,
+               "dt": res.dt, "ritz_modes": res.n_modes}
+    _emit(payload, ns.json, f"run-up {ns.speed_start:g}-{ns.speed_end:g} rad/s at {ns.alpha:g} rad/s^2: peak "
+          f"{a[k] * 1e6:.3f} um at {c[k]:.1f} rad/s ({res.t.size - 1} steps of {res.dt:.3g} s)")
+
+
+def _add_steady(sub):
+    p = sub.add_parser("steady", help="steady-state orbit and amplitude of disc 1 at constant speed",
+                       description="Steady-state response at --speed (both unbalance frequencies superposed).")
+    p.add_argument("--speed", type=float, required=True, help="inner-rotor speed, rad/s (> 0)")
+    p.add_argument("--points-per-rev", type=int, default=64)
+    _add_response_options(p, samples=True)
+    p.set_defaults(run=_run_steady)
+
+
+def _read_samples(path, n_cols):
+    from pathlib import Path
+
+    from . import _validate as v
+
+    pth = Path(path)
+    if not pth.is_file():
+        raise v.ParameterError(f"--samples file {path!r} does not exist")
+    rows = []
+    for i, line in enumerate(pth.read_text().splitlines(), 1):
+        line = line.strip()
+        if not line or line.startswith("#"):
+            continue
+        try:
+            vals = [float(x) for x in line.replace(";", ",").split(",")]
+        except ValueError:
+            raise v.ParameterError(f"--samples {path}: line {i} is not comma-separated numbers: {line!r}") from None
+        if len(vals) == 1:
+            vals = vals * n_cols
+        if len(vals) != n_cols:
+            raise v.ParameterError(f"--samples {path}: line {i} has {len(vals)} values, expected 1 or {n_cols}")
+        rows.append(vals)
+    if not rows:
+        raise v.ParameterError(f"--samples {path}: no rows")
+    arr = np.array(rows)
+    v.positive("--samples values", arr)
+    return arr
+
+
+def _run_steady(ns):
+    from . import _validate as v
+    from .fe.assembly import sleeve_stiffness
+    from .solvers.harmonic import steady_state
+
+    v.positive("--speed", ns.speed)
+    v.in_range("--points-per-rev", ns.points_per_rev, 4, 100000)
+    if getattr(ns, "factors_file", False) and ns.samples is None:
+        raise v.ParameterError("--factors-file needs --samples")
+    model, rotor, ub, factors = _response_setup(ns)
+    if ns.samples is not None:
+        rows = _read_samples(ns.samples, len(model.sleeves))
+        if ns.factors_file:
+            f = rows
+        else:  # interference rows: each sleeve's K_i(delta) over the nominal K_i
+            ki = np.array([sleeve_stiffness(model, ns.stiffness_model, interference=row) for row in rows])
+            f = ki / rotor.sleeve_K_i
+        ss = steady_state(rotor, ns.speed, ub, factors=f, points_per_rev=ns.points_per_rev)
+        payload = {"speed": ns.speed, "amplitudes": ss.amplitude, "n_samples": int(f.shape[0]),
+                   "stiffness_model": ns.stiffness_model}
+        human = f"{f.shape[0]} samples at {ns.speed:g} rad/s: amplitude {ss.amplitude.min() * 1e6:.4f}-" \
+                f"{ss.amplitude.max() * 1e6:.4f} um"
+    else:
+        ss = steady_state(rotor, ns.speed, ub, factors=factors, points_per_rev=ns.points_per_rev)
+        payload = {"speed": ns.speed, "amplitude": float(ss.amplitude), "orbit": {"t": ss.t, "x": ss.x, "y": ss.y},
+                   "stiffness_model": ns.stiffness_model}
+        human = f"steady state at {ns.speed:g} rad/s: amplitude Z = {float(ss.amplitude) * 1e6:.4f} um"
+    _emit(payload, ns.json, human)
+
+
 # ---------------------------------------------------------------- main
 def build_parser():
     parser = _Parser(prog="python -m msds", description="msds: the magnetically suspended dual-rotor companion")
@@ -317,6 +480,8 @@ def build_parser():
     _add_stiffness(sub)
     _add_model(sub)
     _add_modes(sub)
+    _add_runup(sub)
+    _add_steady(sub)
     return parser
 
 
@@ -331,4 +496,7 @@ def main(argv=None):
     except (ParameterError, ValueError) as exc:
         print(f"python -m msds: error: {exc}".replace("\n", " "), file=sys.stderr)
         return 2
+    except BrokenPipeError:  # e.g. piped into head: not an error of ours
+        sys.stderr.close()
+        return 0
     return 0

@@ -42,3 +42,14 @@ def test_fig3_data(executed):
     assert lit[-1] / lit[0] - 1 == pytest.approx(0.16, abs=0.01)  # +16 % over 0.005-0.02 mm
     con = np.array(data["contracted, radial"])
     assert con[-1] / con[0] - 1 == pytest.approx(-0.0022, abs=0.0003)
+
+
+@pytest.mark.notebook
+def test_fig4_data(executed):
+    nb = next(n for n in NOTEBOOKS if n.stem.startswith("03_"))
+    data = json.loads((executed(nb) / "fig4.json").read_text())
+    lo = np.array(data["lower bound: shaft only"])
+    con = np.array(data["δ = 0.015 mm, consistent (contracted)"])
+    lit = np.array(data["δ = 0.015 mm, Eq. (13) as printed (π/64)"])
+    assert np.abs(con / lo - 1).max() < 0.01  # consistent: within 1 % of the shaft-only bound
+    assert np.abs(lit / lo - 1).max() > 0.2   # literal pi/64: far from it
