@@ -1,0 +1,168 @@
+r"""The interval analysis: collocation, surrogate, bounds, the paper's :math:`\lambda`, and references.
+
+Any function ``f(x) -> array`` of normalised samples ``x`` (N, r) works:
+scalars, time series or orbits.  Deterministic solves go through
+:func:`evaluate`, which accepts any :class:`concurrent.futures.Executor`
+(a local process pool, or a ``dask.distributed`` client's executor), so a
+large study spreads over workers without code changes.
+
+Uncertain degree of the response (Eq. 22):
+:math:`\lambda = \Delta Z / Z^c` with :math:`\Delta Z = \max(Z^c - \underline Z, \bar Z - Z^c)`.
+``lambda_pointwise`` applies it at every abscissa (e.g. speed) and
+``lambda_max`` is its largest value; ``lambda_peak`` applies it to the peak
+amplitudes (the peak of each curve).  The two can differ a lot; the book
+reports both.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .. import _validate as v
+from .chebyshev import collocation_points, fit, scan_points
+from .intervals import vertices
+from .sparse import fit_sparse, sparse_points
+
+__all__ = ["IntervalResult", "evaluate", "interval_analysis", "scan_model", "monte_carlo", "lambda_metrics",
+           "surrogate_bounds"]
+
+
+def evaluate(f, x, executor=None, chunks=None):
+    """``f(x)`` in one batch, or split into ``chunks`` batches over ``executor`` (order preserved)."""
+    x = np.atleast_2d(np.asarray(x, dtype=float))
+    if executor is None:
+        return np.asarray(f(x))
+    n = chunks or max(1, getattr(executor, "_max_workers", 2))
+    parts = np.array_split(x, min(n, len(x)))
+    return np.concatenate([np.asarray(p) for p in executor.map(f, parts)], axis=0)
+
+
+def lambda_metrics(nominal, lower, upper):
+    """``(pointwise, peak)`` uncertain degrees of Eq. (22)."""
+    nominal, lower, upper = (np.asarray(a, dtype=float) for a in (nominal, lower, upper))
+    dz = np.maximum(nominal - lower, upper - nominal)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        pointwise = np.where(np.abs(nominal) > 0, dz / np.abs(nominal), 0.0)
+    zc, zl, zu = nominal.max(), lower.max(), upper.max()
+    peak = max(zc - zl, zu - zc) / zc if zc > 0 else 0.0
+    return pointwise, float(peak)
+
+
+def surrogate_bounds(s, points, chunk=2000):
+    """Min and max of a surrogate over ``points`` (evaluated in chunks to bound memory)."""
+    lo = hi = None
+    for k in range(0, len(points), chunk):
+        y = s(points[k:k + chunk])
+        a, b = y.min(axis=0), y.max(axis=0)
+        lo = a if lo is None else np.minimum(lo, a)
+        hi = b if hi is None else np.maximum(hi, b)
+    return lo, hi
+
+
+@dataclass(frozen=True)
+class IntervalResult:
+    """Bounds of a response over the interval box.
+
+    Attributes
+    ----------
+    nominal, lower, upper : ndarray
+        Response at the midpoint and its bounds (output shape).
+    lambda_pointwise : ndarray
+    lambda_max, lambda_peak : float
+    evaluations : int
+        Deterministic solves (collocation points + the nominal).
+    method : str
+        e.g. "chebyshev tensor n=4 m=5, bounds=scan".
+    surrogate : object
+        The fitted surrogate (callable on normalised points).
+    """
+
+    nominal: np.ndarray
+    lower: np.ndarray
+    upper: np.ndarray
+    lambda_pointwise: np.ndarray
+    lambda_max: float
+    lambda_peak: float
+    evaluations: int
+    method: str
+    surrogate: object = None
+
+    def to_dict(self):
+        return {"nominal": self.nominal.tolist(), "lower": self.lower.tolist(), "upper": self.upper.tolist(),
+                "lambda_max": self.lambda_max, "lambda_peak": self.lambda_peak, "evaluations": self.evaluations,
+                "method": self.method}
+
+
+def interval_analysis(f, r, *, order=4, points=None, grid="tensor", level=None, bounds="scan", executor=None,
+                      scan_max_points=5000):
+    """Chebyshev interval analysis of ``f`` over [-1, 1]^r.
+
+    Parameters
+    ----------
+    f : callable
+        ``f(x)`` for ``x`` of shape (N, r), returning (N,) + output_shape.
+    r : int
+        Number of interval variables.
+    order, points : int
+        Expansion order n and points per variable m (default n + 1) for ``grid="tensor"``.
+    grid : {"tensor", "sparse"}
+        Tensor Gauss-Chebyshev (Eq. 18-21) or Smolyak sparse grid (``level``, default 2).
+    bounds : {"scan", "inclusion"}
+        Scan the surrogate on a dense grid with the vertices, or the Chebyshev
+        inclusion function (tensor only; guaranteed for the surrogate, but wider).
+    executor : concurrent.futures.Executor, optional
+    """
+    v.in_range("r", r, 1, 20)
+    v.choice("grid", grid, ("tensor", "sparse"))
+    v.choice("bounds", bounds, ("scan", "inclusion"))
+    if grid == "tensor":
+        points = order + 1 if points is None else points
+        if points < order + 1:
+            raise v.ParameterError(f"points (m) must be >= order + 1 = {order + 1}, got {points}")
+        X = collocation_points(r, points)
+    else:
+        level = 2 if level is None else level
+        X = sparse_points(r, level)
+    Y = evaluate(f, np.vstack([X, np.zeros((1, r))]), executor)
+    Yc, nominal = Y[:-1], Y[-1]
+    if grid == "tensor":
+        s = fit(Yc, r, order, points)
+        method = f"chebyshev tensor n={order} m={points}"
+    else:
+        s = fit_sparse(Yc, X, r, level)
+        method = f"chebyshev sparse level={level}"
+    if bounds == "inclusion":
+        if grid != "tensor":
+            raise v.ParameterError("bounds='inclusion' needs grid='tensor'")
+        lo, hi = s.inclusion_bounds()
+    else:
+        lo, hi = surrogate_bounds(s, scan_points(r, max_points=scan_max_points))
+    # The nominal is a computed point: the bounds contain it by definition.
+    lo, hi = np.minimum(lo, nominal), np.maximum(hi, nominal)
+    pw, pk = lambda_metrics(nominal, lo, hi)
+    return IntervalResult(nominal, lo, hi, pw, float(np.max(pw)), pk, len(X) + 1, f"{method}, bounds={bounds}", s)
+
+
+def scan_model(f, r, *, per_dim=5, executor=None):
+    """Reference bounds by scanning the full model on a grid of ``per_dim``^r points with the vertices."""
+    v.in_range("per_dim", per_dim, 2, 1000)
+    X = scan_points(r, per_dim=per_dim)
+    Y = evaluate(f, np.vstack([X, np.zeros((1, r))]), executor)
+    nominal = Y[-1]
+    lo, hi = Y[:-1].min(axis=0), Y[:-1].max(axis=0)
+    pw, pk = lambda_metrics(nominal, lo, hi)
+    return IntervalResult(nominal, lo, hi, pw, float(np.max(pw)), pk, len(X) + 1, f"scan {per_dim}^{r} + vertices")
+
+
+def monte_carlo(f, r, *, n=200, seed=0, executor=None):
+    """Inner bounds from ``n`` uniform random samples plus the vertices (fixed seed)."""
+    v.in_range("n", n, 1, 10**7)
+    rng = np.random.default_rng(seed)
+    X = np.vstack([rng.uniform(-1, 1, (int(n), r)), vertices(r), np.zeros((1, r))])
+    Y = evaluate(f, X, executor)
+    nominal = Y[-1]
+    lo, hi = Y.min(axis=0), Y.max(axis=0)
+    pw, pk = lambda_metrics(nominal, lo, hi)
+    return IntervalResult(nominal, lo, hi, pw, float(np.max(pw)), pk, len(X), f"monte carlo n={n} seed={seed}")

@@ -1,0 +1,153 @@
+"""Interval method: known functions, convergence, references on the full model, executors."""
+
+from concurrent.futures import ProcessPoolExecutor
+
+import numpy as np
+import pytest
+
+from msds._validate import ParameterError
+from msds.uncertainty import (RotorProblem, collocation_points, fit, interval_analysis, lambda_metrics, monte_carlo,
+                              scan_model, sparse_points, uncertain, vertices)
+
+
+def peaked(x):
+    """A resonance-like response: an interior peak at x = 0.2 in the first variable."""
+    x = np.atleast_2d(x)
+    return 1.0 / (0.05 + (x[:, 0] - 0.2) ** 2) + 0.3 * x[:, 1]
+
+
+def test_chebyshev_points_and_exactness():
+    X = collocation_points(2, 5)
+    assert X.shape == (25, 2)
+    np.testing.assert_allclose(np.unique(X[:, 0]), np.sort(np.cos((2 * np.arange(1, 6) - 1) * np.pi / 10)), atol=1e-15)
+    poly = lambda x: 1 + 2 * x[:, 0] - x[:, 1] ** 3 + x[:, 0] ** 2 * x[:, 1] ** 2  # noqa: E731
+    s = fit(poly(X), 2, 4, 5)
+    Z = np.random.default_rng(0).uniform(-1, 1, (200, 2))
+    np.testing.assert_allclose(s(Z), poly(Z), atol=1e-13)
+
+
+def test_half_factor_and_coefficients_of_a_known_series():
+    """f = T0 + 3 T1(x) T2(y): the stored coefficients (with the (1/2)^l factor) are exactly 1 and 3."""
+    X = collocation_points(2, 6)
+    f = 1.0 + 3 * X[:, 0] * (2 * X[:, 1] ** 2 - 1)
+    c = fit(f, 2, 5, 6).coefficients
+    assert c[0, 0] == pytest.approx(1.0, abs=1e-13)
+    assert c[1, 2] == pytest.approx(3.0, abs=1e-13)
+    c[0, 0] = c[1, 2] = 0
+    assert np.abs(c).max() < 1e-13
+
+
+def test_vertex_method_misses_interior_peak_but_chebyshev_scan_finds_it():
+    exact_max = peaked(np.array([[0.2, 1.0]]))[0]
+    at_vertices = peaked(vertices(2)).max()
+    assert at_vertices < 0.2 * exact_max  # the vertex method is badly wrong here
+    errs = []
+    for n in (4, 8, 12, 16):
+        res = interval_analysis(peaked, 2, order=n, points=n + 1)
+        errs.append(abs(res.upper - exact_max) / exact_max)
+    assert errs[-1] < 0.02
+    assert errs[-1] < errs[0]  # converges with the order
+
+
+def test_inclusion_function_encloses_the_surrogate():
+    f = lambda x: np.exp(0.7 * x[:, 0]) * np.cos(2 * x[:, 1])  # noqa: E731
+    scan = interval_analysis(f, 2, order=6, points=7)
+    inc = interval_analysis(f, 2, order=6, points=7, bounds="inclusion")
+    assert inc.lower <= scan.lower + 1e-12 and inc.upper >= scan.upper - 1e-12
+    assert inc.upper - inc.lower > scan.upper - scan.lower  # wider, as documented
+
+
+def test_sparse_grid_counts_and_accuracy():
+    assert [len(sparse_points(4, 2)), len(sparse_points(4, 3)), len(sparse_points(7, 2)), len(sparse_points(7, 3))] \
+        == [41, 137, 113, 589]  # NOTES.md
+    f = lambda x: np.exp(0.3 * x.sum(axis=1)) + x[:, 0] * x[:, 3]  # noqa: E731
+    res = interval_analysis(f, 4, grid="sparse", level=3)
+    assert res.upper == pytest.approx(np.exp(1.2) + 1, rel=1e-2)  # sparse grids are least accurate at corners
+    assert res.lower == pytest.approx(f(np.array([[-1.0, -1, -1, 1]]))[0], rel=1e-2)
+    assert res.evaluations == 138
+
+
+def test_lambda_definition():
+    pw, pk = lambda_metrics(np.array([1.0, 2.0]), np.array([0.9, 1.9]), np.array([1.05, 2.3]))
+    np.testing.assert_allclose(pw, [0.1, 0.15])
+    assert pk == pytest.approx(0.15)
+
+
+def test_uncertain_interval():
+    i = uncertain(1.5e-5, 0.6)
+    assert (i.lower, i.upper) == pytest.approx((0.6e-5, 2.4e-5))
+    assert i.degree == pytest.approx(0.6)
+    with pytest.raises(ParameterError, match="uncertain degree"):
+        uncertain(1.0, 1.0)
+
+
+def test_points_must_exceed_order():
+    with pytest.raises(ParameterError, match="m"):
+        interval_analysis(peaked, 2, order=4, points=4)
+
+
+# ---- the rotor
+
+
+@pytest.fixture(scope="module")
+def steady_problem():
+    return RotorProblem(response="steady", variables="fits", degree=0.6, stiffness_model="literal",
+                        unbalance=("disc1", "disc2"), eccentricity=2e-4)
+
+
+def test_chebyshev_matches_scanning_full_model_steady(steady_problem):
+    p = steady_problem
+    cheb = interval_analysis(p, p.r)
+    scan = scan_model(p, p.r, per_dim=9)
+    peak = scan.nominal.max()
+    assert abs(cheb.upper - scan.upper) < 0.01 * peak and abs(cheb.lower - scan.lower) < 0.01 * peak
+    mc = monte_carlo(p, p.r, n=100, seed=1)
+    assert mc.lower >= scan.lower - 1e-15 and mc.upper <= scan.upper + 1e-15  # inner bounds
+
+
+def test_chebyshev_matches_scanning_full_model_runup():
+    """The Fig. 5 case (shortened to 0-800 rad/s): bounds within 1 % of the nominal peak of the scan."""
+    p = RotorProblem(response="runup", variables="fits", degree=0.6, stiffness_model="literal", speed_end=800.0,
+                     n_points=160)
+    cheb = interval_analysis(p, p.r)
+    scan = scan_model(p, p.r, per_dim=5)  # 125 points + vertices
+    peak = scan.nominal.max()
+    assert np.abs(cheb.upper - scan.upper).max() < 0.01 * peak
+    assert np.abs(cheb.lower - scan.lower).max() < 0.01 * peak
+
+
+def test_lambda_independent_of_eccentricity(steady_problem):
+    """Linear model: the response scales with e, so lambda does not depend on it (NOTES.md)."""
+    import dataclasses
+    a = interval_analysis(steady_problem, 3).lambda_peak
+    b = interval_analysis(dataclasses.replace(steady_problem, eccentricity=2e-3), 3).lambda_peak
+    assert a == pytest.approx(b, rel=1e-9)
+
+
+def test_consistent_model_barely_moves(steady_problem):
+    import dataclasses
+    res = interval_analysis(dataclasses.replace(steady_problem, stiffness_model="contracted"), 3)
+    assert res.lambda_peak < 0.002
+
+
+def test_process_pool_gives_identical_results(steady_problem):
+    serial = interval_analysis(steady_problem, 3)
+    with ProcessPoolExecutor(2) as ex:
+        pooled = interval_analysis(steady_problem, 3, executor=ex)
+    np.testing.assert_array_equal(serial.upper, pooled.upper)
+    np.testing.assert_array_equal(serial.lower, pooled.lower)
+
+
+def test_dask_executor_optional(steady_problem):
+    distributed = pytest.importorskip("distributed", reason="dask.distributed is an optional extra")
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as c, \
+            distributed.Client(c) as client:
+        res = interval_analysis(steady_problem, 3, executor=client.get_executor())
+    assert res.upper == pytest.approx(interval_analysis(steady_problem, 3).upper, rel=1e-12)
+
+
+@pytest.mark.parametrize("kw,needle", [(dict(variables="all"), "variables"), (dict(degree=1.2), "degree"),
+                                       (dict(response="orbit"), "response"), (dict(stiffness_model="x"), "stiffness")])
+def test_problem_validation(kw, needle):
+    with pytest.raises(ParameterError, match=needle):
+        RotorProblem(**kw)
