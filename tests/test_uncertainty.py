@@ -62,8 +62,9 @@ def test_sparse_grid_counts_and_accuracy():
         == [41, 137, 113, 589]  # NOTES.md
     f = lambda x: np.exp(0.3 * x.sum(axis=1)) + x[:, 0] * x[:, 3]  # noqa: E731
     res = interval_analysis(f, 4, grid="sparse", level=3)
-    assert res.upper == pytest.approx(np.exp(1.2) + 1, rel=1e-2)  # sparse grids are least accurate at corners
-    assert res.lower == pytest.approx(f(np.array([[-1.0, -1, -1, 1]]))[0], rel=1e-2)
+    hi, lo = np.exp(1.2) + 1, np.exp(-0.6) - 1  # at (1,1,1,1) and (-1,-1,-1,1)
+    # Sparse grids are least accurate at the corners: within 0.5 % of the range at level 3.
+    assert abs(res.upper - hi) < 0.005 * (hi - lo) and abs(res.lower - lo) < 0.005 * (hi - lo)
     assert res.evaluations == 138
 
 
