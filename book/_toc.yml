@@ -6,6 +6,9 @@ parts:
       - file: notebooks/01_interference_fit
       - file: notebooks/02_dual_rotor_model
       - file: notebooks/03_stiffness_verification
+      - file: notebooks/04_interval_transients
+      - file: notebooks/05_steady_unbalance
+      - file: notebooks/06_speed_ratio
   - caption: Reference
     chapters:
       - file: book/assumptions

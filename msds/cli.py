@@ -473,6 +473,95 @@ def _run_steady(ns):
     _emit(payload, ns.json, human)
 
 
+
+# ---------------------------------------------------------------- interval
+def _add_interval(sub):
+    p = sub.add_parser("interval", help="Chebyshev interval analysis of a run-up or a steady state",
+                       description="Bounds of disc 1's response when the interference fits are intervals "
+                       "(Sec. 3.2, 4.2, 4.3).")
+    kinds = p.add_subparsers(dest="kind", required=True, parser_class=_Parser)
+    for kind in ("runup", "steady"):
+        q = kinds.add_parser(kind, help=f"interval {kind}")
+        q.add_argument("--uncertainty", type=float, required=True, help="uncertain degree U in (0, 1)")
+        q.add_argument("--variables", choices=("fits", "shared", "stiffness"), default="fits",
+                       help="three independent fits (default), one shared fit, or Eq. (15) on the stiffness")
+        q.add_argument("--order", type=int, default=4, help="expansion order n (default 4)")
+        q.add_argument("--points", type=int, default=None, help="points per variable m >= n + 1 (default n + 1)")
+        q.add_argument("--grid", choices=("tensor", "sparse"), default="tensor")
+        q.add_argument("--level", type=int, default=2, help="sparse-grid level (default 2)")
+        q.add_argument("--bounds", choices=("scan", "inclusion"), default="scan")
+        q.add_argument("--delta", type=float, default=1.5e-5, help="nominal interference, m (default 1.5e-5)")
+        q.add_argument("--stiffness-model", default="contracted",
+                       choices=("shaft", "bonded", "partial", "contracted", "literal"))
+        q.add_argument("--section", choices=("pi/64", "pi/4"), default="pi/64", help="for --stiffness-model literal")
+        q.add_argument("--speed-ratio", type=float, default=1.2)
+        q.add_argument("--unbalance", default="disc2,disc3")
+        q.add_argument("--eccentricity", type=float, default=2e-5)
+        if kind == "runup":
+            q.add_argument("--alpha", type=float, default=500.0)
+            q.add_argument("--speed-start", type=float, default=0.0)
+            q.add_argument("--speed-end", type=float, default=1500.0)
+            q.add_argument("--n-points", type=int, default=300, help="envelope points")
+        else:
+            q.add_argument("--speed", type=float, default=580.0)
+        q.add_argument("--json", action="store_true")
+        q.set_defaults(run=_run_interval)
+
+
+def _run_interval(ns):
+    from . import _validate as v
+    from .uncertainty import RotorProblem, interval_analysis
+
+    v.in_range("--uncertainty", ns.uncertainty, 0.0, 1.0, low_open=True, high_open=True)
+    v.in_range("--order", ns.order, 0, 20)
+    points = ns.order + 1 if ns.points is None else ns.points
+    if points < ns.order + 1:
+        raise v.ParameterError(f"--points must be >= --order + 1 = {ns.order + 1}, got {points}")
+    v.in_range("--points", points, 1, 30)
+    v.in_range("--level", ns.level, 0, 6)
+    v.positive("--delta", ns.delta)
+    v.positive("--speed-ratio", ns.speed_ratio)
+    v.nonnegative("--eccentricity", ns.eccentricity)
+    discs = tuple(x.strip() for x in ns.unbalance.split(",") if x.strip())
+    known = ("disc1", "disc2", "disc3", "disc4")
+    for d in discs:
+        if d not in known:
+            raise v.ParameterError(f"--unbalance: unknown disc {d!r} (discs: {', '.join(known)})")
+    if ns.bounds == "inclusion" and ns.grid == "sparse":
+        raise v.ParameterError("--bounds inclusion needs --grid tensor")
+    opts = (("section", ns.section),) if ns.stiffness_model == "literal" else ()
+    kw = dict(response=ns.kind, variables=ns.variables, degree=ns.uncertainty, delta=ns.delta,
+              stiffness_model=ns.stiffness_model, stiffness_options=opts, unbalance=discs,
+              eccentricity=ns.eccentricity, speed_ratio=ns.speed_ratio)
+    if ns.kind == "runup":
+        v.positive("--alpha", ns.alpha)
+        v.nonnegative("--speed-start", ns.speed_start)
+        if not ns.speed_end > ns.speed_start:
+            raise v.ParameterError(f"--speed-end must be > --speed-start={ns.speed_start!r}, got {ns.speed_end!r}")
+        v.in_range("--n-points", ns.n_points, 2, 100000)
+        kw.update(alpha=ns.alpha, speed_start=ns.speed_start, speed_end=ns.speed_end, n_points=ns.n_points)
+    else:
+        v.positive("--speed", ns.speed)
+        kw.update(speed=ns.speed)
+    prob = RotorProblem(**kw)
+    res = interval_analysis(prob, prob.r, order=ns.order, points=points, grid=ns.grid, level=ns.level,
+                            bounds=ns.bounds)
+    base = {"variables": ns.variables, "uncertainty": ns.uncertainty, "stiffness_model": ns.stiffness_model,
+            "method": res.method, "evaluations": res.evaluations}
+    if ns.kind == "steady":
+        payload = {"nominal": float(res.nominal), "lower": float(res.lower), "upper": float(res.upper),
+                   "lambda": res.lambda_peak, **base}
+        human = (f"steady {ns.speed:g} rad/s: Z = {float(res.nominal) * 1e6:.4f} um in "
+                 f"[{float(res.lower) * 1e6:.4f}, {float(res.upper) * 1e6:.4f}], lambda = {res.lambda_peak:.4%} "
+                 f"({res.evaluations} solves)")
+    else:
+        payload = {"speed": prob.axis(), "nominal": res.nominal, "lower": res.lower, "upper": res.upper,
+                   "lambda_peak": res.lambda_peak, "lambda_max": res.lambda_max, **base}
+        human = (f"run-up: lambda_peak = {res.lambda_peak:.4%}, lambda_max = {res.lambda_max:.4%} "
+                 f"({res.evaluations} solves)")
+    _emit(payload, ns.json, human)
+
+
 # ---------------------------------------------------------------- main
 def build_parser():
     parser = _Parser(prog="python -m msds", description="msds: the magnetically suspended dual-rotor companion")
@@ -482,6 +571,7 @@ def build_parser():
     _add_modes(sub)
     _add_runup(sub)
     _add_steady(sub)
+    _add_interval(sub)
     return parser
 
 

@@ -53,3 +53,18 @@ def test_fig4_data(executed):
     lit = np.array(data["δ = 0.015 mm, Eq. (13) as printed (π/64)"])
     assert np.abs(con / lo - 1).max() < 0.01  # consistent: within 1 % of the shaft-only bound
     assert np.abs(lit / lo - 1).max() > 0.2   # literal pi/64: far from it
+
+
+@pytest.mark.notebook
+def test_interval_notebooks_data(executed):
+    d4 = json.loads((executed(next(n for n in NOTEBOOKS if n.stem.startswith("04_"))) / "fig5_7.json").read_text())
+    lp = np.array(d4["lambda_peak"])
+    assert np.all(np.diff(lp) > 0)                 # lambda grows with the uncertain degree
+    assert 0.9 < d4["power_peak"][1] < 1.4         # roughly like beta^1.1
+    assert d4["convergence"]["4"] < 0.01           # n = 4 within 1 % of the nominal peak
+    d8 = json.loads((executed(next(n for n in NOTEBOOKS if n.stem.startswith("05_"))) / "fig8.json").read_text())
+    assert d8["a"]["lam"] == pytest.approx(d8["b"]["lam"], rel=1e-9)  # independent of e: linear model
+    assert d8["a"]["nominal"] > 3 * d8["c"]["nominal"]                  # inner unbalance dominates disc 1
+    d9 = json.loads((executed(next(n for n in NOTEBOOKS if n.stem.startswith("06_"))) / "fig9.json").read_text())
+    lams = [d9[k]["lam"] for k in ("1.2", "1.4", "1.6")]
+    assert max(lams) - min(lams) < 0.01                                  # hardly depends on r_u

@@ -26,7 +26,7 @@ from .intervals import vertices
 from .sparse import fit_sparse, sparse_points
 
 __all__ = ["IntervalResult", "evaluate", "interval_analysis", "scan_model", "monte_carlo", "lambda_metrics",
-           "surrogate_bounds"]
+           "surrogate_bounds", "narrower"]
 
 
 def evaluate(f, x, executor=None, chunks=None):
@@ -166,3 +166,22 @@ def monte_carlo(f, r, *, n=200, seed=0, executor=None):
     lo, hi = Y.min(axis=0), Y.max(axis=0)
     pw, pk = lambda_metrics(nominal, lo, hi)
     return IntervalResult(nominal, lo, hi, pw, float(np.max(pw)), pk, len(X), f"monte carlo n={n} seed={seed}")
+
+
+def narrower(result: IntervalResult, scale, *, scan_max_points=5000):
+    """Bounds for a narrower box, reusing ``result``'s surrogate: the box [-scale, scale]^r, 0 < scale <= 1.
+
+    With the uncertain degree as the interval variable, a surrogate built on degree
+    :math:`\\beta_{max}` serves degree :math:`\\beta` with ``scale = beta / beta_max``; its error
+    there is no larger than on the full box (the notebook shows it against direct builds).
+    """
+    v.in_range("scale", scale, 0.0, 1.0, low_open=True)
+    s = result.surrogate
+    if s is None:
+        raise v.ParameterError("result has no surrogate (scanning and Monte Carlo results have none)")
+    r = s.r if hasattr(s, "r") else s.d
+    lo, hi = surrogate_bounds(s, scale * scan_points(r, max_points=scan_max_points))
+    lo, hi = np.minimum(lo, result.nominal), np.maximum(hi, result.nominal)
+    pw, pk = lambda_metrics(result.nominal, lo, hi)
+    return IntervalResult(result.nominal, lo, hi, pw, float(np.max(pw)), pk, 0, result.method + f", sub-box {scale:g}",
+                          s)
