@@ -11,6 +11,7 @@ parts:
       - file: notebooks/06_speed_ratio
   - caption: Reference
     chapters:
+      - file: book/reproduction
       - file: book/assumptions
       - file: book/errata
       - file: book/architecture

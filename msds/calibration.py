@@ -87,7 +87,7 @@ class Calibration:
     success: bool
 
 
-def critical_near(overrides=None, target=580.0, *, speeds=None, n_modes=12):
+def critical_near(overrides=None, target=580.0, *, speeds=None, n_modes=12, stiffness_model="contracted"):
     """The forward inner-excitation critical speed nearest ``target`` for a preset variant.
 
     Returns
@@ -98,7 +98,7 @@ def critical_near(overrides=None, target=580.0, *, speeds=None, n_modes=12):
     """
     speeds = np.linspace(0.0, 1200.0, 61) if speeds is None else speeds
     try:
-        rotor = assemble(paper_model(overrides))
+        rotor = assemble(paper_model(overrides), stiffness_model)
     except v.ParameterError:
         return np.nan, 0.0, None
     crit = critical_speeds(campbell(rotor, speeds, n_modes=n_modes), forward_only=True)
@@ -127,7 +127,7 @@ def _from_unit(name, u, lo, hi):
     return float(lo + u * (hi - lo))
 
 
-def explore(start, *, target=580.0, n_samples=400, seed=7, spread=0.25, speeds=None):
+def explore(start, *, target=580.0, n_samples=400, seed=7, spread=0.25, speeds=None, stiffness_model="contracted"):
     """Step 1 of :func:`calibrate`: seeded variants around ``start``.
 
     Returns
@@ -147,7 +147,7 @@ def explore(start, *, target=580.0, n_samples=400, seed=7, spread=0.25, speeds=N
         u = u0 if i == 0 else np.clip(u0 + rng.normal(0.0, spread, u0.size), 0.0, 1.0)
         p = {n: _from_unit(n, x, *ranges[n]) for n, x in zip(names, u)}
         try:
-            rotor = assemble(paper_model(p))
+            rotor = assemble(paper_model(p), stiffness_model)
         except v.ParameterError:
             continue
         crit = [c for c in critical_speeds(campbell(rotor, speeds, n_modes=12), forward_only=True)
@@ -160,7 +160,8 @@ def explore(start, *, target=580.0, n_samples=400, seed=7, spread=0.25, speeds=N
     return out
 
 
-def calibrate(target=580.0, *, start=None, n_samples=400, seed=7, spread=0.25, speeds=None):
+def calibrate(target=580.0, *, start=None, n_samples=400, seed=7, spread=0.25, speeds=None,
+              stiffness_model="contracted"):
     """Run the three-step calibration described in the module docstring.
 
     Parameters
@@ -181,7 +182,8 @@ def calibrate(target=580.0, *, start=None, n_samples=400, seed=7, spread=0.25, s
     v.positive("target", target)
     ranges, current = _ranges()
     start = dict(current if start is None else start)
-    cands = explore(start, target=target, n_samples=n_samples, seed=seed, spread=spread, speeds=speeds)
+    cands = explore(start, target=target, n_samples=n_samples, seed=seed, spread=spread, speeds=speeds,
+                    stiffness_model=stiffness_model)
     near = [c for c in cands if abs(c["critical"] - target) < 0.05 * target]
     if not near:
         raise v.ParameterError(f"no variant within 5 % of target={target!r} rad/s; widen spread or move start")
@@ -190,7 +192,7 @@ def calibrate(target=580.0, *, start=None, n_samples=400, seed=7, spread=0.25, s
     values = dict(best["values"])
 
     def miss(kp):
-        return critical_near({**values, "amb_kp": kp}, target, speeds=fine)[0] - target
+        return critical_near({**values, "amb_kp": kp}, target, speeds=fine, stiffness_model=stiffness_model)[0] - target
 
     lo, hi = ranges["amb_kp"]
     grid = np.linspace(lo, hi, 12)
@@ -199,7 +201,7 @@ def calibrate(target=580.0, *, start=None, n_samples=400, seed=7, spread=0.25, s
     if ok.size:
         i = ok[np.argmin(np.abs(grid[ok] - values["amb_kp"]))]
         values["amb_kp"] = float(round(brentq(miss, grid[i], grid[i + 1], xtol=1e-5), 4))
-    wc, share, fb = critical_near(values, target, speeds=fine)
+    wc, share, fb = critical_near(values, target, speeds=fine, stiffness_model=stiffness_model)
     return Calibration(values=values, start=start, critical=float(wc), shaft_energy_fraction=float(share),
                        first_bending=float(fb.speed) if fb is not None else float("nan"), target=float(target),
                        objective=float(abs(wc - target) / target), evaluations=len(cands), success=bool(ok.size))

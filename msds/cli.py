@@ -562,6 +562,25 @@ def _run_interval(ns):
     _emit(payload, ns.json, human)
 
 
+
+# ---------------------------------------------------------------- reproduce
+def _add_reproduce(sub):
+    p = sub.add_parser("reproduce", help="recompute every figure and number of the paper, without Jupyter",
+                       description="Write every paper figure (PNG) and DIR/reproduction.json: a list of "
+                       "{figure, quantity, paper, ours, unit, model}.")
+    p.add_argument("--out", required=True, metavar="DIR", help="output folder (created)")
+    p.add_argument("--quick", action="store_true", help="short run-ups and fewer points (about 30 s)")
+    p.add_argument("--json", action="store_true", help="also print the rows as JSON on stdout")
+    p.set_defaults(run=_run_reproduce)
+
+
+def _run_reproduce(ns):
+    from .reproduce import write
+
+    rows = write(ns.out, quick=ns.quick)
+    _emit(rows, ns.json, f"wrote {len(rows)} rows to {ns.out}/reproduction.json and the figures to {ns.out}/")
+
+
 # ---------------------------------------------------------------- main
 def build_parser():
     parser = _Parser(prog="python -m msds", description="msds: the magnetically suspended dual-rotor companion")
@@ -572,6 +591,7 @@ def build_parser():
     _add_runup(sub)
     _add_steady(sub)
     _add_interval(sub)
+    _add_reproduce(sub)
     return parser
 
 

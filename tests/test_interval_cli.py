@@ -1,0 +1,60 @@
+"""The interval command."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+
+def run(*args):
+    return subprocess.run([sys.executable, "-m", "msds", *args], capture_output=True, text=True)
+
+
+def test_interval_steady_json_and_api_agree():
+    from msds.uncertainty import RotorProblem, interval_analysis
+
+    r = run("interval", "steady", "--uncertainty", "0.6", "--stiffness-model", "literal", "--unbalance",
+            "disc1,disc2", "--eccentricity", "2e-4", "--json")
+    assert r.returncode == 0, r.stderr
+    d = json.loads(r.stdout)
+    assert {"nominal", "lower", "upper", "lambda", "evaluations"} <= set(d)
+    assert d["evaluations"] == 126 and d["lower"] <= d["nominal"] <= d["upper"]
+    p = RotorProblem(response="steady", degree=0.6, stiffness_model="literal", unbalance=("disc1", "disc2"),
+                     eccentricity=2e-4)
+    assert d["lambda"] == pytest.approx(interval_analysis(p, 3).lambda_peak, rel=1e-12)
+
+
+def test_interval_runup_json():
+    r = run("interval", "runup", "--uncertainty", "0.3", "--stiffness-model", "literal", "--speed-end", "400",
+            "--n-points", "50", "--json")
+    assert r.returncode == 0, r.stderr
+    d = json.loads(r.stdout)
+    assert len(d["speed"]) == len(d["nominal"]) == len(d["lower"]) == len(d["upper"]) == 50
+    assert all(lo <= n <= up for lo, n, up in zip(d["lower"], d["nominal"], d["upper"]))
+    assert d["lambda_max"] >= d["lambda_peak"] >= 0 and d["evaluations"] == 126
+
+
+def test_interval_variants():
+    for extra in (["--variables", "shared"], ["--variables", "stiffness"], ["--grid", "sparse", "--level", "2"],
+                  ["--bounds", "inclusion"]):
+        r = run("interval", "steady", "--uncertainty", "0.2", *extra, "--json")
+        assert r.returncode == 0, (extra, r.stderr)
+    d = json.loads(run("interval", "steady", "--uncertainty", "0.2", "--variables", "shared", "--json").stdout)
+    assert d["evaluations"] == 6  # r = 1: m = 5 points + the nominal
+
+
+@pytest.mark.parametrize("args,needle", [
+    (["steady", "--uncertainty", "0"], "--uncertainty"),
+    (["steady", "--uncertainty", "1"], "--uncertainty"),
+    (["steady", "--uncertainty", "0.5", "--order", "4", "--points", "4"], "--points"),
+    (["steady", "--uncertainty", "0.5", "--variables", "all"], "--variables"),
+    (["steady", "--uncertainty", "0.5", "--wrong"], "--wrong"),
+    (["runup", "--uncertainty", "0.5", "--alpha", "-1"], "--alpha"),
+    (["steady", "--uncertainty", "0.5", "--unbalance", "disc0"], "disc0"),
+])
+def test_interval_bad_input(args, needle):
+    r = run("interval", *args)
+    assert r.returncode == 2
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and needle in lines[0], r.stderr
