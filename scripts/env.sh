@@ -32,4 +32,5 @@ if [ ! -f "$STAMP" ] || [ "$(cat "$STAMP")" != "$WANT" ]; then
 fi
 # One BLAS thread: small dense eigen-solves are far slower with two here.
 export OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 MKL_NUM_THREADS=1
-export MPLBACKEND=Agg PYDEVD_DISABLE_FILE_VALIDATION=1
+# No MPLBACKEND here: notebook kernels must use the inline backend to display figures.
+export PYDEVD_DISABLE_FILE_VALIDATION=1

@@ -2,7 +2,12 @@ import os
 
 # Small dense linear algebra is much slower with two BLAS threads on this machine.
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
-os.environ.setdefault("MPLBACKEND", "Agg")
+# Notebook kernels inherit the environment and must keep their inline backend; the test process
+# itself renders off-screen.
+os.environ.pop("MPLBACKEND", None)
+import matplotlib  # noqa: E402
+
+matplotlib.use("Agg")
 
 import pytest
 

@@ -1,43 +1,112 @@
-"""Every notebook runs under papermill with its quick parameters and writes its figure data."""
+"""Every notebook runs under papermill with its quick parameters; its figure data and figures match the
+reviewed references in tests/reference (regenerate with tests/regenerate_references.py)."""
 
 import json
+import re
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-papermill = pytest.importorskip("papermill")
+pytest.importorskip("papermill")
 
-NOTEBOOKS = sorted((Path(__file__).resolve().parent.parent / "notebooks").glob("[0-9][0-9]_*.ipynb"))
+from notebook_runs import NOTEBOOKS, REFERENCE, VOLATILE, errors, execute, images  # noqa: E402
+
+ROOT = Path(__file__).resolve().parent.parent
+#: Relative tolerance on reference numbers (deterministic code; allows BLAS and libm differences).
+RTOL = 1e-6
+#: RMS tolerance of the image comparison (0-255 grey levels).
+IMAGE_RMS = 2.0
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")
 def executed(tmp_path_factory):
-    """Run each notebook once per test session; return {stem: output_dir}."""
-    out = {}
+    """Run each notebook once per session; return ``run(nb) -> (out_dir, executed notebook)``."""
+    cache = {}
 
     def run(nb):
-        if nb.stem not in out:
+        if nb.stem not in cache:
             d = tmp_path_factory.mktemp(nb.stem)
-            papermill.execute_notebook(str(nb), str(d / nb.name), parameters={"quick": True, "output_dir": str(d)},
-                                       kernel_name="python3", progress_bar=False, cwd=str(nb.parent))
-            out[nb.stem] = d
-        return out[nb.stem]
+            cache[nb.stem] = (d, execute(nb, d))
+        return cache[nb.stem]
 
     return run
 
 
+def _by(prefix):
+    return next(n for n in NOTEBOOKS if n.stem.startswith(prefix))
+
+
+def _close(a, b, path=""):
+    """Recursive comparison with RTOL; the atol scales with the magnitude of the reference array."""
+    if isinstance(b, dict):
+        assert set(a) == set(b), f"{path}: keys differ"
+        for k in b:
+            if k not in VOLATILE:
+                _close(a[k], b[k], f"{path}.{k}")
+    elif isinstance(b, list) and b and isinstance(b[0], (list, dict, str)):
+        assert len(a) == len(b), f"{path}: lengths differ"
+        for i, (x, y) in enumerate(zip(a, b)):
+            _close(x, y, f"{path}[{i}]")
+    elif isinstance(b, (list, float, int)) and not isinstance(b, bool):
+        a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+        scale = np.max(np.abs(b)) if b.size else 0.0
+        np.testing.assert_allclose(a, b, rtol=RTOL, atol=RTOL * scale, err_msg=path)
+    else:
+        assert a == b, f"{path}: {a!r} != {b!r}"
+
+
 @pytest.mark.notebook
 @pytest.mark.parametrize("nb", NOTEBOOKS, ids=[n.stem for n in NOTEBOOKS])
-def test_notebook_runs(nb, executed):
-    d = executed(nb)
-    assert (d / nb.name).exists()
+def test_notebook_runs_without_errors(nb, executed):
+    _, ex = executed(nb)
+    assert errors(ex) == []
+    assert any("parameters" in c.get("metadata", {}).get("tags", []) for c in ex["cells"])
+
+
+@pytest.mark.notebook
+@pytest.mark.parametrize("nb", NOTEBOOKS, ids=[n.stem for n in NOTEBOOKS])
+def test_notebook_data_matches_reference(nb, executed):
+    d, _ = executed(nb)
+    ref = REFERENCE / nb.stem
+    files = sorted(ref.glob("*.json"))
+    assert files, f"no reference data for {nb.stem}; run tests/regenerate_references.py"
+    for f in files:
+        _close(json.loads((d / f.name).read_text()), json.loads(f.read_text()), f.name)
+
+
+def _pinned_matplotlib():
+    req = (ROOT / "requirements.txt").read_text()
+    return re.search(r"^matplotlib==(\S+)$", req, re.M).group(1)
+
+
+@pytest.mark.notebook
+@pytest.mark.parametrize("nb", NOTEBOOKS, ids=[n.stem for n in NOTEBOOKS])
+def test_notebook_figures_match_reference(nb, executed, tmp_path):
+    import matplotlib
+    from matplotlib.testing.compare import compare_images
+
+    if matplotlib.__version__ != _pinned_matplotlib():
+        pytest.skip(f"matplotlib {matplotlib.__version__} differs from the pinned {_pinned_matplotlib()}: "
+                    "images are not comparable")
+    _, ex = executed(nb)
+    got = images(ex)
+    refs = sorted((REFERENCE / nb.stem).glob("fig_*.png"))
+    assert len(got) == len(refs), f"{nb.stem}: {len(got)} figures, {len(refs)} references"
+    for k, (png, ref) in enumerate(zip(got, refs)):
+        actual = tmp_path / f"{nb.stem}_fig_{k:02d}.png"
+        actual.write_bytes(png)
+        msg = compare_images(str(ref), str(actual), tol=IMAGE_RMS)
+        assert msg is None, msg
+
+
+# ---- physics checks on the figure data (independent of the references)
 
 
 @pytest.mark.notebook
 def test_fig3_data(executed):
-    nb = next(n for n in NOTEBOOKS if n.stem.startswith("01_"))
-    data = json.loads((executed(nb) / "fig3.json").read_text())
+    d, _ = executed(_by("01_"))
+    data = json.loads((d / "fig3.json").read_text())
     lit = np.array(data["literal pi/64, radial"])
     assert lit[-1] / lit[0] - 1 == pytest.approx(0.16, abs=0.01)  # +16 % over 0.005-0.02 mm
     con = np.array(data["contracted, radial"])
@@ -46,8 +115,8 @@ def test_fig3_data(executed):
 
 @pytest.mark.notebook
 def test_fig4_data(executed):
-    nb = next(n for n in NOTEBOOKS if n.stem.startswith("03_"))
-    data = json.loads((executed(nb) / "fig4.json").read_text())
+    d, _ = executed(_by("03_"))
+    data = json.loads((d / "fig4.json").read_text())
     lo = np.array(data["lower bound: shaft only"])
     con = np.array(data["δ = 0.015 mm, consistent (contracted)"])
     lit = np.array(data["δ = 0.015 mm, Eq. (13) as printed (π/64)"])
@@ -57,14 +126,17 @@ def test_fig4_data(executed):
 
 @pytest.mark.notebook
 def test_interval_notebooks_data(executed):
-    d4 = json.loads((executed(next(n for n in NOTEBOOKS if n.stem.startswith("04_"))) / "fig5_7.json").read_text())
-    lp = np.array(d4["lambda_peak"])
+    d4, _ = executed(_by("04_"))
+    f = json.loads((d4 / "fig5_7.json").read_text())
+    lp = np.array(f["lambda_peak"])
     assert np.all(np.diff(lp) > 0)                 # lambda grows with the uncertain degree
-    assert 0.9 < d4["power_peak"][1] < 1.4         # roughly like beta^1.1
-    assert d4["convergence"]["4"] < 0.01           # n = 4 within 1 % of the nominal peak
-    d8 = json.loads((executed(next(n for n in NOTEBOOKS if n.stem.startswith("05_"))) / "fig8.json").read_text())
+    assert 0.9 < f["power_peak"][1] < 1.4          # roughly like beta^1.1
+    assert f["convergence"]["4"] < 0.01            # n = 4 within 1 % of the nominal peak
+    d5, _ = executed(_by("05_"))
+    d8 = json.loads((d5 / "fig8.json").read_text())
     assert d8["a"]["lam"] == pytest.approx(d8["b"]["lam"], rel=1e-9)  # independent of e: linear model
     assert d8["a"]["nominal"] > 3 * d8["c"]["nominal"]                  # inner unbalance dominates disc 1
-    d9 = json.loads((executed(next(n for n in NOTEBOOKS if n.stem.startswith("06_"))) / "fig9.json").read_text())
+    d6, _ = executed(_by("06_"))
+    d9 = json.loads((d6 / "fig9.json").read_text())
     lams = [d9[k]["lam"] for k in ("1.2", "1.4", "1.6")]
     assert max(lams) - min(lams) < 0.01                                  # hardly depends on r_u

@@ -145,7 +145,13 @@ def envelope(result: RunUp, *, n_points=300, revolutions=None, speed_ratio=None)
     by default the common period of the inner and outer unbalance frequencies
     (5 revolutions for ``r_u = 1.2``, see :func:`msds.solvers.harmonic.orbit_window`),
     so that the beat between the two frequencies is not mistaken for a
-    change of amplitude.  At constant speed the abscissa is time.
+    change of amplitude.  The price is resolution: at 500 rad/s^2 the window
+    spans tens of rad/s, hence the flat steps of the curves.  (Adding the
+    amplitudes of the inner and outer components computed separately is not
+    a substitute: in a resonance passage the components carry free vibration
+    at nearby frequencies and partly cancel; on the paper preset that sum
+    overestimates the largest radius by 60 %.)  At constant speed the abscissa
+    is time.
 
     Returns
     -------
