@@ -26,6 +26,8 @@ launch_buttons:
 
 sphinx:
   extra_extensions: [sphinx.ext.autodoc, sphinx.ext.napoleon, sphinx.ext.mathjax]
+  local_extensions:
+    offline_assets: book/_ext
   config:
     nb_execution_raise_on_error: true
     nb_execution_show_tb: true

@@ -4,4 +4,5 @@ set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$ROOT/scripts/env.sh"
 cd "$ROOT"
+bash "$ROOT/scripts/browser.sh"
 exec "$VENV/bin/python" -m pytest "$@"
