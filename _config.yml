@@ -30,6 +30,9 @@ sphinx:
     offline_assets: book/_ext
   config:
     nb_execution_raise_on_error: true
+    # The static book shows each explorer's PNG snapshot; the live widget needs a kernel (see notebook 07).
+    nb_mime_priority_overrides: [["html", "application/vnd.jupyter.widget-view+json", null]]
+    nb_ipywidgets_js: {}
     nb_execution_show_tb: true
     napoleon_numpy_docstring: true
     autodoc_member_order: bysource

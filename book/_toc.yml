@@ -9,6 +9,7 @@ parts:
       - file: notebooks/04_interval_transients
       - file: notebooks/05_steady_unbalance
       - file: notebooks/06_speed_ratio
+      - file: notebooks/07_explorers
   - caption: Reference
     chapters:
       - file: book/reproduction

@@ -224,7 +224,7 @@ def _load_history(rotor, unbalances, th, speed_start, alpha, forcing):
 
 def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0, t_end=None, speed_end=None,
               factors=None, disc="disc1", forcing="exact", initial="rest", steps_per_period=20, cutoff=1.5,
-              n_modes=20, reduced=None, dt=None, static_correction=None, initial_state=None):
+              n_modes=20, reduced=None, dt=None, static_correction=None, initial_state=None, progress=None):
     r"""Integrate :math:`M\ddot q + (C + \omega_L(t) G_\Sigma)\dot q + K q = F(t)` for a batch of samples.
 
     Parameters
@@ -248,6 +248,8 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
     initial_state : (q0, v0), optional
         Physical displacement and velocity (n_dof,) to start from instead
         (projected mass-orthogonally on the basis).
+    progress : callable, optional
+        Called as ``progress(fraction)`` about 50 times during the march (0 < fraction <= 1).
     steps_per_period : float
         Time steps per period of the largest excitation frequency (default 20).
     cutoff : float
@@ -371,7 +373,10 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
     xy = np.empty((n_steps + 1, B, 2))
     xy[0] = z[:, :r] @ out
     h = dt
+    every = max(1, n_steps // 50)
     for k in range(n_steps):
+        if progress is not None and k % every == 0:
+            progress(k / n_steps)
         j = 2 * k
         v1 = z[:, r:]
         a1 = acc(j, z)
@@ -385,6 +390,8 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
         a4 = acc(j + 2, z4)
         z = z + (h / 6) * np.concatenate([v1 + 2 * v2 + 2 * v3 + z4[:, r:], a1 + 2 * a2 + 2 * a3 + a4], axis=1)
         xy[k + 1] = z[:, :r] @ out
+    if progress is not None:
+        progress(1.0)
     xs = np.ascontiguousarray(xy[:, :, 0].T)
     ys = np.ascontiguousarray(xy[:, :, 1].T)
     if not (np.all(np.isfinite(xs)) and np.all(np.isfinite(ys))):

@@ -29,11 +29,15 @@ __all__ = ["IntervalResult", "evaluate", "interval_analysis", "scan_model", "mon
            "surrogate_bounds", "narrower"]
 
 
-def evaluate(f, x, executor=None, chunks=None):
-    """``f(x)`` in one batch, or split into ``chunks`` batches over ``executor`` (order preserved)."""
+def evaluate(f, x, executor=None, chunks=None, progress=None):
+    """``f(x)`` in one batch, or split into ``chunks`` batches over ``executor`` (order preserved).
+
+    ``progress`` (a callable of a fraction) is passed to ``f`` as ``f(x, progress=...)`` when running
+    in-process; executors report nothing (their workers are elsewhere).
+    """
     x = np.atleast_2d(np.asarray(x, dtype=float))
     if executor is None:
-        return np.asarray(f(x))
+        return np.asarray(f(x) if progress is None else f(x, progress=progress))
     n = chunks or max(1, getattr(executor, "_max_workers", 2))
     parts = np.array_split(x, min(n, len(x)))
     return np.concatenate([np.asarray(p) for p in executor.map(f, parts)], axis=0)
@@ -96,7 +100,7 @@ class IntervalResult:
 
 
 def interval_analysis(f, r, *, order=4, points=None, grid="tensor", level=None, bounds="scan", executor=None,
-                      scan_max_points=5000):
+                      scan_max_points=5000, progress=None):
     """Chebyshev interval analysis of ``f`` over [-1, 1]^r.
 
     Parameters
@@ -113,6 +117,8 @@ def interval_analysis(f, r, *, order=4, points=None, grid="tensor", level=None, 
         Scan the surrogate on a dense grid with the vertices, or the Chebyshev
         inclusion function (tensor only; guaranteed for the surrogate, but wider).
     executor : concurrent.futures.Executor, optional
+    progress : callable, optional
+        Passed on to ``f`` (see :func:`evaluate`), e.g. to drive a progress bar.
     """
     v.in_range("r", r, 1, 20)
     v.choice("grid", grid, ("tensor", "sparse"))
@@ -125,7 +131,7 @@ def interval_analysis(f, r, *, order=4, points=None, grid="tensor", level=None, 
     else:
         level = 2 if level is None else level
         X = sparse_points(r, level)
-    Y = evaluate(f, np.vstack([X, np.zeros((1, r))]), executor)
+    Y = evaluate(f, np.vstack([X, np.zeros((1, r))]), executor, progress=progress)
     Yc, nominal = Y[:-1], Y[-1]
     if grid == "tensor":
         s = fit(Yc, r, order, points)

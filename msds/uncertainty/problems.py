@@ -133,11 +133,13 @@ class RotorProblem:
             return None
         return np.linspace(self.speed_start, self.speed_end, self.n_points)
 
-    def __call__(self, x):
+    def __call__(self, x, progress=None):
+        """Responses at normalised samples ``x`` (N, r); ``progress(fraction)`` is reported for run-ups."""
         rotor = self.rotor()
         f = self.factors(x)
         ub = unbalance_set(rotor, self.unbalance, self.eccentricity)
         if self.response == "steady":
             return steady_state(rotor, self.speed, ub, factors=f).amplitude
-        res = runup(rotor, ub, speed_start=self.speed_start, speed_end=self.speed_end, alpha=self.alpha, factors=f)
+        res = runup(rotor, ub, speed_start=self.speed_start, speed_end=self.speed_end, alpha=self.alpha, factors=f,
+                    progress=progress)
         return envelope(res, n_points=self.n_points, speed_ratio=self.speed_ratio)[1]
