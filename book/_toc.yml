@@ -14,6 +14,7 @@ parts:
     chapters:
       - file: book/reproduction
       - file: book/assumptions
+      - file: book/model_files
       - file: book/errata
       - file: book/architecture
       - file: book/api

@@ -150,9 +150,14 @@ def sleeve_stiffness(model: RotorModel, stiffness_model="contracted", *, interfe
 
     Parameters
     ----------
+    model : RotorModel
+    stiffness_model : str
+        See :func:`msds.fit.bending_stiffness`.
     interference : sequence of float, optional
         Interference per sleeve (m, read per ``reading``); default: each sleeve's own.
-    Other parameters are passed to :func:`msds.fit.bending_stiffness`.
+    eta, section, units : optional
+        Passed to :func:`msds.fit.bending_stiffness`.
+    reading : {"radial", "diametral"}
 
     Returns
     -------

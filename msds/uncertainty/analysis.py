@@ -152,7 +152,7 @@ def interval_analysis(f, r, *, order=4, points=None, grid="tensor", level=None, 
 
 
 def scan_model(f, r, *, per_dim=5, executor=None):
-    """Reference bounds by scanning the full model on a grid of ``per_dim``^r points with the vertices."""
+    """Reference bounds by scanning the full model on a grid of per_dim**r points with the vertices."""
     v.in_range("per_dim", per_dim, 2, 1000)
     X = scan_points(r, per_dim=per_dim)
     Y = evaluate(f, np.vstack([X, np.zeros((1, r))]), executor)

@@ -4,13 +4,12 @@ The interval method sees only ``problem(x)`` with ``x`` of shape ``(N, r)`` in
 :math:`[-1, 1]^r`; nothing here is specific to Chebyshev.  Three readings of
 the uncertain parameters (``variables``):
 
-``"fits"``       three independent interference intervals
-                 :math:`\delta_j \in \delta_c[1-\beta, 1+\beta]`, one per AMB sleeve,
-                 mapped through the stiffness model: the sleeve factor is
-                 :math:`K_i(\delta_j) / K_i(\delta_c)` (r = 3).
-``"shared"``     one interference interval shared by all three fits (r = 1).
-``"stiffness"``  the paper's Eq. (15) read directly: each sleeve span's stiffness
-                 :math:`K_j \in K_c[1-\beta, 1+\beta]` (r = 3).
+* ``"fits"``: three independent interference intervals
+  :math:`\delta_j \in \delta_c[1-\beta, 1+\beta]`, one per AMB sleeve, mapped through the
+  stiffness model: the sleeve factor is :math:`K_i(\delta_j) / K_i(\delta_c)` (r = 3).
+* ``"shared"``: one interference interval shared by all three fits (r = 1).
+* ``"stiffness"``: the paper's Eq. (15) read directly: each sleeve span's stiffness
+  :math:`K_j \in K_c[1-\beta, 1+\beta]` (r = 3).
 """
 
 from __future__ import annotations
