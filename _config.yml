@@ -20,9 +20,13 @@ html:
   use_issues_button: false
   home_page_in_navbar: true
 
+# Launch buttons for an online Jupyter service (Binder).  Jupyter Book shows them only when
+# repository.url names the public repository, which this project does not have yet: fill it in
+# (url, branch main) and the buttons appear on every notebook page.  Offline, use
+# `bash scripts/dashboard.sh` (notebook 07) or open the notebooks in Jupyter.
 launch_buttons:
   notebook_interface: jupyterlab
-  binderhub_url: ""
+  binderhub_url: "https://mybinder.org"
 
 sphinx:
   extra_extensions: [sphinx.ext.autodoc, sphinx.ext.napoleon, sphinx.ext.mathjax]

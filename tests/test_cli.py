@@ -1,16 +1,12 @@
 """Command line: JSON on stdout, one-line errors with exit status 2."""
 
 import json
-import subprocess
-import sys
 
 import pytest
 
+from cli_helpers import assert_usage_error, run
+
 from test_fit import shigley_pressure
-
-
-def run(*args):
-    return subprocess.run([sys.executable, "-m", "msds", *args], capture_output=True, text=True)
 
 
 def test_stiffness_json_matches_textbook_for_echoed_inputs():
@@ -57,10 +53,4 @@ def test_human_text_goes_to_stderr_only_without_json():
     (["nonsense"], "nonsense"),
 ])
 def test_bad_input_exits_2_with_one_line(args, needle):
-    r = run(*args)
-    assert r.returncode == 2
-    lines = r.stderr.strip().splitlines()
-    assert len(lines) == 1, r.stderr
-    assert needle in lines[0]
-    assert "Traceback" not in r.stderr
-    assert r.stdout == ""
+    assert_usage_error(run(*args), needle)

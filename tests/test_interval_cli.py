@@ -1,14 +1,10 @@
 """The interval command."""
 
 import json
-import subprocess
-import sys
 
 import pytest
 
-
-def run(*args):
-    return subprocess.run([sys.executable, "-m", "msds", *args], capture_output=True, text=True)
+from cli_helpers import assert_usage_error, run
 
 
 def test_interval_steady_json_and_api_agree():
@@ -54,7 +50,4 @@ def test_interval_variants():
     (["steady", "--uncertainty", "0.5", "--unbalance", "disc0"], "disc0"),
 ])
 def test_interval_bad_input(args, needle):
-    r = run("interval", *args)
-    assert r.returncode == 2
-    lines = r.stderr.strip().splitlines()
-    assert len(lines) == 1 and needle in lines[0], r.stderr
+    assert_usage_error(run("interval", *args), needle)

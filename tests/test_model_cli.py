@@ -1,19 +1,15 @@
 """Model files and the model / modes commands."""
 
 import json
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 
+from cli_helpers import assert_usage_error, run
+
 from msds._validate import ParameterError
 from msds.fe import assemble
 from msds.model_file import dump_model, load_model, loads_model
-
-
-def run(*args):
-    return subprocess.run([sys.executable, "-m", "msds", *args], capture_output=True, text=True)
 
 
 def test_model_file_round_trip(paper_model, tmp_path):
@@ -127,11 +123,7 @@ def test_modes_with_model_file(tmp_path, paper_model):
     (["modes", "--stiffness-model", "glue"], "--stiffness-model"),
 ])
 def test_model_cli_bad_input(args, needle):
-    r = run(*args)
-    assert r.returncode == 2
-    lines = r.stderr.strip().splitlines()
-    assert len(lines) == 1 and needle in lines[0], r.stderr
-    assert "Traceback" not in r.stderr
+    assert_usage_error(run(*args), needle)
 
 
 def test_malformed_and_out_of_range_model_files(tmp_path):

@@ -1,15 +1,11 @@
 """runup and steady commands."""
 
 import json
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 
-
-def run(*args):
-    return subprocess.run([sys.executable, "-m", "msds", *args], capture_output=True, text=True)
+from cli_helpers import assert_usage_error, run
 
 
 def test_runup_json_defaults_fig4():
@@ -52,10 +48,7 @@ def test_steady_samples_batch(tmp_path):
     (["steady", "--speed", "500", "--delta", "1e-5,x"], "--delta"),
 ])
 def test_response_cli_bad_input(args, needle):
-    r = run(*args)
-    assert r.returncode == 2
-    lines = r.stderr.strip().splitlines()
-    assert len(lines) == 1 and needle in lines[0], r.stderr
+    assert_usage_error(run(*args), needle)
 
 
 def test_malformed_samples_file(tmp_path):
