@@ -52,10 +52,6 @@ __all__ = [
 #: Names accepted by :func:`bending_stiffness`.
 STIFFNESS_MODELS = ("shaft", "bonded", "partial", "contracted", "literal")
 
-#: Whether each model's K_i is dimensionally consistent (N m^2 throughout).
-CONSISTENT = {"shaft": True, "bonded": True, "partial": True, "contracted": True, "literal": False}
-
-
 @dataclass(frozen=True)
 class InterferenceFit:
     """A sleeve shrunk on a hollow shaft.
