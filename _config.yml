@@ -37,6 +37,8 @@ sphinx:
     # The static book shows each explorer's PNG snapshot; the live widget needs a kernel (see notebook 07).
     nb_mime_priority_overrides: [["html", "application/vnd.jupyter.widget-view+json", null]]
     nb_ipywidgets_js: {}
+    # Markdown outputs (the register and reproduction tables) need MyST, which has tables.
+    nb_render_markdown_format: myst
     nb_execution_show_tb: true
     napoleon_numpy_docstring: true
     autodoc_member_order: bysource
