@@ -20,13 +20,14 @@ html:
   use_issues_button: false
   home_page_in_navbar: true
 
-# Launch buttons for an online Jupyter service (Binder).  Jupyter Book shows them only when
-# repository.url names the public repository, which this project does not have yet: fill it in
-# (url, branch main) and the buttons appear on every notebook page.  Offline, use
+# Launch buttons for an online Jupyter service (Binder).  They need the project's public repository:
+# set `repository: {url: <its URL>, branch: main}` and `binderhub_url: "https://mybinder.org"` below.
+# Until then the URL is left empty on purpose: with it set, Jupyter Book's default repository
+# (its own) would make every button launch the wrong project.  Offline, use
 # `bash scripts/dashboard.sh` (notebook 07) or open the notebooks in Jupyter.
 launch_buttons:
   notebook_interface: jupyterlab
-  binderhub_url: "https://mybinder.org"
+  binderhub_url: ""
 
 sphinx:
   extra_extensions: [sphinx.ext.autodoc, sphinx.ext.napoleon, sphinx.ext.mathjax]
