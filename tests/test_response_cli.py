@@ -56,3 +56,14 @@ def test_malformed_samples_file(tmp_path):
     p.write_text("1e-5,2e-5\n")
     r = run("steady", "--speed", "500", "--samples", str(p))
     assert r.returncode == 2 and "line 1" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+
+
+def test_steady_samples_of_interference(tmp_path):
+    """Rows of interference values map through the stiffness model; the nominal row reproduces the nominal."""
+    p = tmp_path / "d.csv"
+    p.write_text("1.5e-5\n0.6e-5,1.5e-5,2.4e-5\n")
+    d = json.loads(run("steady", "--speed", "580", "--samples", str(p), "--stiffness-model", "literal",
+                       "--json").stdout)
+    nominal = json.loads(run("steady", "--speed", "580", "--stiffness-model", "literal", "--json").stdout)
+    assert d["amplitudes"][0] == pytest.approx(nominal["amplitude"], rel=1e-12)
+    assert d["amplitudes"][1] != pytest.approx(nominal["amplitude"], rel=1e-6)
