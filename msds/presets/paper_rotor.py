@@ -8,7 +8,7 @@ from . import load_preset
 
 __all__ = ["paper_model", "PAPER_NODES"]
 
-#: Shortest element the layout may create, m: shorter ones merge two components into one point.
+#: Default shortest element the layout may create, m (the register's ``min_element_length`` rules).
 MIN_ELEMENT = 0.02
 
 #: Paper node number -> (shaft, node index) in msds (shaft nodes in increasing z).
@@ -54,9 +54,10 @@ def paper_model(overrides=None, *, preset="paper"):
     for label, zs in (("inner", (0.0, a["z_disc1"], z3, z4, Li)),
                       ("outer", (z3, z3 + a["outer_disc4_offset"], z3 + a["outer_disc3_offset"], z6))):
         short = min(b - a_ for a_, b in zip(zs, zs[1:]))
-        if short < MIN_ELEMENT:
+        min_len = a.get("min_element_length", MIN_ELEMENT)
+        if short < min_len:
             raise v.ParameterError(f"layout gives a {label}-shaft element of {short:.4g} m; every element must be "
-                                   f">= {MIN_ELEMENT} m (nodes {tuple(round(z, 4) for z in zs)})")
+                                   f">= min_element_length = {min_len} m (nodes {tuple(round(z, 4) for z in zs)})")
     inner_mat = Material(t["inner_shaft_E"], t["inner_shaft_nu"], t["inner_shaft_density"])
     outer_mat = Material(t["outer_shaft_E"], t["outer_shaft_nu"], t["outer_shaft_density"])
     inner = Shaft("inner", (0.0, a["z_disc1"], z3, z4, Li), t["inner_shaft_outer_radius"],
