@@ -36,7 +36,7 @@ import numpy as np
 from .. import _validate as v
 from ..fe.assembly import AssembledRotor
 
-__all__ = ["Unbalance", "unbalance_set", "harmonic_response", "SteadyState", "steady_state", "orbit_window"]
+__all__ = ["Unbalance", "unbalance_set", "unbalance_loads", "harmonic_response", "SteadyState", "steady_state", "orbit_window"]
 
 
 @dataclass(frozen=True)
@@ -86,19 +86,23 @@ def _shaft_of_disc(rotor, name):
     return rotor.model.shaft(next(d.shaft for d in rotor.model.discs if d.name == name)).name
 
 
-def _groups(rotor, unbalances):
-    """Group unbalances by shaft: {shaft index: unit force vector (per Omega^2)}."""
-    n = rotor.n_dof
-    groups = {}
+def unbalance_loads(rotor, unbalances):
+    """Per shaft, in order of first appearance: ``{shaft index: (a_x, a_y)}``, complex load vectors with
+    ``a = m e exp(i phi0)`` at each unbalanced disc's x (resp. y) DOF.
+
+    The rotating force of the shaft's unbalances is ``F_x + i F_y = a exp(i phi)(phi_dot^2 - i phi_ddot)``;
+    at constant speed the complex amplitude on ``x = Re(X exp(i Omega t))`` is ``Omega^2 (a_x - i a_y)``.
+    """
     names = rotor.dofs.shaft_names
+    per = {}
     for u in unbalances:
         s = names.index(_shaft_of_disc(rotor, u.disc))
-        f = groups.setdefault(s, np.zeros(n, complex))
+        ax, ay = per.setdefault(s, (np.zeros(rotor.n_dof, complex), np.zeros(rotor.n_dof, complex)))
         ix, iy = rotor.disc_dofs[rotor.disc_index(u.disc)]
         a = u.moment * np.exp(1j * u.phase)
-        f[ix] += a
-        f[iy] += -1j * a
-    return groups
+        ax[ix] += a
+        ay[iy] += a
+    return per
 
 
 def harmonic_response(rotor: AssembledRotor, speeds, unbalances, factors=None):
@@ -123,7 +127,8 @@ def harmonic_response(rotor: AssembledRotor, speeds, unbalances, factors=None):
     K = rotor.stiffness(factors)[..., None, :, :]  # (..., 1, n, n)
     Gs = rotor.gyroscopic(1.0)
     out = {}
-    for s, f in _groups(rotor, unbalances).items():
+    for s, (ax, ay) in unbalance_loads(rotor, unbalances).items():
+        f = ax - 1j * ay  # F_x = a Omega^2, F_y = -i a Omega^2 per unit Omega^2
         Om = rotor.speed_ratios[s] * w
         Z = (K - (Om**2)[:, None, None] * rotor.M
              + 1j * Om[:, None, None] * (rotor.C + w[:, None, None] * Gs))

@@ -41,7 +41,7 @@ import scipy.linalg as sla
 
 from .. import _validate as v
 from ..fe.assembly import AssembledRotor
-from .harmonic import harmonic_response
+from .harmonic import harmonic_response, unbalance_loads
 
 __all__ = ["RunUp", "ReducedRotor", "reduce", "runup", "transient", "envelope"]
 
@@ -182,28 +182,12 @@ def envelope(result: RunUp, *, n_points=300, revolutions=None, speed_ratio=None)
     return centres, out
 
 
-def _unbalance_patterns(rotor, unbalances):
-    """Per shaft: ``(ratio, a_x, a_y)``, complex load vectors with ``a = m e exp(i phi0)`` at each unbalanced
-    disc's x (resp. y) DOF.  The exact force is ``F_x + i F_y = a exp(i phi) (phi_dot^2 - i phi_ddot)``."""
-    from .harmonic import _shaft_of_disc
-
-    names = rotor.dofs.shaft_names
-    per = {}
-    for u in unbalances:
-        s = names.index(_shaft_of_disc(rotor, u.disc))
-        ax, ay = per.setdefault(s, (np.zeros(rotor.n_dof, complex), np.zeros(rotor.n_dof, complex)))
-        ix, iy = rotor.disc_dofs[rotor.disc_index(u.disc)]
-        a = u.moment * np.exp(1j * u.phase)
-        ax[ix] += a
-        ay[iy] += a
-    return [(float(rotor.speed_ratios[s]), ax, ay) for s, (ax, ay) in per.items()]
-
-
 def _load_history(rotor, unbalances, th, speed_start, alpha, forcing):
     """``F(t) = sum_k coef_k(t) P_k``: coefficients (n_t, n_p) on the times ``th`` and load patterns (n_dof, n_p)."""
     wh = speed_start + alpha * th
     coefs, patterns = [], []
-    for rs, ax, ay in _unbalance_patterns(rotor, unbalances):
+    for s_idx, (ax, ay) in unbalance_loads(rotor, unbalances).items():
+        rs = float(rotor.speed_ratios[s_idx])
         if forcing == "exact":
             # F = Re(a_x e) + Im(a_y e) with e = exp(i phi) (phi_dot^2 - i phi_ddot), phi = r_s (w0 t + alpha t^2/2).
             ph = rs * (speed_start * th + 0.5 * alpha * th * th)
