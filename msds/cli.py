@@ -523,7 +523,9 @@ def _run_interval(ns):
     v.positive("--speed-ratio", ns.speed_ratio)
     v.nonnegative("--eccentricity", ns.eccentricity)
     discs = tuple(x.strip() for x in ns.unbalance.split(",") if x.strip())
-    known = ("disc1", "disc2", "disc3", "disc4")
+    from .presets.paper_rotor import paper_model
+
+    known = tuple(d.name for d in paper_model().discs)
     for d in discs:
         if d not in known:
             raise v.ParameterError(f"--unbalance: unknown disc {d!r} (discs: {', '.join(known)})")
