@@ -1,52 +1,215 @@
-r"""Calibration of the paper preset's unknowns to the paper's one anchor.
+r"""Calibration of the paper preset's unknowns to the two numbers the paper reports.
 
-The paper's only dynamic number is the resonance of disc 1 near
-:math:`\omega^* = 580` rad/s, which it calls the first-order bending critical
-speed.  The layout (node positions), the AMB proportional gain and the
-inter-shaft bearing stiffness are unknown.  The procedure, run by
-:func:`calibrate`, is:
+Targets (both are the paper's own observables, under the one stiffness reading every figure uses,
+:func:`msds.presets.paper_rotor.paper_stiffness`):
 
-1. **Search.** Draw ``n_samples`` seeded variants around a start point
-   (normal steps of ``spread`` in each parameter's range normalised to
-   [0, 1], clipped to the range).  For each, find the forward critical speed
-   :math:`\omega_c` for inner-rotor excitation nearest :math:`\omega^*`, the
-   share :math:`s_c` of its mode's strain energy stored in the shafts, and the
-   largest share :math:`s_{low}` among the lower forward criticals.
-2. **Select** the variant with :math:`|\omega_c - \omega^*| < 5\,\%` that
-   maximises :math:`s_c - \max(s_{low} - s_c, 0)`: the 580 rad/s mode as
-   shaft-dominated as possible, and no lower mode more shaft-dominated.
-3. **Refine** the AMB proportional gain alone (Brent's method, inside its
-   range) so that :math:`\omega_c = \omega^*`.
+1. **The run-up peak.** Disc 1's run-up in the Fig. 4 case (unbalance on discs 2 and 3,
+   :math:`e = 2\times10^{-5}` m, :math:`r_u = 1.2`, :math:`\alpha = 500` rad/s², 0-1500 rad/s)
+   has its largest radius at :math:`\omega^* = 580` rad/s (Sec. 4.2: "the resonance peak point"),
+   within ``peak_tolerance`` (1 %).
+2. **The response uncertainty.** :math:`\lambda` on that peak (Eq. 22) at a 90 % uncertain degree
+   of the three interference fits is close to 5 % (Fig. 7: "the maximum uncertain degree of the
+   rotor response is close to 5 %"), within ``lambda_tolerance`` (10 % of 5 %, i.e. 4.5-5.5 %).
 
-No parameter leaves its register range, elements are at least
-:data:`msds.presets.paper_rotor.MIN_ELEMENT` long, and the AMB derivative gain
-is not a knob (it stays nominal, so the AMB damping stays moderate; larger
-gains make the resonance overdamped).  A mode is called "bending" when
-:math:`s_c > 0.5`; whether the 580 rad/s mode qualifies is a finding.
+Free parameters (:data:`CALIBRATED`): the layout (node positions), the AMBs' physics (air gap,
+pole area, turns, bias current, sensor and amplifier gains, PD gains; one design for all three)
+and the inter-shaft bearing, each inside its register range; the layout is sampled inside the
+polytope of feasible layouts (every clearance at least ``min_element_length``).
+
+Procedure (:func:`calibrate`, seeded and re-runnable):
+
+1. **Screen** ``n_screen`` scrambled-Sobol points by the steady-state disc-1 response (cheap): keep
+   those whose largest steady radius lies within ``screen_band`` of the target (a run-up peak lags
+   the steady one by a few per cent).
+2. **Run up** the kept ones (nominal, the Fig. 4 case) and keep those whose run-up peak is within
+   ``3 * peak_tolerance`` of the target.
+3. **Bound** each survivor's :math:`\lambda` at 90 % (Chebyshev, n = 4, 125 run-ups) and rank by
+   :math:`J = (\Delta\omega/(\omega^*\,tol_\omega))^2 + (\Delta\lambda/(\lambda^*\,tol_\lambda))^2`.
+4. **Refine** the best by Nelder-Mead in the normalised coordinates of ``refine`` (default: kp, kd
+   and the disc-1 position), clipped to the ranges.
+
+``success`` is true only when both targets are met within their tolerances.
 """
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
 
 from . import _validate as v
-from .fe import assemble
 from .presets import load_preset
-from .presets.paper_rotor import paper_model
-from .solvers import campbell, critical_speeds, first_bending_critical
 
-__all__ = ["CALIBRATED", "CALIBRATION_START", "Calibration", "critical_near", "explore", "calibrate"]
+__all__ = ["CALIBRATED", "LAYOUT", "TARGET_PEAK", "TARGET_LAMBDA", "Calibration", "from_unit", "to_unit",
+           "screen", "steady_peak", "runup_peak", "lambda_at", "evaluate", "calibrate"]
 
-#: The parameters the calibration varies (names in the assumptions register).
-CALIBRATED = ("z_disc1", "z_intershaft", "z_disc2_from_end", "outer_disc4_offset", "outer_disc3_offset",
-              "amb_kp", "intershaft_k")
-_LOG = {"intershaft_k"}
+#: Layout parameters (sampled inside the feasible polytope, see :func:`from_unit`).
+LAYOUT = ("z_intershaft", "z_disc1", "z_disc2_from_end", "outer_disc4_offset", "outer_disc3_offset")
+#: Every parameter the calibration varies (names in the assumptions register).
+CALIBRATED = LAYOUT + ("amb_air_gap", "amb_pole_area", "amb_turns", "amb_bias_current", "amb_sensor_gain",
+                       "amb_amplifier_gain", "amb_kp", "amb_kd", "intershaft_k", "intershaft_c")
+#: Parameters sampled on a log scale (they span a decade or more).
+_LOG = {"intershaft_k", "amb_kd", "amb_sensor_gain", "amb_amplifier_gain", "amb_pole_area", "amb_turns"}
 
-#: The start of the search that produced the register's calibrated values (seed 7, 400 samples, spread 0.25).
-CALIBRATION_START = {"z_disc1": 0.09, "z_intershaft": 0.13, "z_disc2_from_end": 0.025, "outer_disc4_offset": 0.22,
-                     "outer_disc3_offset": 0.26, "amb_kp": 3.3, "intershaft_k": 8e7}
+TARGET_PEAK = 580.0  #: rad/s, Sec. 4.2
+TARGET_LAMBDA = 0.05  #: Fig. 7, at a 90 % uncertain degree
+#: The Fig. 4 case: unbalanced discs, eccentricity (m), acceleration (rad/s^2), end speed (rad/s).
+FIG4 = {"unbalance": ("disc2", "disc3"), "eccentricity": 2e-5, "alpha": 500.0, "speed_end": 1500.0}
+
+
+def _register():
+    d = load_preset("paper")
+    return d["table1"], d["assumptions"]
+
+
+def from_unit(u):
+    """Parameters from a point ``u`` of the unit cube (one coordinate per name of :data:`CALIBRATED`).
+
+    Box parameters map linearly (log-linearly for :data:`_LOG`) onto their register ranges.  The
+    layout coordinates are fractions of the feasible interval of each position given the ones
+    before it (intershaft bearing, then disc 1, disc 2, disc 4, disc 3), so every point is a valid
+    layout: each component clears its neighbours and the sleeves by ``min_element_length``.
+    """
+    u = np.clip(np.asarray(u, dtype=float), 0.0, 1.0)
+    if u.shape != (len(CALIBRATED),):
+        raise v.ParameterError(f"u must have {len(CALIBRATED)} coordinates in [0, 1], got shape {u.shape}")
+    t, reg = _register()
+    p = {}
+    for k, x in zip(CALIBRATED, u):
+        lo, hi = reg[k]["range"]
+        p[k] = float(np.exp(np.log(lo) + x * np.log(hi / lo))) if k in _LOG else float(lo + x * (hi - lo))
+    for k, lo, hi in _layout_bounds(dict(zip(CALIBRATED, u))):
+        p[k] = lo + dict(zip(CALIBRATED, u))[k] * (hi - lo)
+    return p
+
+
+def _layout_bounds(u_or_p, *, from_values=False):
+    """``(name, lo, hi)`` of each layout position given the previous ones (generator)."""
+    t, reg = _register()
+    Li, Lo = t["inner_shaft_length"], t["outer_shaft_length"]
+    Ls, g = reg["sleeve_length"]["value"], reg["min_element_length"]["value"]
+    lo, hi = Ls + 2 * g, Li - Lo - Ls - 2 * g
+    yield "z_intershaft", lo, hi
+    z3 = u_or_p["z_intershaft"] if from_values else lo + u_or_p["z_intershaft"] * (hi - lo)
+    yield "z_disc1", Ls + g, z3 - g
+    yield "z_disc2_from_end", Ls + g, Li - Lo - z3 - g
+    lo4, hi4 = g, Lo - Ls - 2 * g
+    yield "outer_disc4_offset", lo4, hi4
+    d4 = u_or_p["outer_disc4_offset"] if from_values else lo4 + u_or_p["outer_disc4_offset"] * (hi4 - lo4)
+    yield "outer_disc3_offset", d4 + g, Lo - Ls - g
+
+
+def to_unit(p):
+    """Inverse of :func:`from_unit` for a parameter dict."""
+    _, reg = _register()
+    u = {}
+    for k in CALIBRATED:
+        lo, hi = reg[k]["range"]
+        u[k] = np.log(p[k] / lo) / np.log(hi / lo) if k in _LOG else (p[k] - lo) / (hi - lo)
+    for k, lo, hi in _layout_bounds(p, from_values=True):
+        u[k] = (p[k] - lo) / (hi - lo) if hi > lo else 0.0
+    return np.clip(np.array([u[k] for k in CALIBRATED]), 0.0, 1.0)
+
+
+def _rotor(p):
+    from .fe import assemble
+    from .presets.paper_rotor import paper_model, paper_stiffness
+
+    return assemble(paper_model(p), **paper_stiffness())
+
+
+def steady_peak(p, speeds=None):
+    """Speed (rad/s) and size (m) of the largest steady disc-1 radius in the Fig. 4 case.
+
+    The radius of the two-frequency steady orbit is at most the sum of the two components'
+    circular radii; that sum is the screen's measure (exact for isotropic bearings' circular orbits).
+    """
+    from .solvers.harmonic import harmonic_response, unbalance_set
+
+    speeds = np.linspace(5.0, FIG4["speed_end"], 300) if speeds is None else speeds
+    r = _rotor(p)
+    resp = harmonic_response(r, speeds, unbalance_set(r, FIG4["unbalance"], FIG4["eccentricity"]))
+    ix, iy = r.disc_dofs[r.disc_index("disc1")]
+    amp = sum(np.sqrt((np.abs(Q[:, ix]) ** 2 + np.abs(Q[:, iy]) ** 2) / 2) for _, Q in resp.values())
+    k = int(np.argmax(amp))
+    return float(speeds[k]), float(amp[k])
+
+
+def runup_peak(p, *, n_modes=None):
+    """Speed (rad/s) and size (m) of the largest radius of disc 1's run-up in the Fig. 4 case."""
+    from .uncertainty import RotorProblem
+
+    prob = _problem(p, 0.9, n_modes)
+    res = prob.run(np.zeros((1, prob.r)))
+    return float(res.peak_speed[0]), float(res.peak_amplitude[0])
+
+
+def _problem(p, degree, n_modes):
+    from .solvers.runup import N_MODES
+    from .uncertainty import RotorProblem
+
+    return RotorProblem(response="runup", target="peak", degree=degree, unbalance=FIG4["unbalance"],
+                        eccentricity=FIG4["eccentricity"], alpha=FIG4["alpha"], speed_end=FIG4["speed_end"],
+                        n_modes=N_MODES if n_modes is None else n_modes, overrides=tuple(sorted(p.items())))
+
+
+def lambda_at(p, degree=0.9, *, n_modes=None, order=4):
+    """:math:`\\lambda` on disc 1's run-up peak (Fig. 4 case) at uncertain ``degree``, and the nominal peak.
+
+    Returns
+    -------
+    dict
+        ``lambda_peak``, ``peak_speed`` (rad/s), ``peak_amplitude`` (m).
+    """
+    from .uncertainty import interval_analysis
+
+    prob = _problem(p, degree, n_modes)
+    peaks = []
+
+    def f(x, progress=None):
+        res = prob.run(x)
+        peaks.append((res.peak_speed, res.peak_amplitude))
+        return res.peak_amplitude
+
+    res = interval_analysis(f, prob.r, order=order)
+    speed = float(peaks[-1][0][-1])  # the nominal is the last point of the batch
+    return {"lambda_peak": res.lambda_peak, "peak_speed": speed, "peak_amplitude": float(res.nominal)}
+
+
+def evaluate(p, *, n_modes=None):
+    """Both targets for a parameter set: ``{peak_speed, peak_amplitude, lambda_peak, objective}``."""
+    out = lambda_at(p, 0.9, n_modes=n_modes)
+    out["objective"] = _objective(out["peak_speed"], out["lambda_peak"])
+    return out
+
+
+def _objective(speed, lam, peak_tolerance=0.01, lambda_tolerance=0.1):
+    return float(((speed / TARGET_PEAK - 1) / peak_tolerance) ** 2 + ((lam / TARGET_LAMBDA - 1) / lambda_tolerance) ** 2)
+
+
+def screen(n, seed, *, band=(0.92, 1.06)):
+    """Step 1: ``n`` scrambled-Sobol points (seeded); returns the valid ones with their steady peak.
+
+    Returns
+    -------
+    list of dict
+        ``{"u", "values", "steady_speed", "steady_amplitude", "kept"}``.
+    """
+    from scipy.stats import qmc
+
+    v.in_range("n", n, 1, 10**6)
+    U = qmc.Sobol(len(CALIBRATED), seed=seed).random(int(n))
+    out = []
+    for u in U:
+        p = from_unit(u)
+        try:
+            ws, a = steady_peak(p)
+        except v.ParameterError:  # e.g. a PD gain below the negative stiffness
+            continue
+        out.append({"u": u.tolist(), "values": p, "steady_speed": ws, "steady_amplitude": a,
+                    "kept": bool(band[0] * TARGET_PEAK <= ws <= band[1] * TARGET_PEAK)})
+    return out
 
 
 @dataclass(frozen=True)
@@ -56,152 +219,104 @@ class Calibration:
     Attributes
     ----------
     values : dict
-        Calibrated value of each parameter.
-    start : dict
-        Where the search started.
-    critical : float
-        The forward inner-excitation critical nearest the target at ``values``, rad/s.
-    shaft_energy_fraction : float
-        Share of that mode's strain energy in the shafts.
-    first_bending : float
-        The first critical whose mode has more than half its strain energy in the
-        shafts (rad/s, nan if none below the grid's end).
-    target : float
-        rad/s.
-    objective : float
-        Relative miss of the target after refinement.
-    evaluations : int
-        Valid variants examined in the search.
+        Calibrated value of each parameter of :data:`CALIBRATED`.
+    peak_speed, peak_amplitude : float
+        Disc 1's run-up peak (rad/s, m) at ``values``.
+    lambda_peak : float
+        :math:`\\lambda` on that peak at a 90 % uncertain degree.
     success : bool
-        Whether the kp refinement bracketed the target.
+        Both targets met within their tolerances.
+    candidates : list of dict
+        Every run-up survivor of step 2 with its targets (for the identifiability study).
+    settings : dict
+        The arguments of the run.
     """
 
     values: dict
-    start: dict
-    critical: float
-    shaft_energy_fraction: float
-    first_bending: float
-    target: float
-    objective: float
-    evaluations: int
+    peak_speed: float
+    peak_amplitude: float
+    lambda_peak: float
     success: bool
+    candidates: list
+    settings: dict
+
+    def to_dict(self):
+        return dataclasses.asdict(self)
 
 
-def critical_near(overrides=None, target=580.0, *, speeds=None, n_modes=12, stiffness_model="contracted"):
-    """The forward inner-excitation critical speed nearest ``target`` for a preset variant.
-
-    Returns
-    -------
-    (float, float, CriticalSpeed or None)
-        ``(speed, shaft_energy_fraction, first_bending)``; ``(nan, 0, None)``
-        when the variant is invalid or has no forward inner critical below the grid's end.
-    """
-    speeds = np.linspace(0.0, 1200.0, 61) if speeds is None else speeds
-    try:
-        rotor = assemble(paper_model(overrides), stiffness_model)
-    except v.ParameterError:
-        return np.nan, 0.0, None
-    crit = critical_speeds(campbell(rotor, speeds, n_modes=n_modes), forward_only=True)
-    inner = [c for c in crit if c.excitation == "inner"]
-    if not inner:
-        return np.nan, 0.0, None
-    c = min(inner, key=lambda c: abs(c.speed - target))
-    return c.speed, c.shaft_energy_fraction, first_bending_critical(crit)
-
-
-def _ranges():
-    reg = load_preset("paper")["assumptions"]
-    return {k: tuple(reg[k]["range"]) for k in CALIBRATED}, {k: reg[k]["value"] for k in CALIBRATED}
-
-
-def _to_unit(name, x, lo, hi):
-    if name in _LOG:
-        return (np.log(x) - np.log(lo)) / (np.log(hi) - np.log(lo))
-    return (x - lo) / (hi - lo)
-
-
-def _from_unit(name, u, lo, hi):
-    u = float(np.clip(u, 0.0, 1.0))
-    if name in _LOG:
-        return float(np.exp(np.log(lo) + u * (np.log(hi) - np.log(lo))))
-    return float(lo + u * (hi - lo))
-
-
-def explore(start, *, target=580.0, n_samples=400, seed=7, spread=0.25, speeds=None, stiffness_model="contracted"):
-    """Step 1 of :func:`calibrate`: seeded variants around ``start``.
-
-    Returns
-    -------
-    list of dict
-        ``{"values", "critical", "share", "lower_share"}`` for every valid variant
-        (the first is ``start`` itself).
-    """
-    v.positive("n_samples", n_samples)
-    ranges, _ = _ranges()
-    names = list(CALIBRATED)
-    u0 = np.array([_to_unit(n, start[n], *ranges[n]) for n in names])
-    rng = np.random.default_rng(seed)
-    speeds = np.linspace(0.0, 1200.0, 61) if speeds is None else speeds
-    out = []
-    for i in range(int(n_samples)):
-        u = u0 if i == 0 else np.clip(u0 + rng.normal(0.0, spread, u0.size), 0.0, 1.0)
-        p = {n: _from_unit(n, x, *ranges[n]) for n, x in zip(names, u)}
-        try:
-            rotor = assemble(paper_model(p), stiffness_model)
-        except v.ParameterError:
-            continue
-        crit = [c for c in critical_speeds(campbell(rotor, speeds, n_modes=12), forward_only=True)
-                if c.excitation == "inner"]
-        if not crit:
-            continue
-        c = min(crit, key=lambda c: abs(c.speed - target))
-        low = max([x.shaft_energy_fraction for x in crit if x.speed < c.speed - 1e-9] + [0.0])
-        out.append({"values": p, "critical": c.speed, "share": c.shaft_energy_fraction, "lower_share": low})
-    return out
-
-
-def calibrate(target=580.0, *, start=None, n_samples=400, seed=7, spread=0.25, speeds=None,
-              stiffness_model="contracted"):
-    """Run the three-step calibration described in the module docstring.
+def calibrate(*, n_screen=4096, seed=2, n_modes=None, peak_tolerance=0.01, lambda_tolerance=0.1, refine=("amb_kp",
+              "amb_kd", "z_disc1"), max_refine=60, max_candidates=40, progress=None):
+    """Run the calibration described in the module docstring.
 
     Parameters
     ----------
-    target : float
-        rad/s (> 0).
-    start : dict, optional
-        Centre of the search (default: the register's current values).
-    n_samples, seed, spread :
-        See :func:`explore`.
+    n_screen, seed : int
+        Size and seed of the Sobol screen.
+    n_modes : int, optional
+        Ritz modes of the run-ups (default :data:`msds.solvers.runup.N_MODES`).
+    peak_tolerance, lambda_tolerance : float
+        Relative tolerances of the two targets.
+    refine : tuple of str
+        Parameters moved by the final Nelder-Mead refinement.
+    max_refine : int
+        Largest number of refinement evaluations.
+    max_candidates : int
+        Largest number of run-up survivors whose lambda is bounded (the nearest peaks first).
+    progress : callable, optional
+        ``progress(message)`` for each stage.
 
     Returns
     -------
     Calibration
     """
-    from scipy.optimize import brentq
+    from scipy.optimize import minimize
 
-    v.positive("target", target)
-    ranges, current = _ranges()
-    start = dict(current if start is None else start)
-    cands = explore(start, target=target, n_samples=n_samples, seed=seed, spread=spread, speeds=speeds,
-                    stiffness_model=stiffness_model)
-    near = [c for c in cands if abs(c["critical"] - target) < 0.05 * target]
-    if not near:
-        raise v.ParameterError(f"no variant within 5 % of target={target!r} rad/s; widen spread or move start")
-    best = max(near, key=lambda c: c["share"] - max(c["lower_share"] - c["share"], 0.0))
-    fine = np.linspace(0.0, 1200.0, 241) if speeds is None else speeds
-    values = dict(best["values"])
+    say = progress or (lambda msg: None)
+    settings = dict(n_screen=n_screen, seed=seed, n_modes=n_modes, peak_tolerance=peak_tolerance,
+                    lambda_tolerance=lambda_tolerance, refine=list(refine), max_refine=max_refine,
+                    max_candidates=max_candidates)
+    for k in refine:
+        if k not in CALIBRATED:
+            raise v.ParameterError(f"refine: unknown parameter {k!r} (one of {', '.join(CALIBRATED)})")
+    pts = [c for c in screen(n_screen, seed) if c["kept"]]
+    say(f"screen: {len(pts)} of {n_screen} within the steady band")
+    survivors = []
+    for c in pts:
+        ws, a = runup_peak(c["values"], n_modes=n_modes)
+        if abs(ws / TARGET_PEAK - 1) <= 3 * peak_tolerance:
+            survivors.append({**c, "peak_speed": ws, "peak_amplitude": a})
+    survivors.sort(key=lambda c: abs(c["peak_speed"] - TARGET_PEAK))
+    survivors = survivors[:max_candidates]
+    say(f"run-up: {len(survivors)} peaks within {3 * peak_tolerance:.0%}")
+    if not survivors:
+        raise v.ParameterError("no screened variant has its run-up peak near the target; raise n_screen")
+    for c in survivors:
+        c.update(evaluate(c["values"], n_modes=n_modes))
+        say(f"  peak {c['peak_speed']:.1f} rad/s, lambda {c['lambda_peak']:.3%}")
+    best = min(survivors, key=lambda c: c["objective"])
+    base_u = to_unit(best["values"])
+    idx = [CALIBRATED.index(k) for k in refine]
+    cache = {}
 
-    def miss(kp):
-        return critical_near({**values, "amb_kp": kp}, target, speeds=fine, stiffness_model=stiffness_model)[0] - target
+    def objective(w):
+        u = base_u.copy()
+        u[idx] = np.clip(w, 0.0, 1.0)
+        key = tuple(np.round(u, 12))
+        if key not in cache:
+            try:
+                cache[key] = (evaluate(from_unit(u), n_modes=n_modes), u)
+            except v.ParameterError:
+                cache[key] = ({"objective": 1e9}, u)
+        return cache[key][0]["objective"]
 
-    lo, hi = ranges["amb_kp"]
-    grid = np.linspace(lo, hi, 12)
-    g = np.array([miss(k) for k in grid])
-    ok = np.nonzero(np.isfinite(g[:-1]) & np.isfinite(g[1:]) & (np.sign(g[:-1]) != np.sign(g[1:])))[0]
-    if ok.size:
-        i = ok[np.argmin(np.abs(grid[ok] - values["amb_kp"]))]
-        values["amb_kp"] = float(round(brentq(miss, grid[i], grid[i + 1], xtol=1e-5), 4))
-    wc, share, fb = critical_near(values, target, speeds=fine, stiffness_model=stiffness_model)
-    return Calibration(values=values, start=start, critical=float(wc), shaft_energy_fraction=float(share),
-                       first_bending=float(fb.speed) if fb is not None else float("nan"), target=float(target),
-                       objective=float(abs(wc - target) / target), evaluations=len(cands), success=bool(ok.size))
+    minimize(objective, base_u[idx], method="Nelder-Mead",
+             options={"maxfev": int(max_refine), "xatol": 1e-4, "fatol": 1e-3, "initial_simplex": None})
+    out, u = min(cache.values(), key=lambda e: e[0]["objective"])
+    if out["objective"] >= best["objective"]:
+        out, u = best, base_u
+    values = from_unit(u)
+    ok = (abs(out["peak_speed"] / TARGET_PEAK - 1) <= peak_tolerance
+          and abs(out["lambda_peak"] / TARGET_LAMBDA - 1) <= lambda_tolerance)
+    say(f"refined: peak {out['peak_speed']:.2f} rad/s, lambda {out['lambda_peak']:.3%}, success {ok}")
+    return Calibration(values=values, peak_speed=float(out["peak_speed"]), peak_amplitude=float(out["peak_amplitude"]),
+                       lambda_peak=float(out["lambda_peak"]), success=bool(ok), candidates=survivors, settings=settings)

@@ -129,9 +129,10 @@ def _add_model_source(p):
     g = p.add_mutually_exclusive_group()
     g.add_argument("--preset", default=None, help="named preset (default: paper)")
     g.add_argument("--model", default=None, metavar="FILE", help="model file (TOML; format in the book)")
-    p.add_argument("--stiffness-model", default="contracted",
+    p.add_argument("--stiffness-model", default=None,
                    choices=("shaft", "bonded", "partial", "contracted", "literal"),
-                   help="how the fitted AMB sleeves stiffen the shaft (default: contracted)")
+                   help="how the fitted AMB sleeves stiffen the shaft (default: with --preset, the preset's "
+                   "calibrated reading, 'literal' = Eq. 13 as printed, pi/64, SI; with --model, 'contracted')")
     p.add_argument("--subdivide", type=int, default=1, help="split every element into N (mesh studies)")
     p.add_argument("--speed-ratio", type=float, default=None, help="outer/inner speed ratio r_u (> 0)")
 
@@ -159,7 +160,17 @@ def _load(ns):
     if ns.subdivide != 1:
         v.in_range("--subdivide", ns.subdivide, 1, 64)
         model = model.subdivided(ns.subdivide)
-    return model, assemble(model, ns.stiffness_model)
+    ns.stiffness = _stiffness_reading(ns)
+    return model, assemble(model, **ns.stiffness)
+
+
+def _stiffness_reading(ns):
+    """The sleeve stiffness model and options: the flag, else the preset's reading, else 'contracted'."""
+    from .presets.paper_rotor import paper_stiffness
+
+    if ns.stiffness_model is not None:
+        return {"stiffness_model": ns.stiffness_model}
+    return paper_stiffness() if getattr(ns, "model", None) is None else {"stiffness_model": "contracted"}
 
 
 def model_summary(rotor):
@@ -342,7 +353,6 @@ def _add_response_options(p, *, samples=False):
 
 def _response_setup(ns):
     from . import _validate as v
-    from .fe import assemble
     from .solvers.harmonic import unbalance_set
 
     v.nonnegative("--eccentricity", ns.eccentricity)
@@ -350,10 +360,15 @@ def _response_setup(ns):
     n_sl = len(model.sleeves)
     factors = None
     if ns.delta is not None:
+        # Factors on the nominal rotor (not a rebuilt one): the Ritz basis, and so the answer, is the
+        # same as the interval analysis computes for the same sample.
+        from .fe.assembly import sleeve_stiffness
+
         d = _floats(ns.delta, "--delta", n_sl)
         d = d * n_sl if len(d) == 1 else d
         v.positive("--delta", d)
-        rotor = assemble(model, ns.stiffness_model, interference=d)
+        opts = {k: x for k, x in ns.stiffness.items() if k != "stiffness_model"}
+        factors = sleeve_stiffness(model, ns.stiffness["stiffness_model"], interference=d, **opts) / rotor.sleeve_K_i
     elif ns.stiffness_factor is not None:
         f = _floats(ns.stiffness_factor, "--stiffness-factor", n_sl)
         factors = (f * n_sl if len(f) == 1 else f)
@@ -369,40 +384,57 @@ def _response_setup(ns):
 
 
 def _add_runup(sub):
-    p = sub.add_parser("runup", help="run-up transient of disc 1: envelope against inner speed",
+    p = sub.add_parser("runup", help="run-up transient of disc 1: its peak, envelope and (optionally) time trace",
                        description="Run-up from --speed-start to --speed-end at --alpha (Sec. 4.1, Fig. 4). "
                        "Defaults: the Fig. 4 case (unbalance on discs 2 and 3, e = 2e-5 m, r_u = 1.2, "
-                       "alpha = 500 rad/s^2, delta = 0.015 mm) with the consistent 'contracted' stiffness model.")
+                       "alpha = 500 rad/s^2, delta = 0.015 mm) with the preset's calibrated stiffness reading. "
+                       "The peak is the largest radius of the trace; the envelope the largest radius in each "
+                       "window of --revolutions inner revolutions.")
     p.add_argument("--alpha", type=float, default=500.0, help="angular acceleration, rad/s^2 (> 0)")
     p.add_argument("--speed-start", type=float, default=0.0, help="rad/s (>= 0)")
     p.add_argument("--speed-end", type=float, default=1500.0, help="rad/s (> start)")
     p.add_argument("--forcing", choices=("exact", "paper"), default="exact",
                    help="exact run-up force (default) or Eq. (3) as printed")
-    p.add_argument("--points", type=int, default=300, help="envelope points (default 300)")
+    p.add_argument("--revolutions", type=float, default=1.0,
+                   help="envelope window, inner revolutions (default 1; 5 = the common period at r_u = 1.2)")
+    p.add_argument("--n-modes", type=int, default=None, help="Ritz modes (default: msds.solvers.runup.N_MODES)")
+    p.add_argument("--trace", action="store_true", help="include the time trace t, speed, x, y in the JSON")
     _add_response_options(p)
     p.set_defaults(run=_run_runup)
 
 
 def _run_runup(ns):
     from . import _validate as v
-    from .solvers.runup import envelope, runup
+    from .solvers.runup import N_MODES, envelope, runup
 
     v.positive("--alpha", ns.alpha)
     v.nonnegative("--speed-start", ns.speed_start)
     if not ns.speed_end > ns.speed_start:
         raise v.ParameterError(f"--speed-end must be > --speed-start={ns.speed_start!r}, got {ns.speed_end!r}")
-    v.in_range("--points", ns.points, 2, 100000)
+    v.positive("--revolutions", ns.revolutions)
+    n_modes = N_MODES if ns.n_modes is None else ns.n_modes
+    v.in_range("--n-modes", n_modes, 1, 10000)
     model, rotor, ub, factors = _response_setup(ns)
     res = runup(rotor, ub, speed_start=ns.speed_start, speed_end=ns.speed_end, alpha=ns.alpha, factors=factors,
-                forcing=ns.forcing)
-    ratio = float(rotor.speed_ratios[1]) if rotor.speed_ratios.size > 1 else 1.0
-    c, a = envelope(res, n_points=ns.points, speed_ratio=ratio)
-    k = int(np.argmax(a))
-    payload = {"speed": c, "amplitude": a, "peak_speed": float(c[k]), "peak_amplitude": float(a[k]),
-               "disc": "disc1", "stiffness_model": ns.stiffness_model, "forcing": ns.forcing,
-               "dt": res.dt, "ritz_modes": res.n_modes}
+                forcing=ns.forcing, n_modes=n_modes, cutoff=1e-9)
+    env = envelope(res, revolutions=ns.revolutions)
+    amp, at = (env.amplitude, env.speed_at_max) if factors is None else (env.amplitude[0], env.speed_at_max[0])
+    peak_speed, peak_amp = float(np.ravel(res.peak_speed)[0]), float(np.ravel(res.peak_amplitude)[0])
+    payload = {"peak_speed": peak_speed, "peak_amplitude": peak_amp, "speed": env.speed, "amplitude": amp,
+               "speed_at_max": at, "revolutions": ns.revolutions, "disc": res.disc, **ns.stiffness,
+               "forcing": ns.forcing, "dt": res.dt, "steps": int(res.t.size - 1), "ritz_modes": res.n_modes}
+    if ns.trace:
+        payload["trace"] = {"t": res.t, "speed": res.speed, "x": np.ravel(res.x), "y": np.ravel(res.y)}
     _emit(payload, ns.json, f"run-up {ns.speed_start:g}-{ns.speed_end:g} rad/s at {ns.alpha:g} rad/s^2: peak "
-          f"{a[k] * 1e6:.3f} um at {c[k]:.1f} rad/s ({res.t.size - 1} steps of {res.dt:.3g} s)")
+          f"{peak_amp * 1e6:.3f} um at {peak_speed:.1f} rad/s ({res.t.size - 1} steps of {res.dt:.3g} s, "
+          f"{res.n_modes} Ritz modes; stiffness {_reading_label(ns.stiffness)})")
+
+
+def _reading_label(st):
+    if st["stiffness_model"] != "literal":
+        return st["stiffness_model"]
+    return (f"literal = Eq. (13) as printed ({st.get('section', 'pi/64')}, {st.get('units', 'SI')}), "
+            "dimensionally inconsistent")
 
 
 def _add_steady(sub):
@@ -458,17 +490,18 @@ def _run_steady(ns):
         if ns.factors_file:
             f = rows
         else:  # interference rows: each sleeve's K_i(delta) over the nominal K_i
-            ki = np.array([sleeve_stiffness(model, ns.stiffness_model, interference=row) for row in rows])
+            opts = {k: x for k, x in ns.stiffness.items() if k != "stiffness_model"}
+            ki = np.array([sleeve_stiffness(model, ns.stiffness["stiffness_model"], interference=row, **opts)
+                           for row in rows])
             f = ki / rotor.sleeve_K_i
         ss = steady_state(rotor, ns.speed, ub, factors=f, points_per_rev=ns.points_per_rev)
-        payload = {"speed": ns.speed, "amplitudes": ss.amplitude, "n_samples": int(f.shape[0]),
-                   "stiffness_model": ns.stiffness_model}
+        payload = {"speed": ns.speed, "amplitudes": ss.amplitude, "n_samples": int(f.shape[0]), **ns.stiffness}
         human = f"{f.shape[0]} samples at {ns.speed:g} rad/s: amplitude {ss.amplitude.min() * 1e6:.4f}-" \
                 f"{ss.amplitude.max() * 1e6:.4f} um"
     else:
         ss = steady_state(rotor, ns.speed, ub, factors=factors, points_per_rev=ns.points_per_rev)
         payload = {"speed": ns.speed, "amplitude": float(ss.amplitude), "orbit": {"t": ss.t, "x": ss.x, "y": ss.y},
-                   "stiffness_model": ns.stiffness_model}
+                   **ns.stiffness}
         human = f"steady state at {ns.speed:g} rad/s: amplitude Z = {float(ss.amplitude) * 1e6:.4f} um"
     _emit(payload, ns.json, human)
 
@@ -490,10 +523,13 @@ def _add_interval(sub):
         q.add_argument("--grid", choices=("tensor", "sparse"), default="tensor")
         q.add_argument("--level", type=int, default=2, help="sparse-grid level (default 2)")
         q.add_argument("--bounds", choices=("scan", "inclusion"), default="scan")
-        q.add_argument("--delta", type=float, default=1.5e-5, help="nominal interference, m (default 1.5e-5)")
-        q.add_argument("--stiffness-model", default="contracted",
-                       choices=("shaft", "bonded", "partial", "contracted", "literal"))
-        q.add_argument("--section", choices=("pi/64", "pi/4"), default="pi/64", help="for --stiffness-model literal")
+        q.add_argument("--delta", type=float, default=None, help="nominal interference, m (default: the preset's "
+                       "1.5e-5)")
+        q.add_argument("--stiffness-model", default=None,
+                       choices=("shaft", "bonded", "partial", "contracted", "literal"),
+                       help="default: the preset's calibrated reading (literal = Eq. 13 as printed, pi/64, SI)")
+        q.add_argument("--section", choices=("pi/64", "pi/4"), default=None,
+                       help="for --stiffness-model literal (default pi/64)")
         q.add_argument("--speed-ratio", type=float, default=1.2)
         q.add_argument("--unbalance", default="disc2,disc3")
         q.add_argument("--eccentricity", type=float, default=2e-5)
@@ -501,7 +537,10 @@ def _add_interval(sub):
             q.add_argument("--alpha", type=float, default=500.0)
             q.add_argument("--speed-start", type=float, default=0.0)
             q.add_argument("--speed-end", type=float, default=1500.0)
-            q.add_argument("--n-points", type=int, default=300, help="envelope points")
+            q.add_argument("--target", choices=("envelope", "trace", "peak"), default="envelope",
+                           help="what Eq. (17) expands: the envelope (default), x(t) itself, or the peak alone")
+            q.add_argument("--revolutions", type=float, default=1.0, help="envelope window, inner revolutions")
+            q.add_argument("--n-modes", type=int, default=None, help="Ritz modes (default N_MODES)")
         else:
             q.add_argument("--speed", type=float, default=580.0)
         q.add_argument("--json", action="store_true")
@@ -519,50 +558,66 @@ def _run_interval(ns):
         raise v.ParameterError(f"--points must be >= --order + 1 = {ns.order + 1}, got {points}")
     v.in_range("--points", points, 1, 30)
     v.in_range("--level", ns.level, 0, 6)
-    v.positive("--delta", ns.delta)
+    if ns.delta is not None:
+        v.positive("--delta", ns.delta)
     v.positive("--speed-ratio", ns.speed_ratio)
     v.nonnegative("--eccentricity", ns.eccentricity)
     discs = tuple(x.strip() for x in ns.unbalance.split(",") if x.strip())
     from .presets.paper_rotor import paper_model
 
     known = tuple(d.name for d in paper_model().discs)
+    if not discs:
+        raise v.ParameterError("--unbalance must name at least one disc")
     for d in discs:
         if d not in known:
             raise v.ParameterError(f"--unbalance: unknown disc {d!r} (discs: {', '.join(known)})")
     if ns.bounds == "inclusion" and ns.grid == "sparse":
         raise v.ParameterError("--bounds inclusion needs --grid tensor")
-    opts = (("section", ns.section),) if ns.stiffness_model == "literal" else ()
+    if ns.section is not None and ns.stiffness_model != "literal":
+        raise v.ParameterError("--section needs --stiffness-model literal")
+    opts = (("section", ns.section),) if ns.section is not None else ()
     kw = dict(response=ns.kind, variables=ns.variables, degree=ns.uncertainty, delta=ns.delta,
               stiffness_model=ns.stiffness_model, stiffness_options=opts, unbalance=discs,
               eccentricity=ns.eccentricity, speed_ratio=ns.speed_ratio)
     if ns.kind == "runup":
+        from .solvers.runup import N_MODES
+
         v.positive("--alpha", ns.alpha)
         v.nonnegative("--speed-start", ns.speed_start)
         if not ns.speed_end > ns.speed_start:
             raise v.ParameterError(f"--speed-end must be > --speed-start={ns.speed_start!r}, got {ns.speed_end!r}")
-        v.in_range("--n-points", ns.n_points, 2, 100000)
-        kw.update(alpha=ns.alpha, speed_start=ns.speed_start, speed_end=ns.speed_end, n_points=ns.n_points)
+        v.positive("--revolutions", ns.revolutions)
+        kw.update(alpha=ns.alpha, speed_start=ns.speed_start, speed_end=ns.speed_end, target=ns.target,
+                  revolutions=ns.revolutions, n_modes=N_MODES if ns.n_modes is None else ns.n_modes)
     else:
         v.positive("--speed", ns.speed)
         kw.update(speed=ns.speed)
     prob = RotorProblem(**kw)
+    signed = ns.kind == "runup" and ns.target == "trace"
     res = interval_analysis(prob, prob.r, order=ns.order, points=points, grid=ns.grid, level=ns.level,
-                            bounds=ns.bounds)
-    base = {"variables": ns.variables, "uncertainty": ns.uncertainty, "stiffness_model": ns.stiffness_model,
-            "method": res.method, "evaluations": res.evaluations}
+                            bounds=ns.bounds, signed=signed)
+    by = {k: a["lambda_peak"] for k, a in res.alternatives.items()}
+    st = {"stiffness_model": prob.stiffness_model, **dict(prob.stiffness_options)}
+    base = {"variables": ns.variables, "uncertainty": ns.uncertainty, **st, "delta": prob.delta,
+            "method": res.method, "evaluations": res.evaluations, "bounds": ns.bounds, "lambda_by_bounds": by}
+    others = ", ".join(f"{k} {x:.4%}" for k, x in by.items())
     if ns.kind == "steady":
         payload = {"nominal": float(res.nominal), "lower": float(res.lower), "upper": float(res.upper),
                    "lambda": res.lambda_peak, **base}
         human = (f"steady {ns.speed:g} rad/s: Z = {float(res.nominal) * 1e6:.4f} um in "
                  f"[{float(res.lower) * 1e6:.4f}, {float(res.upper) * 1e6:.4f}], lambda = {res.lambda_peak:.4%} "
-                 f"({res.evaluations} solves)")
+                 f"(bounds: {others}; {res.evaluations} solves)")
+    elif ns.target == "peak":
+        payload = {"nominal": float(res.nominal), "lower": float(res.lower), "upper": float(res.upper),
+                   "lambda_peak": res.lambda_peak, "target": ns.target, **base}
+        human = f"run-up peak: lambda_peak = {res.lambda_peak:.4%} (bounds: {others}; {res.evaluations} solves)"
     else:
         payload = {"speed": prob.axis(), "nominal": res.nominal, "lower": res.lower, "upper": res.upper,
-                   "lambda_peak": res.lambda_peak, "lambda_max": res.lambda_max, **base}
-        human = (f"run-up: lambda_peak = {res.lambda_peak:.4%}, lambda_max = {res.lambda_max:.4%} "
-                 f"({res.evaluations} solves)")
+                   "lambda_peak": res.lambda_peak, "lambda_max": res.lambda_max, "target": ns.target,
+                   "revolutions": ns.revolutions, **base}
+        human = (f"run-up ({ns.target}): lambda_peak = {res.lambda_peak:.4%}, lambda_max = {res.lambda_max:.4%} "
+                 f"(bounds: {others}; {res.evaluations} solves)")
     _emit(payload, ns.json, human)
-
 
 
 # ---------------------------------------------------------------- reproduce

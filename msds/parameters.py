@@ -184,16 +184,21 @@ class Disc:
 class Sleeve:
     """An AMB rotor (sleeve) shrunk on a shaft.
 
-    Its mass and inertia are lumped at ``node`` as a rigid ring; its bending
-    contribution depends on the stiffness model chosen at assembly and acts
-    on the shaft elements inside ``span`` (axial interval, m).
+    Its bending contribution depends on the stiffness model chosen at assembly
+    and acts on the shaft elements inside ``span`` (axial interval, m).  When
+    the span is the sleeve's own extent (``span[1] - span[0] == length``) its
+    mass and inertia are distributed over it as an annulus (inner radius the
+    shaft's outer radius); when the span is wider (the paper's reading: the
+    fitted stiffness on the whole element at the AMB node) they are lumped at
+    ``node`` as a rigid ring.
 
     Parameters
     ----------
     name : str
     shaft : str
     node : int
-        Node carrying the sleeve's mass (the AMB node).
+        The sleeve's node (its AMB's), inside or at an end of ``span``; it carries the
+        lumped ring when the span is wider than the sleeve.
     length : float
         Axial length, m (> 0).
     outer_radius : float
@@ -202,8 +207,9 @@ class Sleeve:
     interference : float
         Nominal radial interference, m (> 0).
     span : (float, float)
-        Axial interval whose shaft elements take the fitted stiffness, m.
-        The paper applies :math:`K_i` to whole elements at the AMB node.
+        Axial interval (z0, z1), m, whose shaft elements take the fitted stiffness;
+        both ends are nodes of the shaft, ``z1 - z0 >= length``.  Normally the
+        sleeve's own extent.
     """
 
     name: str
@@ -223,6 +229,11 @@ class Sleeve:
         if not z1 > z0:
             raise v.ParameterError(f"sleeve {self.name!r}: span must be (z0, z1) with z1 > z0, got {self.span}")
         object.__setattr__(self, "span", (z0, z1))
+
+    @property
+    def distributed(self):
+        """Whether the span is the sleeve's own extent (mass distributed) rather than wider (mass lumped)."""
+        return abs((self.span[1] - self.span[0]) - self.length) <= 1e-9 + 1e-9 * self.length
 
     def ring(self, shaft_outer_radius):
         """Mass, Id, Ip of the sleeve as a rigid ring on a shaft of outer radius ``shaft_outer_radius``."""
@@ -418,6 +429,17 @@ class RotorModel:
             elems = self.sleeve_elements(s)
             if not elems:
                 raise v.ParameterError(f"sleeve {s.name!r}: span {s.span} contains no element of shaft {s.shaft!r}")
+            for z in s.span:
+                if np.min(np.abs(np.asarray(sh.nodes) - z)) > 1e-9:
+                    raise v.ParameterError(
+                        f"sleeve {s.name!r}: span end z={z!r} m is not a node of shaft {s.shaft!r} (nodes {sh.nodes}); "
+                        "put a node at each end of the sleeve so that its stiffness acts over its own extent")
+            if (s.span[1] - s.span[0]) < s.length - 1e-9:
+                raise v.ParameterError(
+                    f"sleeve {s.name!r}: span {s.span} is shorter than the sleeve (length {s.length!r} m)")
+            if not s.span[0] - 1e-9 <= sh.nodes[s.node] <= s.span[1] + 1e-9:
+                raise v.ParameterError(f"sleeve {s.name!r}: node {s.node} (z={sh.nodes[s.node]!r} m) is outside its "
+                                       f"span {s.span}")
             rmax = max(sh.outer_radius[e] for e in elems)
             if s.outer_radius <= rmax:
                 raise v.ParameterError(

@@ -58,24 +58,72 @@ def test_runup_matches_solve_ivp_through_resonance(paper_rotor, ub):
     assert np.abs(np.hypot(ours.x, ours.y) - np.hypot(x, y)).max() < 0.005 * peak
     assert np.abs(ours.x - x).max() < 0.005 * peak and np.abs(ours.y - y).max() < 0.005 * peak
     from msds.solvers.runup import RunUp
-    ref = RunUp(ours.t, ours.speed, x, y, ours.dt, r.n_dof, "disc1")
-    _, a_ref = envelope(ref, speed_ratio=1.2, n_points=100)
-    _, a_our = envelope(ours, speed_ratio=1.2, n_points=100)
+    ref = RunUp(ours.t, ours.speed, x, y, ours.dt, r.n_dof, "disc1", phase=ours.phase)
+    a_ref = envelope(ref).amplitude
+    a_our = envelope(ours).amplitude
     assert np.abs(a_our - a_ref).max() < 0.005 * a_ref.max()
+    assert ours.peak_speed == pytest.approx(ref.peak_speed, rel=2e-3)
 
 
-def test_rk4_order_four(paper_rotor, ub):
+def test_etd_equals_rk4_with_every_mode(paper_rotor, ub):
+    """The exponential integrator and classical RK4 (each inside its own stability limit) agree through a
+    resonance, all modes kept, with sleeve factors away from 1 (the explicit part of the ETD scheme)."""
+    f = np.array([[1.0, 1.0, 1.0], [0.8, 1.2, 0.9]])
+    kw = dict(speed_start=500.0, speed_end=600.0, alpha=500.0, initial="steady", factors=f, cutoff=np.inf)
+    a = runup(paper_rotor, ub, method="etd", **kw)
+    b = runup(paper_rotor, ub, method="rk4", **kw)
+    assert b.dt < a.dt  # RK4 is held back by the stiff, damped modes; ETD is not
+    bx = np.array([np.interp(a.t, b.t, b.x[i]) for i in range(2)])
+    assert np.abs(a.x - bx).max() < 1e-4 * np.abs(bx).max()
+
+
+def test_heavy_damping_is_stable(ub):
+    """Bearing damping of 1e5 N s/m: the step accounts for the damped eigenvalues (RK4) or treats them
+    exactly (ETD); both agree with an implicit full-model reference (scipy Radau)."""
+    L, d, m = 0.8, 0.02, 12.0
+    sh = Shaft("s", tuple(np.linspace(0, L, 7)), d / 2, 0.0)
+    model = RotorModel((sh,), (Disc("d", "s", 3, m, 0.05, 0.1),),
+                       bearings=(LinearBearing("a", "s", 0, 5e5, 5e5, 1e5, 1e5),
+                                 LinearBearing("b", "s", 6, 5e5, 5e5, 1e5, 1e5)))
+    r = assemble(model)
+    u = [Unbalance("d", m, 1e-5)]
+    kw = dict(speed_start=100.0, speed_end=300.0, alpha=2000.0, disc="d", cutoff=np.inf, initial="steady")
+    a = runup(r, u, method="etd", **kw)
+    b = runup(r, u, method="rk4", **kw)
+    assert np.all(np.isfinite(a.x)) and np.all(np.isfinite(b.x))
+    n = r.n_dof
+    Minv = np.linalg.inv(r.M)
+    ix = r.disc_dofs[0]
+
+    def rhs(t, z):
+        w = 100.0 + 2000.0 * t
+        ph = 100.0 * t + 1000.0 * t * t
+        F = np.zeros(n)
+        F[ix[0]] = m * 1e-5 * (w**2 * np.cos(ph) + 2000.0 * np.sin(ph))
+        F[ix[1]] = m * 1e-5 * (w**2 * np.sin(ph) - 2000.0 * np.cos(ph))
+        return np.concatenate([z[n:], Minv @ (F - (r.C + w * r.gyroscopic(1.0)) @ z[n:] - r.K @ z[:n])])
+
+    resp = harmonic_response(r, [100.0], u)
+    z0 = np.concatenate([np.real(resp[0][1][0]), np.real(1j * 100.0 * resp[0][1][0])])
+    sol = solve_ivp(rhs, (0, 0.1), z0, method="Radau", rtol=1e-10, atol=1e-16, t_eval=a.t)
+    ref = sol.y[ix[0]]
+    assert np.abs(a.x - ref).max() < 1e-4 * np.abs(ref).max()
+    assert np.abs(np.interp(a.t, b.t, b.x) - ref).max() < 1e-4 * np.abs(ref).max()
+
+
+def test_order_four(paper_rotor, ub):
     """Observed order of the time march (plain truncation so no stiff Ritz vectors limit the step)."""
     red = reduce(paper_rotor, max_frequency=1500.0)
     kw = dict(speed_start=500.0, speed_end=560.0, alpha=500.0, reduced=red, initial="steady")
     hs = [4e-4, 2e-4, 1e-4]
-    ref = runup(paper_rotor, ub, dt=1e-5, **kw)
-    errs = []
-    for h in hs:
-        res = runup(paper_rotor, ub, dt=h, **kw)
-        errs.append(abs(res.x[..., -1] - ref.x[..., -1]) + abs(res.y[..., -1] - ref.y[..., -1]))
-    rates = np.log2(np.array(errs[:-1]) / np.array(errs[1:]))
-    assert np.all(rates > 3.5), rates
+    for method in ("rk4", "etd"):
+        ref = runup(paper_rotor, ub, dt=1e-5, method=method, **kw)
+        errs = []
+        for h in hs:
+            res = runup(paper_rotor, ub, dt=h, method=method, **kw)
+            errs.append(abs(res.x[..., -1] - ref.x[..., -1]) + abs(res.y[..., -1] - ref.y[..., -1]))
+        rates = np.log2(np.array(errs[:-1]) / np.array(errs[1:]))
+        assert np.all(rates > 3.5), (method, rates)
 
 
 def test_energy_conserved_without_damping():
@@ -170,12 +218,11 @@ def test_paper_forcing_resonates_at_half_speed():
     # A slow sweep keeps the run-up lag small: about 2.3 sqrt(alpha) / wn ~ 5 % at alpha = 5.
     ex = runup(r, u, speed_end=1.6 * wn, alpha=5.0, disc="d", n_modes=4)
     pp = runup(r, u, speed_end=1.6 * wn, alpha=5.0, forcing="paper", disc="d", n_modes=4)
-    ce, ae = envelope(ex, n_points=400)
-    cp, ap = envelope(pp, n_points=400)
-    assert ce[np.argmax(ae)] == pytest.approx(wn, rel=0.06)
-    # The doubled phase also sweeps the forcing frequency at 2 alpha, so its peak lags a little more.
-    assert cp[np.argmax(ap)] == pytest.approx(wn / 2, rel=0.06)
-    assert cp[np.argmax(ap)] < 0.6 * ce[np.argmax(ae)]
+    assert ex.peak_speed == pytest.approx(wn, rel=0.06)
+    # The doubled phase also sweeps the forcing frequency at 2 alpha (the lag grows like sqrt(sweep rate)
+    # over frequency: about 2 sqrt(2) times the exact case's relative lag), so its peak lags more.
+    assert wn / 2 < pp.peak_speed < 1.12 * wn / 2
+    assert pp.peak_speed < 0.6 * ex.peak_speed
 
 
 @pytest.mark.parametrize("kw,needle", [
@@ -192,3 +239,33 @@ def test_unknown_disc_and_negative_eccentricity(paper_rotor):
         unbalance_set(paper_rotor, ("disc9",), 1e-5)
     with pytest.raises(ParameterError, match="eccentricity"):
         unbalance_set(paper_rotor, ("disc1",), -1e-5)
+
+
+def test_envelope_follows_the_trace(paper_rotor, ub):
+    """One-revolution windows: the envelope's maximum is the trace's largest radius, each window's value is a
+    sample of the trace at the instant it reports, and the windows tile the trace by whole revolutions."""
+    res = runup(paper_rotor, ub, speed_start=0.0, speed_end=700.0, alpha=500.0)
+    env = envelope(res)
+    assert env.amplitude.max() == res.radius.max() == res.peak_amplitude
+    assert res.peak_speed == res.speed[np.argmax(res.radius)]
+    at = np.searchsorted(res.speed, env.speed_at_max)
+    np.testing.assert_array_equal(res.radius[at], env.amplitude)
+    n_rev = res.phase[-1] / (2 * np.pi)
+    assert env.speed.size == int(np.floor(n_rev)) + 1
+    # Window centres: the speed at the mean phase of each revolution (w = sqrt(2 alpha phi) from rest).
+    np.testing.assert_allclose(env.speed[:-1], np.sqrt(2 * 500.0 * 2 * np.pi * (np.arange(env.speed.size - 1) + 0.5)),
+                               rtol=5e-3)  # the windows' ends are time steps: within one step's phase
+    # A longer window can only raise each value, and its maximum is the same.
+    env5 = envelope(res, revolutions=5)
+    assert env5.amplitude.max() == env.amplitude.max()
+    assert env5.speed.size == int(np.floor(n_rev / 5)) + 1
+
+
+def test_sample_independent_of_batch(paper_rotor, ub):
+    """A sample's run-up does not depend on the batch it is computed in (same basis, same step)."""
+    f = np.array([[1.0, 1.0, 1.0], [0.9, 1.1, 1.0], [1.2, 0.95, 0.92]])
+    kw = dict(speed_start=400.0, speed_end=500.0, alpha=500.0)
+    batch = runup(paper_rotor, ub, factors=f, **kw)
+    one = runup(paper_rotor, ub, factors=f[1], **kw)
+    assert one.dt == batch.dt
+    np.testing.assert_allclose(batch.x[1], one.x, rtol=0, atol=1e-12 * np.abs(one.x).max())

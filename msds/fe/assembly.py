@@ -251,14 +251,27 @@ def assemble(model: RotorModel, stiffness_model="contracted", **stiffness_option
         M[sl, sl] += gb.disc_mass(d.mass, d.Id)
         G[names.index(d.shaft), sl, sl] += gb.disc_gyroscopic(d.Ip)
 
+    # A sleeve spanning its own extent has its mass and inertia distributed over it as an annular beam
+    # of its material (consistent mass, rotary and polar inertia: the ring's mass, diametral inertia
+    # about its centre and polar inertia exactly, wherever the AMB node is); a sleeve whose stiffness
+    # span is wider than itself is a rigid ring at its node.
     for s in model.sleeves:
         sh = model.shaft(s.shaft)
-        e = model.sleeve_elements(s)[0]
-        m, Id, Ip = s.ring(sh.outer_radius[e])
-        g0 = dofs.dof(s.shaft, s.node, 0)
-        sl = slice(g0, g0 + NDOF_NODE)
-        M[sl, sl] += gb.disc_mass(m, Id)
-        G[names.index(s.shaft), sl, sl] += gb.disc_gyroscopic(Ip)
+        si = names.index(s.shaft)
+        if not s.distributed:
+            m, Id, Ip = s.ring(sh.outer_radius[model.sleeve_elements(s)[0]])
+            g0 = dofs.dof(s.shaft, s.node, 0)
+            sl = slice(g0, g0 + NDOF_NODE)
+            M[sl, sl] += gb.disc_mass(m, Id)
+            G[si, sl, sl] += gb.disc_gyroscopic(Ip)
+            continue
+        for e in model.sleeve_elements(s):
+            _, mu, rId = _section(np.array(s.outer_radius), np.array(sh.outer_radius[e]), s.material)
+            L = sh.lengths[e]
+            g0 = NDOF_NODE * (offsets[si] + e)
+            sl = slice(g0, g0 + 2 * NDOF_NODE)
+            M[sl, sl] += gb.shaft_translational_mass(L, mu) + gb.shaft_rotary_inertia(L, rId)
+            G[si, sl, sl] += gb.shaft_gyroscopic(L, 2 * rId)
 
     for b in model.bearings:
         if isinstance(b, ShaftBearing):

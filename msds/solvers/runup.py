@@ -27,9 +27,18 @@ frequency.  One basis serves every sample (a Ritz basis need not be modal for
 the perturbed ones); ``cutoff=numpy.inf`` keeps every mode and is exact (a
 test checks it against ``scipy.integrate.solve_ivp``).  *Time march.* Classical fourth-order Runge-Kutta with a fixed step
 chosen so that the largest excitation frequency gets ``steps_per_period``
-steps and the highest retained mode satisfies :math:`h\omega_{max} \le 2`
-(RK4 is stable to 2.78).  Every stage is a handful of matrix products over
-the whole batch of samples.  The observed order is 4 (a test checks it).
+steps and every eigenvalue of the reduced, damped, spinning system (at rest
+and at the top speed, for the extreme stiffness factors of the batch) lies
+inside RK4's stability region with a margin (:func:`stable_step`): heavy
+bearing damping shortens the step instead of making the march diverge.
+Every stage is a handful of matrix products over the whole batch of
+samples.  The observed order is 4 (a test checks it).
+
+*Envelope and peak.* The result is the time trace of the output disc.  Its
+peak (:attr:`RunUp.peak_speed`, :attr:`RunUp.peak_amplitude`) is the largest
+radius of the trace and the reference speed at that instant; its envelope
+(:func:`envelope`) the largest radius in each revolution of the reference
+shaft, which follows the peaks of the trace without steps.
 """
 
 from __future__ import annotations
@@ -43,7 +52,17 @@ from .. import _validate as v
 from ..fe.assembly import AssembledRotor
 from .harmonic import harmonic_response, unbalance_loads
 
-__all__ = ["RunUp", "ReducedRotor", "reduce", "runup", "transient", "envelope"]
+#: Default number of Ritz modes (a floor; see :func:`transient`).
+N_MODES = 36
+
+#: Sleeve-factor deviation below which the exponential integrator's step does not depend on the factors.
+ETD_DEVIATION = 0.25
+
+#: Default time steps per period of the largest excitation frequency for the exponential integrator
+#: (chosen by convergence: see the book's page on the run-up solver).
+ETD_STEPS_PER_PERIOD = 12
+
+__all__ = ["N_MODES", "RunUp", "Envelope", "ReducedRotor", "reduce", "time_grid", "stable_step", "etd_growth", "window_centres", "runup", "transient", "envelope"]
 
 
 @dataclass(frozen=True)
@@ -64,7 +83,7 @@ class ReducedRotor:
     rotor: AssembledRotor
 
 
-def reduce(rotor: AssembledRotor, *, max_frequency=np.inf, n_modes=None, static_discs=()):
+def reduce(rotor: AssembledRotor, *, max_frequency=np.inf, n_modes=None, static_discs=(), static=()):
     """Ritz basis: undamped non-rotating modes below ``max_frequency`` plus static correction vectors.
 
     Parameters
@@ -77,23 +96,42 @@ def reduce(rotor: AssembledRotor, *, max_frequency=np.inf, n_modes=None, static_
         For each disc, add the static deflections ``K^{-1} e_x`` and ``K^{-1} e_y``
         under a unit force at the disc: they carry the quasi-static part of the
         truncated modes for loads applied there (the unbalances) and for the
-        output disc.  The enlarged basis is re-orthogonalised by a Rayleigh-Ritz
-        solve, so it stays mass-normalised with diagonal stiffness.
+        output disc.
+    static : sequence of {"sleeves", "bearings"}
+        Static correction vectors for the parameters and the supports: ``"sleeves"`` adds
+        ``K^{-1} R_j`` with ``R_j`` the range of each sleeve span's stiffness (the first-order
+        change of every displacement field when a fit's stiffness changes); ``"bearings"`` adds
+        the static deflections under unit forces at every bearing DOF (where the damping acts).
+        The enlarged basis is re-orthogonalised by a Rayleigh-Ritz solve, so it stays
+        mass-normalised with diagonal stiffness.
     """
+    for name in static:
+        v.choice("static", name, ("sleeves", "bearings"))
     w2, phi = sla.eigh(rotor.K, rotor.M)
     w = np.sqrt(np.clip(w2, 0.0, None))
     keep = w <= max_frequency
     if n_modes is not None:
         keep[: min(int(n_modes), w.size)] = True
     X = phi[:, keep]
-    if static_discs and keep.sum() < w.size:
-        cols = []
-        for d in dict.fromkeys(static_discs):
-            for i in rotor.disc_dofs[rotor.disc_index(d)]:
-                e = np.zeros(rotor.n_dof)
-                e[i] = 1.0
-                cols.append(np.linalg.solve(rotor.K, e))
-        X = np.column_stack([X] + cols)
+    loads = []
+    for d in dict.fromkeys(static_discs):
+        loads += [np.eye(rotor.n_dof)[i] for i in rotor.disc_dofs[rotor.disc_index(d)]]
+    if "sleeves" in static:
+        for Kj in rotor.K_sleeves:
+            lam, U = np.linalg.eigh(Kj)
+            loads += list((U[:, np.abs(lam) > 1e-9 * np.abs(lam).max()]).T)
+    if "bearings" in static:
+        dofs = np.nonzero(np.abs(np.diag(rotor.K_bearings)) + np.abs(np.diag(rotor.C)) > 0)[0]
+        loads += [np.eye(rotor.n_dof)[i] for i in dofs]
+    if loads and keep.sum() < w.size:
+        S = np.linalg.solve(rotor.K, np.array(loads).T)
+        # Drop what the modes already span, then orthonormalise (with M) before the Rayleigh-Ritz solve.
+        S -= X @ (X.T @ rotor.M @ S)
+        Lm = np.linalg.cholesky(rotor.M)
+        Q, R = np.linalg.qr(Lm.T @ S)
+        good = np.abs(np.diag(R)) > 1e-8 * np.abs(np.diag(R)).max()
+        S = np.linalg.solve(Lm.T, Q[:, good])
+        X = np.column_stack([X, S])
         lam, Y = sla.eigh(X.T @ rotor.K @ X, X.T @ rotor.M @ X)
         X = X @ Y
         w_kept = np.sqrt(np.clip(lam, 0.0, None))
@@ -104,23 +142,107 @@ def reduce(rotor: AssembledRotor, *, max_frequency=np.inf, n_modes=None, static_
     return ReducedRotor(X, w_kept, P(rotor.K_base), K_sl, P(rotor.C), P(rotor.gyroscopic(1.0)), rotor)
 
 
+def time_grid(red: ReducedRotor, *, speed_start, alpha, t_end, factors=None, method="etd", steps_per_period=None,
+              dt=None):
+    """The time step and step count of a march: ``(dt, n_steps)`` with ``n_steps * dt == t_end``.
+
+    The step gives the largest excitation frequency (the top speed times the largest speed ratio)
+    ``steps_per_period`` steps (default :data:`ETD_STEPS_PER_PERIOD` for ``"etd"``, 20 for ``"rk4"``),
+    within the stability limit of ``method``: for ``"rk4"`` :func:`stable_step`; for ``"etd"`` the
+    step is shortened until the free one-step map is stable (:func:`etd_growth`) at rest and at the
+    top speed for the corners of the factor box.  An explicit ``dt`` is checked, not changed.
+    """
+    rotor = red.rotor
+    fb = np.ones((1, len(rotor.sleeve_names))) if factors is None else np.atleast_2d(np.asarray(factors, float))
+    w_top = speed_start + alpha * t_end
+    w_max = max(w_top * max(rotor.speed_ratios.max(), 1.0), 1.0)
+    spp = (ETD_STEPS_PER_PERIOD if method == "etd" else 20) if steps_per_period is None else steps_per_period
+    v.positive("steps_per_period", spp)
+    if method == "rk4":
+        # Stability at rest and at the top speed for the batch's extreme factors (the eigenvalues move
+        # monotonically with each sleeve's stiffness, so the corners of the batch's box bound them).
+        h_stable = stable_step(red, (speed_start, w_top), np.vstack([fb.min(axis=0), fb.max(axis=0)]))
+        if dt is None:
+            dt = min(2 * np.pi / (w_max * spp), h_stable)
+        else:
+            v.positive("dt", dt)
+            if dt > h_stable / 0.9:
+                raise v.ParameterError(f"dt must be <= {h_stable / 0.9:.4g} s for RK4 stability with the retained "
+                                       f"modes (highest {red.frequencies.max():.4g} rad/s) and the damping, got {dt!r}")
+        n_steps = int(np.ceil(t_end / dt - 1e-9))
+        return t_end / n_steps, n_steps
+    # The corners of the factor box, widened to 1 +/- ETD_DEVIATION so that every batch inside it gets the
+    # same step; shorten the step until the free one-step map is stable there.
+    corners = np.vstack([np.minimum(fb.min(axis=0), 1 - ETD_DEVIATION),
+                         np.maximum(fb.max(axis=0), 1 + ETD_DEVIATION)])
+    explicit = dt is not None
+    dt = 2 * np.pi / (w_max * spp) if dt is None else dt
+    v.positive("dt", dt)
+    n_steps = int(np.ceil(t_end / dt - 1e-9))
+    for _ in range(40):
+        if etd_growth(red, t_end / n_steps, corners, (speed_start, w_top)) <= 1 + 1e-9:
+            return t_end / n_steps, n_steps
+        if explicit:
+            raise v.ParameterError(f"dt={dt!r} is unstable for the exponential integrator with these modes and "
+                                   "factors; use a smaller dt")
+        n_steps = int(np.ceil(n_steps * 1.25))
+    raise v.ParameterError("no stable step found for the exponential integrator (40 reductions)")
+
+
+def _rk4_growth(z):
+    """|R(z)| of classical RK4, R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24."""
+    return np.abs(1 + z * (1 + z * (1 / 2 + z * (1 / 6 + z / 24))))
+
+
+def stable_step(red: ReducedRotor, speeds, factors=None, *, margin=0.9):
+    r"""Largest RK4 step (s) for which the reduced system is stable at every speed in ``speeds``.
+
+    The eigenvalues :math:`\lambda` of the first-order reduced system
+    :math:`\dot z = A z`, :math:`A = [[0, I], [-K(f), -(C + \omega G)]]`, are computed at each
+    reference speed in ``speeds`` (rad/s) and each row of ``factors`` (sleeve stiffness factors;
+    default the nominal), and the step is the largest ``h`` with :math:`|R(h\lambda)| \le 1` for
+    all of them, times ``margin``.  Undamped modes give the familiar :math:`h\omega \le 2\sqrt2`;
+    heavily damped ones (real :math:`\lambda` beyond :math:`-2.785/h`) shorten it.
+    """
+    r = red.basis.shape[1]
+    f = np.ones((1, red.K_sleeves.shape[0])) if factors is None else np.atleast_2d(np.asarray(factors, float))
+    lam = []
+    for row in f:
+        K = red.K_base + np.einsum("j,jab->ab", row, red.K_sleeves)
+        for w in np.atleast_1d(speeds):
+            A = np.block([[np.zeros((r, r)), np.eye(r)], [-K, -(red.C + w * red.G)]])
+            lam.append(np.linalg.eigvals(A))
+    lam = np.concatenate(lam)
+    lam = lam[np.abs(lam) > 0]
+    # For each eigenvalue, the first h along the ray h*lambda that leaves the stability region
+    # (RK4's region reaches 2.83 on the imaginary axis and 2.79 on the negative real axis).
+    s = np.linspace(1e-3, 3.0, 3000)
+    grow = _rk4_growth(s[:, None] * (lam / np.abs(lam))[None, :]) > 1 + 1e-12
+    first = np.where(grow.any(axis=0), s[np.argmax(grow, axis=0)], s[-1])
+    return float(margin * np.min(first / np.abs(lam)))
+
+
 @dataclass(frozen=True)
 class RunUp:
-    """A batch of run-up (or constant-speed) transients.
+    r"""A batch of run-up (or constant-speed) transients of one disc.
 
     Attributes
     ----------
     t : ndarray (n_t,)
         Time, s.
     speed : ndarray (n_t,)
-        Inner-rotor speed at each time, rad/s.
+        Reference (inner-rotor) speed at each time, rad/s.
+    phase : ndarray (n_t,)
+        Reference-shaft rotation angle :math:`\omega_0 t + \alpha t^2/2`, rad.
     x, y : ndarray (..., n_t)
         Displacement of the output disc, m (leading axes: the samples).
     dt : float
         Time step, s.
     n_modes : int
-        Retained Ritz modes.
+        Retained Ritz vectors.
     disc : str
+    state : ndarray (..., 2 n_modes)
+        Final modal state [eta, eta_dot].
     """
 
     t: np.ndarray
@@ -130,56 +252,99 @@ class RunUp:
     dt: float
     n_modes: int
     disc: str
-    state: np.ndarray = None  #: final modal state [eta, eta_dot], shape (..., 2 * n_modes)
+    state: np.ndarray = None
+    phase: np.ndarray = None
 
     @property
     def radius(self):
         """Radial displacement sqrt(x^2 + y^2), m."""
         return np.hypot(self.x, self.y)
 
+    @property
+    def peak_index(self):
+        """Index of the largest radius of each trace, shape (...)."""
+        return np.argmax(self.radius, axis=-1)
 
-def envelope(result: RunUp, *, n_points=300, revolutions=None, speed_ratio=None):
-    """Amplitude against inner speed: the largest radial displacement over a window around each point.
+    @property
+    def peak_amplitude(self):
+        """Largest radius of each trace, m, shape (...)."""
+        return np.max(self.radius, axis=-1)
 
-    The window spans ``revolutions`` inner revolutions at the local speed:
-    by default the common period of the inner and outer unbalance frequencies
-    (5 revolutions for ``r_u = 1.2``, see :func:`msds.solvers.harmonic.orbit_window`),
-    so that the beat between the two frequencies is not mistaken for a
-    change of amplitude.  The price is resolution: at 500 rad/s^2 the window
-    spans tens of rad/s, hence the flat steps of the curves.  (Adding the
-    amplitudes of the inner and outer components computed separately is not
-    a substitute: in a resonance passage the components carry free vibration
-    at nearby frequencies and partly cancel; on the paper preset that sum
-    overestimates the largest radius by 60 %.)  At constant speed the abscissa
-    is time.
+    @property
+    def peak_speed(self):
+        """Reference speed at the largest radius of each trace, rad/s, shape (...)."""
+        return self.speed[self.peak_index]
+
+
+@dataclass(frozen=True)
+class Envelope:
+    """Largest radius of a run-up trace in consecutive windows of the reference shaft's revolutions.
+
+    Attributes
+    ----------
+    speed : ndarray (n_w,)
+        Reference speed at the middle of each window (its mean phase), rad/s; at constant
+        speed, the time at the middle of each window, s.  Common to every sample.
+    amplitude : ndarray (..., n_w)
+        Largest radius in each window, m.
+    speed_at_max : ndarray (..., n_w)
+        Reference speed (or time) at which each window's largest radius occurs.
+    revolutions : float
+        Window length in reference revolutions.
+    """
+
+    speed: np.ndarray
+    amplitude: np.ndarray
+    speed_at_max: np.ndarray
+    revolutions: float
+
+
+def window_centres(t, speed, phase, revolutions=1.0):
+    """Windows of ``revolutions`` reference revolutions on a trace: ``(starts, ends, centres)``.
+
+    ``starts``/``ends`` are index bounds (half-open) of consecutive windows; ``centres`` the reference
+    speed (rad/s) at each window's mean phase, or the time (s) at constant speed.
+    """
+    v.positive("revolutions", revolutions)
+    axis = t if np.ptp(speed) == 0 else speed
+    k = np.floor(phase / (2 * np.pi * revolutions) + 1e-12).astype(np.int64)
+    starts = np.concatenate([[0], np.nonzero(np.diff(k))[0] + 1])
+    ends = np.concatenate([starts[1:], [t.size]])
+    mid_phase = 0.5 * (phase[starts] + phase[ends - 1])
+    centre = np.interp(mid_phase, phase, axis) if np.all(np.diff(phase) > 0) else axis[(starts + ends - 1) // 2]
+    return starts, ends, centre
+
+
+def envelope(result: RunUp, *, revolutions=1.0):
+    r"""Envelope of a run-up: the largest radius in each window of ``revolutions`` reference revolutions.
+
+    The windows tile the trace without overlap, cut where the reference phase
+    :math:`\varphi = \omega_0 t + \alpha t^2/2` passes multiples of
+    :math:`2\pi\,\mathrm{revolutions}` (the last, partial window included).  With one revolution
+    (the default) the envelope follows every peak of the trace: for a circular orbit it is the
+    radius itself to within its change over one revolution, for an elliptic one the semi-major
+    axis, and for the two-frequency orbit of a dual rotor it follows the beat.  The largest value
+    of the envelope is the largest radius of the trace exactly (:attr:`RunUp.peak_amplitude`).
+    Longer windows (for example the common period of the two frequencies, 5 revolutions at
+    :math:`r_u = 1.2`, see :func:`msds.solvers.harmonic.orbit_window`) smooth the beat away at the
+    price of resolution: the envelope becomes a staircase as wide as the window.
 
     Returns
     -------
-    (centres, amplitude)
-        ``centres`` (n_points,) in rad/s (or s at constant speed) and
-        ``amplitude`` (..., n_points) in m.
+    Envelope
     """
-    from .harmonic import orbit_window
-
-    v.positive("n_points", n_points)
-    if revolutions is None:
-        revolutions = 1 if speed_ratio in (None, 1.0) else orbit_window(speed_ratio)
     v.positive("revolutions", revolutions)
-    t, s = result.t, result.speed
+    if result.phase is None:
+        raise v.ParameterError("result has no phase (build it with msds.solvers.runup.transient)")
     r = result.radius
-    const = np.ptp(s) == 0
-    axis = t if const else s
-    centres = np.linspace(axis[0], axis[-1], int(n_points))
-    tc = centres if const else np.interp(centres, s, t)
-    sc = np.interp(tc, t, s)
-    half = np.where(sc > 0, np.pi * revolutions / np.maximum(sc, 1e-300), np.inf)
-    half = np.minimum(half, 0.05 * (t[-1] - t[0]) + 0.5 * (t[1] - t[0]))
-    lo = np.searchsorted(t, tc - half, side="left")
-    hi = np.maximum(np.searchsorted(t, tc + half, side="right"), lo + 1)
-    out = np.empty(r.shape[:-1] + (centres.size,))
-    for k in range(centres.size):
-        out[..., k] = r[..., lo[k]:hi[k]].max(axis=-1)
-    return centres, out
+    starts, ends, centre = window_centres(result.t, result.speed, result.phase, revolutions)
+    amp = np.maximum.reduceat(r, starts, axis=-1)
+    # The instant of each window's maximum: argmax within each window (windows are contiguous).
+    idx = np.empty(r.shape[:-1] + (starts.size,), dtype=np.int64)
+    for w, (a, b) in enumerate(zip(starts, ends)):
+        idx[..., w] = a + np.argmax(r[..., a:b], axis=-1)
+    axis = result.t if np.ptp(result.speed) == 0 else result.speed
+    return Envelope(centre, amp, axis[idx], float(revolutions))
 
 
 def _load_history(rotor, unbalances, th, speed_start, alpha, forcing):
@@ -206,9 +371,167 @@ def _load_history(rotor, unbalances, th, speed_start, alpha, forcing):
     return np.array(coefs).T, np.array(patterns).T
 
 
+def _sleeve_low_rank(red, fb):
+    """The sleeve stiffness as low-rank terms: modal K_j = U_j S_j U_j^T (rank <= 4 per element).
+
+    Returns ``(U, V, f)``: ``U`` (r, nu) and ``V = S U^T`` (nu, r) stacked over the sleeves, and the
+    factor of each column per sample ``f`` (B, nu), so that ``sum_j f_j K_j eta = ((eta U) * f) V``.
+    """
+    r = red.basis.shape[1]
+    Us, Vs = [], []
+    for Kj in red.K_sleeves:
+        lam, U = np.linalg.eigh(Kj)
+        keep = np.abs(lam) > 1e-12 * max(np.abs(lam).max(), 1e-300)
+        Us.append(U[:, keep])
+        Vs.append((U[:, keep] * lam[keep]).T)
+    if not Us:
+        return np.zeros((r, 0)), np.zeros((0, r)), np.zeros((fb.shape[0], 0))
+    return (np.concatenate(Us, axis=1), np.concatenate(Vs, axis=0),
+            np.repeat(fb, [u.shape[1] for u in Us], axis=1))
+
+
+def _march_rk4(red, low_rank, F, wh, z, out, h, n_steps, progress):
+    """Classical RK4 on the reduced system (the reference method).  Returns the (n_t, B, 2) traces and the state."""
+    r = red.basis.shape[1]
+    U_all, V_all, f_cols = low_rank
+    nu = U_all.shape[1]
+    # One GEMM per stage: [eta | eta_dot] @ W = [eta K_base + eta_dot C, eta_dot G, eta U_j].
+    # Row-vector form, hence the transposes.
+    W = np.zeros((2 * r, 2 * r + nu))
+    W[:r, :r] = red.K_base.T
+    W[r:, :r] = red.C.T
+    W[r:, r:2 * r] = red.G.T  # eta_dot @ G^T = (G eta_dot)^T; G is skew
+    W[:r, 2 * r:] = U_all
+
+    def acc(j, z):
+        cols = z @ W
+        a = F[j] - cols[:, :r] - wh[j] * cols[:, r:2 * r]
+        if nu:
+            a -= (f_cols * cols[:, 2 * r:]) @ V_all
+        return a
+
+    xy = np.empty((n_steps + 1, z.shape[0], 2))
+    xy[0] = z[:, :r] @ out
+    every = max(1, n_steps // 50)
+    for k in range(n_steps):
+        if progress is not None and k % every == 0:
+            progress(k / n_steps)
+        j = 2 * k
+        v1 = z[:, r:]
+        a1 = acc(j, z)
+        z2 = np.concatenate([z[:, :r] + h / 2 * v1, v1 + h / 2 * a1], axis=1)
+        a2 = acc(j + 1, z2)
+        v2 = z2[:, r:]
+        z3 = np.concatenate([z[:, :r] + h / 2 * v2, v1 + h / 2 * a2], axis=1)
+        a3 = acc(j + 1, z3)
+        v3 = z3[:, r:]
+        z4 = np.concatenate([z[:, :r] + h * v3, v1 + h * a3], axis=1)
+        a4 = acc(j + 2, z4)
+        z = z + (h / 6) * np.concatenate([v1 + 2 * v2 + 2 * v3 + z4[:, r:], a1 + 2 * a2 + 2 * a3 + a4], axis=1)
+        xy[k + 1] = z[:, :r] @ out
+    return xy, z
+
+
+def _phi_functions(A, k_max=3):
+    r"""``[exp(A), phi_1(A), ..., phi_k(A)]`` from one exponential of an augmented block matrix.
+
+    With ``Z = [[A, I, 0, ..], [0, 0, I, ..], ..]`` (block size n, k_max + 1 block rows),
+    ``expm(Z)``'s first block row is ``[e^A, phi_1(A), ..., phi_k(A)]``, where
+    :math:`\varphi_k(A) = \int_0^1 e^{(1-s)A} s^{k-1}/(k-1)!\,ds` (Saad 1992; Al-Mohy and Higham 2011).
+    """
+    n = A.shape[0]
+    Z = np.zeros(((k_max + 1) * n, (k_max + 1) * n))
+    Z[:n, :n] = A
+    for i in range(k_max):
+        Z[i * n:(i + 1) * n, (i + 1) * n:(i + 2) * n] = np.eye(n)
+    E = sla.expm(Z)[:n]
+    return [E[:, i * n:(i + 1) * n] for i in range(k_max + 1)]
+
+
+def _etd_matrices(red, h):
+    """The constant matrices of one Krogstad ETD4 step of size ``h`` (row-vector form)."""
+    r = red.basis.shape[1]
+    K1 = red.K_base + red.K_sleeves.sum(axis=0)
+    L = np.block([[np.zeros((r, r)), np.eye(r)], [-K1, -red.C]])
+    e_h, p1, p2, p3 = _phi_functions(h * L)
+    e_2, q1, q2, _ = _phi_functions(0.5 * h * L)
+    # u @ M.T applies M; N has a zero upper half, so only the lower-half columns of the phi matrices act on it.
+    return {"E": e_h.T, "E2": e_2.T, "A1": (0.5 * h * q1[:, r:]).T, "B2": (h * q2[:, r:]).T,
+            "C1": (h * p1[:, r:]).T, "C2": (2 * h * p2[:, r:]).T, "b1": (h * (p1 - 3 * p2 + 4 * p3)[:, r:]).T,
+            "b2": (h * (2 * p2 - 4 * p3)[:, r:]).T, "b4": (h * (4 * p3 - p2)[:, r:]).T}
+
+
+def _etd_step(m, nl, z, j):
+    """One Krogstad step from ``z`` at half-step index ``j`` (``nl(j, u)`` is the explicit part)."""
+    Nu = nl(j, z)
+    a = z @ m["E2"] + Nu @ m["A1"]
+    Na = nl(j + 1, a)
+    b = a + (Na - Nu) @ m["B2"]
+    Nb = nl(j + 1, b)
+    zE = z @ m["E"]
+    c = zE + Nu @ m["C1"] + (Nb - Nu) @ m["C2"]
+    Nc = nl(j + 2, c)
+    return zE + Nu @ m["b1"] + (Na + Nb) @ m["b2"] + Nc @ m["b4"]
+
+
+def _etd_explicit(red, low_rank, F, wh):
+    """The explicit part ``N(j, u)``: forcing, gyroscopic and sleeve-perturbation terms (lower half)."""
+    r = red.basis.shape[1]
+    U_all, V_all, f_cols = low_rank
+    Gt = red.G.T
+    fm1 = f_cols - 1.0
+
+    def nl(j, u):
+        g = F[j] - wh[j] * (u[:, r:] @ Gt)
+        if U_all.shape[1]:
+            g = g - ((u[:, :r] @ U_all) * fm1) @ V_all
+        return g
+
+    return nl
+
+
+def etd_growth(red: ReducedRotor, h, factors, speeds):
+    """Largest spectral radius of the free (unforced) one-step map of :func:`_march_etd` over the
+    rows of ``factors`` and the reference speeds ``speeds`` (held constant over the step); <= 1 is stable."""
+    r = red.basis.shape[1]
+    m = _etd_matrices(red, h)
+    rho = 0.0
+    for row in np.atleast_2d(factors):
+        low = _sleeve_low_rank(red, np.repeat(row[None, :], 2 * r, axis=0))
+        for w in np.atleast_1d(speeds):
+            nl = _etd_explicit(red, low, np.zeros((3, r)), np.full(3, float(w)))
+            T = _etd_step(m, nl, np.eye(2 * r), 0)
+            rho = max(rho, float(np.max(np.abs(np.linalg.eigvals(T)))))
+    return rho
+
+
+def _march_etd(red, low_rank, F, wh, z, out, h, n_steps, progress):
+    r"""Exponential RK4 (Krogstad 2005) on the reduced system; returns the (n_t, B, 2) traces and the state.
+
+    The nominal, non-rotating linear part :math:`L = [[0, I], [-K(1), -C]]` (every sleeve factor 1, the
+    bearing damping) is integrated exactly through :math:`e^{hL}` and the :math:`\varphi_k(hL)`; the rest,
+    :math:`N = [0;\, F(t) - \omega(t) G\dot\eta - \sum_j (f_j - 1) K_j \eta]`, explicitly with
+    Krogstad's fourth-order stages.  Stiff, heavily damped modes therefore cost nothing in step size;
+    the step is set by the forcing, and checked for the stability of the explicit part (:func:`etd_growth`).
+    """
+    r = red.basis.shape[1]
+    m = _etd_matrices(red, h)
+    nl = _etd_explicit(red, low_rank, F, wh)
+    xy = np.empty((n_steps + 1, z.shape[0], 2))
+    xy[0] = z[:, :r] @ out
+    every = max(1, n_steps // 50)
+    for k in range(n_steps):
+        if progress is not None and k % every == 0:
+            progress(k / n_steps)
+        z = _etd_step(m, nl, z, 2 * k)
+        xy[k + 1] = z[:, :r] @ out
+    return xy, z
+
+
 def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0, t_end=None, speed_end=None,
-              factors=None, disc="disc1", forcing="exact", initial="rest", steps_per_period=20, cutoff=1.5,
-              n_modes=20, reduced=None, dt=None, static_correction=None, initial_state=None, progress=None):
+              factors=None, disc=None, forcing="exact", initial="rest", steps_per_period=None, cutoff=1.5,
+              n_modes=N_MODES, reduced=None, dt=None, static_correction=None, initial_state=None, progress=None,
+              max_steps=2_000_000, max_memory=2 * 2**30, method="etd"):
     r"""Integrate :math:`M\ddot q + (C + \omega_L(t) G_\Sigma)\dot q + K q = F(t)` for a batch of samples.
 
     Parameters
@@ -223,8 +546,8 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
         Duration (s) or final inner speed (rad/s, needs ``alpha > 0``); give one.
     factors : array_like (..., n_sleeves), optional
         Sleeve stiffness factors, one row per sample (see :meth:`AssembledRotor.stiffness`).
-    disc : str
-        Output disc.
+    disc : str, optional
+        Output disc (default: the model's first disc).
     forcing : {"exact", "paper"}
         The exact run-up force (default) or Eq. (3) as printed.
     initial : {"rest", "steady"}
@@ -234,8 +557,16 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
         (projected mass-orthogonally on the basis).
     progress : callable, optional
         Called as ``progress(fraction)`` about 50 times during the march (0 < fraction <= 1).
-    steps_per_period : float
-        Time steps per period of the largest excitation frequency (default 20).
+    method : {"etd", "rk4"}
+        ``"etd"`` (default): exponential fourth-order Runge-Kutta (Krogstad), the nominal linear part
+        exact, so damping and stiff modes do not limit the step.  ``"rk4"``: classical RK4 with a step
+        inside its stability region (:func:`stable_step`), the reference method.
+    max_steps, max_memory : int
+        Refuse (ParameterError, with the estimate) a march of more time steps or whose traces
+        need more bytes than these.
+    steps_per_period : float, optional
+        Time steps per period of the largest excitation frequency (default
+        :data:`ETD_STEPS_PER_PERIOD` for ``"etd"``, 20 for ``"rk4"``).
     cutoff : float
         Keep Ritz modes up to ``cutoff`` times the largest excitation frequency
         (``numpy.inf`` keeps all: exact).
@@ -265,7 +596,9 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
     v.choice("forcing", forcing, ("exact", "paper"))
     v.choice("initial", initial, ("rest", "steady"))
     v.choice("static_correction", static_correction, ("basis", None))
-    v.positive("steps_per_period", steps_per_period)
+    v.choice("method", method, ("etd", "rk4"))
+    if steps_per_period is not None:
+        v.positive("steps_per_period", steps_per_period)
     if not (isinstance(cutoff, (int, float)) and cutoff > 0):  # numpy.inf allowed: keep every mode
         raise v.ParameterError(f"cutoff must be > 0 (numpy.inf keeps every mode), got {cutoff!r}")
     if (t_end is None) == (speed_end is None):
@@ -277,6 +610,9 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
             raise v.ParameterError(f"speed_end must be > speed_start={speed_start!r}, got {speed_end!r}")
         t_end = (speed_end - speed_start) / alpha
     v.positive("t_end", t_end)
+    if not rotor.disc_names:
+        raise v.ParameterError("the model has no disc to report (the output disc)")
+    disc = rotor.disc_names[0] if disc is None else disc
     di = rotor.disc_index(disc)
     w_max = max((speed_start + alpha * t_end) * max(rotor.speed_ratios.max(), 1.0), 1.0)
     if reduced is None:
@@ -285,16 +621,6 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
         red = reduce(rotor, max_frequency=cutoff * w_max, n_modes=n_modes, static_discs=static)
     else:
         red = reduced
-    wr = red.frequencies.max()
-    if dt is None:
-        dt = min(2 * np.pi / (w_max * steps_per_period), 2.0 / wr)
-    else:
-        v.positive("dt", dt)
-        if dt * wr > 2.78:  # RK4 is stable on the imaginary axis up to |h w| = 2.83
-            raise v.ParameterError(f"dt must be <= {2.78 / wr:.4g} s for RK4 stability with the retained modes "
-                                   f"(highest {wr:.4g} rad/s), got {dt!r}")
-    n_steps = int(np.ceil(t_end / dt - 1e-9))
-    dt = t_end / n_steps
     f = None if factors is None else np.asarray(factors, dtype=float)
     if f is not None:
         if f.shape[-1:] != (len(rotor.sleeve_names),):
@@ -302,39 +628,21 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
         v.positive("factors", f)
     batch = () if f is None else f.shape[:-1]
     fb = np.ones((1, len(rotor.sleeve_names))) if f is None else f.reshape(-1, f.shape[-1])
-    B, r = fb.shape[0], red.basis.shape[1]
-
-    # One GEMM per stage: [eta | eta_dot] @ W = [eta K_base + eta_dot C, eta_dot G, eta U_j], where the modal
-    # stiffness of sleeve span j is K_j = U_j S_j U_j^T (rank <= 4).  Row-vector form, hence the transposes.
-    Us, Vs = [], []
-    for Kj in red.K_sleeves:
-        lam, U = np.linalg.eigh(Kj)
-        keep = np.abs(lam) > 1e-12 * max(np.abs(lam).max(), 1e-300)
-        Us.append(U[:, keep])
-        Vs.append((U[:, keep] * lam[keep]).T)
-    ranks = [u.shape[1] for u in Us]
-    U_all = np.concatenate(Us, axis=1) if Us else np.zeros((r, 0))
-    V_all = np.concatenate(Vs, axis=0) if Vs else np.zeros((0, r))
-    nu = U_all.shape[1]
-    W = np.zeros((2 * r, 2 * r + nu))
-    W[:r, :r] = red.K_base.T
-    W[r:, :r] = red.C.T
-    W[r:, r:2 * r] = red.G.T  # eta_dot @ G^T = (G eta_dot)^T; G is skew
-    W[:r, 2 * r:] = U_all
-    f_cols = np.repeat(fb, ranks, axis=1) if Us else np.zeros((B, 0))
-
+    dt, n_steps = time_grid(red, speed_start=speed_start, alpha=alpha, t_end=t_end, factors=fb, method=method,
+                            steps_per_period=steps_per_period, dt=dt)
+    B = fb.shape[0]
+    need = 16 * B * (n_steps + 1)  # the x, y traces of every sample, bytes
+    if n_steps > max_steps or need > max_memory:
+        raise v.ParameterError(
+            f"the run-up needs {n_steps} time steps and {need / 2**30:.2f} GiB for {B} traces (limits: max_steps="
+            f"{max_steps}, max_memory={max_memory / 2**30:.2f} GiB); shorten it, raise alpha, or raise the limits")
+    r = red.basis.shape[1]
+    low_rank = _sleeve_low_rank(red, fb)
     th = np.linspace(0.0, t_end, 2 * n_steps + 1)  # half-step grid
     wh = speed_start + alpha * th
     coefs, patterns = _load_history(rotor, unbalances, th, speed_start, alpha, forcing)
     F = coefs @ (patterns.T @ red.basis)  # modal forcing on the half-step grid (n_half, r)
     rows = rotor.disc_dofs[di]
-
-    def acc(j, z):
-        cols = z @ W
-        a = F[j] - cols[:, :r] - wh[j] * cols[:, r:2 * r]
-        if nu:
-            a -= (f_cols * cols[:, 2 * r:]) @ V_all
-        return a
 
     z = np.zeros((B, 2 * r))  # [eta, eta_dot]
     if initial == "steady" and speed_start > 0:
@@ -353,27 +661,8 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
         Mphi = rotor.M @ red.basis
         z[:, :r] = q0 @ Mphi
         z[:, r:] = v0 @ Mphi
-    out = red.basis[rows].T  # (r, 2)
-    xy = np.empty((n_steps + 1, B, 2))
-    xy[0] = z[:, :r] @ out
-    h = dt
-    every = max(1, n_steps // 50)
-    for k in range(n_steps):
-        if progress is not None and k % every == 0:
-            progress(k / n_steps)
-        j = 2 * k
-        v1 = z[:, r:]
-        a1 = acc(j, z)
-        z2 = np.concatenate([z[:, :r] + h / 2 * v1, v1 + h / 2 * a1], axis=1)
-        a2 = acc(j + 1, z2)
-        v2 = z2[:, r:]
-        z3 = np.concatenate([z[:, :r] + h / 2 * v2, v1 + h / 2 * a2], axis=1)
-        a3 = acc(j + 1, z3)
-        v3 = z3[:, r:]
-        z4 = np.concatenate([z[:, :r] + h * v3, v1 + h * a3], axis=1)
-        a4 = acc(j + 2, z4)
-        z = z + (h / 6) * np.concatenate([v1 + 2 * v2 + 2 * v3 + z4[:, r:], a1 + 2 * a2 + 2 * a3 + a4], axis=1)
-        xy[k + 1] = z[:, :r] @ out
+    march = _march_rk4 if method == "rk4" else _march_etd
+    xy, z = march(red, low_rank, F, wh, z, red.basis[rows].T, dt, n_steps, progress)
     if progress is not None:
         progress(1.0)
     xs = np.ascontiguousarray(xy[:, :, 0].T)
@@ -383,7 +672,7 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
     t = np.linspace(0.0, t_end, n_steps + 1)
     shape = batch + (n_steps + 1,)
     return RunUp(t, speed_start + alpha * t, xs.reshape(shape), ys.reshape(shape), float(dt), int(r), disc,
-                 z.reshape(batch + (2 * r,)))
+                 z.reshape(batch + (2 * r,)), speed_start * t + 0.5 * alpha * t * t)
 
 
 def runup(rotor: AssembledRotor, unbalances, *, speed_start=0.0, speed_end=1500.0, alpha=500.0, **kw):

@@ -43,9 +43,18 @@ def evaluate(f, x, executor=None, chunks=None, progress=None):
     return np.concatenate([np.asarray(p) for p in executor.map(f, parts)], axis=0)
 
 
-def lambda_metrics(nominal, lower, upper):
-    """``(pointwise, peak)`` uncertain degrees of Eq. (22)."""
+def lambda_metrics(nominal, lower, upper, *, signed=False):
+    r"""``(pointwise, peak)`` uncertain degrees of Eq. (22).
+
+    For an amplitude (``signed=False``) :math:`Z` is its largest value over the abscissa.  For a
+    signed signal such as :math:`x(t)` (``signed=True``) :math:`Z` is the largest :math:`|x|`; its
+    bounds are those of :math:`|x|` implied by :math:`[\underline x, \bar x]` at each instant
+    (the upper bound :math:`\max(|\underline x|, |\bar x|)`, the lower one 0 where the interval holds 0).
+    """
     nominal, lower, upper = (np.asarray(a, dtype=float) for a in (nominal, lower, upper))
+    if signed:
+        nominal, lower, upper = (np.abs(nominal), np.maximum(np.maximum(lower, -upper), 0.0),
+                                 np.maximum(np.abs(lower), np.abs(upper)))
     dz = np.maximum(nominal - lower, upper - nominal)
     with np.errstate(divide="ignore", invalid="ignore"):
         pointwise = np.where(np.abs(nominal) > 0, dz / np.abs(nominal), 0.0)
@@ -72,7 +81,7 @@ class IntervalResult:
     Attributes
     ----------
     nominal, lower, upper : ndarray
-        Response at the midpoint and its bounds (output shape).
+        Response at the midpoint and its bounds (output shape), by the selected bounding method.
     lambda_pointwise : ndarray
     lambda_max, lambda_peak : float
     evaluations : int
@@ -81,6 +90,9 @@ class IntervalResult:
         e.g. "chebyshev tensor n=4 m=5, bounds=scan".
     surrogate : object
         The fitted surrogate (callable on normalised points).
+    alternatives : dict
+        Bounds by every bounding method computed on the same surrogate:
+        ``{"scan": {"lower", "upper", "lambda_peak", "lambda_max"}, "inclusion": {...}}``.
     """
 
     nominal: np.ndarray
@@ -92,15 +104,20 @@ class IntervalResult:
     evaluations: int
     method: str
     surrogate: object = None
+    alternatives: dict = None
 
     def to_dict(self):
-        return {"nominal": self.nominal.tolist(), "lower": self.lower.tolist(), "upper": self.upper.tolist(),
-                "lambda_max": self.lambda_max, "lambda_peak": self.lambda_peak, "evaluations": self.evaluations,
-                "method": self.method}
+        out = {"nominal": self.nominal.tolist(), "lower": self.lower.tolist(), "upper": self.upper.tolist(),
+               "lambda_max": self.lambda_max, "lambda_peak": self.lambda_peak, "evaluations": self.evaluations,
+               "method": self.method}
+        if self.alternatives:
+            out["lambda_by_bounds"] = {k: {"lambda_peak": a["lambda_peak"], "lambda_max": a["lambda_max"]}
+                                       for k, a in self.alternatives.items()}
+        return out
 
 
 def interval_analysis(f, r, *, order=4, points=None, grid="tensor", level=None, bounds="scan", executor=None,
-                      scan_max_points=5000, progress=None):
+                      scan_max_points=5000, progress=None, signed=False):
     """Chebyshev interval analysis of ``f`` over [-1, 1]^r.
 
     Parameters
@@ -115,7 +132,11 @@ def interval_analysis(f, r, *, order=4, points=None, grid="tensor", level=None, 
         Tensor Gauss-Chebyshev (Eq. 18-21) or Smolyak sparse grid (``level``, default 2).
     bounds : {"scan", "inclusion"}
         Scan the surrogate on a dense grid with the vertices, or the Chebyshev
-        inclusion function (tensor only; guaranteed for the surrogate, but wider).
+        inclusion function (tensor only; guaranteed for the surrogate, but wider).  Both are
+        computed on a tensor grid (``IntervalResult.alternatives``); this selects the reported one.
+    signed : bool
+        The response is a signed signal (e.g. :math:`x(t)`): :math:`\lambda` on the peak uses
+        :math:`|x|` (see :func:`lambda_metrics`).
     executor : concurrent.futures.Executor, optional
     progress : callable, optional
         Passed on to ``f`` (see :func:`evaluate`), e.g. to drive a progress bar.
@@ -139,30 +160,35 @@ def interval_analysis(f, r, *, order=4, points=None, grid="tensor", level=None, 
     else:
         s = fit_sparse(Yc, X, r, level)
         method = f"chebyshev sparse level={level}"
-    if bounds == "inclusion":
-        if grid != "tensor":
-            raise v.ParameterError("bounds='inclusion' needs grid='tensor'")
-        lo, hi = s.inclusion_bounds()
-    else:
-        lo, hi = surrogate_bounds(s, scan_points(r, max_points=scan_max_points))
-    # The nominal is a computed point: the bounds contain it by definition.
-    lo, hi = np.minimum(lo, nominal), np.maximum(hi, nominal)
-    pw, pk = lambda_metrics(nominal, lo, hi)
-    return IntervalResult(nominal, lo, hi, pw, float(np.max(pw)), pk, len(X) + 1, f"{method}, bounds={bounds}", s)
+    if bounds == "inclusion" and grid != "tensor":
+        raise v.ParameterError("bounds='inclusion' needs grid='tensor'")
+    found = {"scan": surrogate_bounds(s, scan_points(r, max_points=scan_max_points))}
+    if grid == "tensor":
+        found["inclusion"] = s.inclusion_bounds()
+    alternatives = {}
+    for name, (lo, hi) in found.items():
+        # The nominal is a computed point: the bounds contain it by definition.
+        lo, hi = np.minimum(lo, nominal), np.maximum(hi, nominal)
+        pw, pk = lambda_metrics(nominal, lo, hi, signed=signed)
+        alternatives[name] = {"lower": lo, "upper": hi, "lambda_pointwise": pw, "lambda_peak": pk,
+                              "lambda_max": float(np.max(pw))}
+    a = alternatives[bounds]
+    return IntervalResult(nominal, a["lower"], a["upper"], a["lambda_pointwise"], a["lambda_max"], a["lambda_peak"],
+                          len(X) + 1, f"{method}, bounds={bounds}", s, alternatives)
 
 
-def scan_model(f, r, *, per_dim=5, executor=None):
+def scan_model(f, r, *, per_dim=5, executor=None, signed=False):
     """Reference bounds by scanning the full model on a grid of per_dim**r points with the vertices."""
     v.in_range("per_dim", per_dim, 2, 1000)
     X = scan_points(r, per_dim=per_dim)
     Y = evaluate(f, np.vstack([X, np.zeros((1, r))]), executor)
     nominal = Y[-1]
     lo, hi = Y[:-1].min(axis=0), Y[:-1].max(axis=0)
-    pw, pk = lambda_metrics(nominal, lo, hi)
+    pw, pk = lambda_metrics(nominal, lo, hi, signed=signed)
     return IntervalResult(nominal, lo, hi, pw, float(np.max(pw)), pk, len(X) + 1, f"scan {per_dim}^{r} + vertices")
 
 
-def monte_carlo(f, r, *, n=200, seed=0, executor=None):
+def monte_carlo(f, r, *, n=200, seed=0, executor=None, signed=False):
     """Inner bounds from ``n`` uniform random samples plus the vertices (fixed seed)."""
     v.in_range("n", n, 1, 10**7)
     rng = np.random.default_rng(seed)
@@ -170,11 +196,11 @@ def monte_carlo(f, r, *, n=200, seed=0, executor=None):
     Y = evaluate(f, X, executor)
     nominal = Y[-1]
     lo, hi = Y.min(axis=0), Y.max(axis=0)
-    pw, pk = lambda_metrics(nominal, lo, hi)
+    pw, pk = lambda_metrics(nominal, lo, hi, signed=signed)
     return IntervalResult(nominal, lo, hi, pw, float(np.max(pw)), pk, len(X), f"monte carlo n={n} seed={seed}")
 
 
-def narrower(result: IntervalResult, scale, *, scan_max_points=5000):
+def narrower(result: IntervalResult, scale, *, scan_max_points=5000, signed=False):
     """Bounds for a narrower box, reusing ``result``'s surrogate: the box [-scale, scale]^r, 0 < scale <= 1.
 
     With the uncertain degree as the interval variable, a surrogate built on degree
@@ -188,6 +214,6 @@ def narrower(result: IntervalResult, scale, *, scan_max_points=5000):
     r = s.r if hasattr(s, "r") else s.d
     lo, hi = surrogate_bounds(s, scale * scan_points(r, max_points=scan_max_points))
     lo, hi = np.minimum(lo, result.nominal), np.maximum(hi, result.nominal)
-    pw, pk = lambda_metrics(result.nominal, lo, hi)
+    pw, pk = lambda_metrics(result.nominal, lo, hi, signed=signed)
     return IntervalResult(result.nominal, lo, hi, pw, float(np.max(pw)), pk, 0, result.method + f", sub-box {scale:g}",
                           s)

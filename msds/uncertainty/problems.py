@@ -10,6 +10,17 @@ the uncertain parameters (``variables``):
 * ``"shared"``: one interference interval shared by all three fits (r = 1).
 * ``"stiffness"``: the paper's Eq. (15) read directly: each sleeve span's stiffness
   :math:`K_j \in K_c[1-\beta, 1+\beta]` (r = 3).
+
+Two readings of what Eq. (17) expands for a run-up (``target``):
+
+* ``"envelope"``: the envelope of disc 1's trace (largest radius per window of ``revolutions``
+  reference revolutions, :func:`msds.solvers.runup.envelope`), shape (N, n_windows);
+* ``"trace"``: the displacement :math:`x(t)` itself at every time step, shape (N, n_t);
+* ``"peak"``: the largest radius of the trace, shape (N,).
+
+Every sample of one problem shares the Ritz basis of the nominal rotor and the time step, so a
+sample's response is the same whichever batch (or executor chunk) computes it, and the same as
+:func:`msds.solvers.runup.runup` with the sample's factors on the nominal rotor.
 """
 
 from __future__ import annotations
@@ -22,14 +33,15 @@ from .. import _validate as v
 from ..fe import assemble
 from ..fe.assembly import sleeve_stiffness
 from ..fit import STIFFNESS_MODELS
-from ..presets.paper_rotor import paper_model
+from ..presets.paper_rotor import paper_model, paper_stiffness
 from ..solvers.harmonic import steady_state, unbalance_set
-from ..solvers.runup import envelope, runup
-from .intervals import uncertain
+from ..solvers.runup import N_MODES, envelope, reduce, runup, time_grid, window_centres
+from .intervals import uncertain, vertices
 
-__all__ = ["VARIABLES", "RotorProblem"]
+__all__ = ["VARIABLES", "TARGETS", "RotorProblem"]
 
 VARIABLES = ("fits", "shared", "stiffness")
+TARGETS = ("envelope", "trace", "peak")
 
 
 @dataclass(frozen=True)
@@ -39,20 +51,29 @@ class RotorProblem:
     Parameters
     ----------
     response : {"runup", "steady"}
-        ``"runup"`` returns the disc-1 envelope against inner speed, shape
-        (N, n_points); ``"steady"`` the steady amplitude Z at ``speed``, shape (N,).
+        ``"runup"``: disc 1's run-up, expanded as ``target``; ``"steady"``: the steady amplitude
+        Z (largest radius of the orbit) at ``speed``, shape (N,).
+    target : {"envelope", "trace", "peak"}
+        What a run-up returns (see the module docstring).
     variables : {"fits", "shared", "stiffness"}
     degree : float
         Uncertain degree :math:`\\beta` of the interference (or of the stiffness), in (0, 1).
-    delta : float
-        Nominal interference :math:`\\delta_c`, m.
-    stiffness_model : str
-        Sleeve stiffness model (see :mod:`msds.fit`); ``stiffness_options`` are passed on
-        (e.g. ``(("section", "pi/4"),)``).
+    delta : float, optional
+        Nominal interference :math:`\\delta_c`, m (default: the preset's, 0.015 mm).
+    stiffness_model : str, optional
+        Sleeve stiffness model (see :mod:`msds.fit`); default: the preset's calibrated reading
+        (:func:`msds.presets.paper_rotor.paper_stiffness`: Eq. 13 as printed).  ``stiffness_options``
+        are passed on (e.g. ``(("section", "pi/4"),)``); with the default model, the preset's options.
     unbalance : tuple of str
         Unbalanced discs (each disc's own mass at ``eccentricity``, m).
+    disc : str
+        Output disc.
     speed_ratio : float
-    alpha, speed_start, speed_end, n_points : run-up settings (rad/s^2, rad/s, rad/s, -)
+    alpha, speed_start, speed_end : run-up settings (rad/s^2, rad/s, rad/s)
+    revolutions : float
+        Envelope window in reference revolutions (``target="envelope"``).
+    n_modes : int
+        Ritz modes of the run-up basis.
     speed : float
         Steady-state inner speed, rad/s.
     overrides : tuple of (name, value)
@@ -62,8 +83,8 @@ class RotorProblem:
     response: str = "runup"
     variables: str = "fits"
     degree: float = 0.6
-    delta: float = 1.5e-5
-    stiffness_model: str = "contracted"
+    delta: float = None
+    stiffness_model: str = None
     stiffness_options: tuple = ()
     unbalance: tuple = ("disc2", "disc3")
     eccentricity: float = 2e-5
@@ -71,22 +92,37 @@ class RotorProblem:
     alpha: float = 500.0
     speed_start: float = 0.0
     speed_end: float = 1500.0
-    n_points: int = 300
+    target: str = "envelope"
+    revolutions: float = 1.0
+    n_modes: int = N_MODES
+    disc: str = "disc1"
     speed: float = 580.0
     overrides: tuple = field(default=())
 
     def __post_init__(self):
         v.choice("response", self.response, ("runup", "steady"))
         v.choice("variables", self.variables, VARIABLES)
+        v.choice("target", self.target, TARGETS)
         v.in_range("uncertain degree", self.degree, 0.0, 1.0, low_open=True, high_open=True)
-        v.positive("delta", self.delta)
+        if self.stiffness_model is None:
+            st = paper_stiffness()
+            object.__setattr__(self, "stiffness_model", st.pop("stiffness_model"))
+            object.__setattr__(self, "stiffness_options", tuple(sorted({**st, **dict(self.stiffness_options)}.items())))
         v.choice("stiffness_model", self.stiffness_model, STIFFNESS_MODELS)
+        if self.delta is None:
+            object.__setattr__(self, "delta", float(self.model().sleeves[0].interference))
+        v.positive("delta", self.delta)
         v.nonnegative("eccentricity", self.eccentricity)
         v.positive("speed_ratio", self.speed_ratio)
+        if not self.unbalance:
+            raise v.ParameterError("unbalance must name at least one disc")
         if self.response == "runup":
             v.positive("alpha", self.alpha)
+            v.nonnegative("speed_start", self.speed_start)
             if not self.speed_end > self.speed_start:
                 raise v.ParameterError(f"speed_end must be > speed_start={self.speed_start!r}, got {self.speed_end!r}")
+            v.positive("revolutions", self.revolutions)
+            v.in_range("n_modes", self.n_modes, 1, 10000)
         else:
             v.positive("speed", self.speed)
 
@@ -96,7 +132,7 @@ class RotorProblem:
         return 1 if self.variables == "shared" else 3
 
     def model(self):
-        return paper_model(dict(self.overrides)).with_speed_ratio(self.speed_ratio)
+        return paper_model(dict(self.overrides)).with_speed_ratio(self.speed_ratio, shaft="outer")
 
     def rotor(self):
         """The nominal assembled rotor (all fits at ``delta``)."""
@@ -115,10 +151,9 @@ class RotorProblem:
             return 1.0 + self.degree * x
         m = self.model()
         d = self.delta * (1.0 + self.degree * (x if self.variables == "fits" else np.repeat(x, 3, axis=1)))
-        ki = np.stack([sleeve_stiffness(m, self.stiffness_model, interference=list(row), **dict(self.stiffness_options))
-                       for row in d])
-        k0 = sleeve_stiffness(m, self.stiffness_model, interference=[self.delta] * len(m.sleeves),
-                              **dict(self.stiffness_options))
+        opts = dict(self.stiffness_options)
+        ki = np.stack([sleeve_stiffness(m, self.stiffness_model, interference=list(row), **opts) for row in d])
+        k0 = sleeve_stiffness(m, self.stiffness_model, interference=[self.delta] * len(m.sleeves), **opts)
         return ki / k0
 
     def intervals(self):
@@ -126,19 +161,47 @@ class RotorProblem:
         mid = 1.0 if self.variables == "stiffness" else self.delta
         return [uncertain(mid, self.degree)] * self.r
 
+    def unbalances(self, rotor):
+        return unbalance_set(rotor, self.unbalance, self.eccentricity)
+
+    def reduced(self):
+        """The nominal rotor's Ritz reduction (``n_modes`` lowest modes), shared by every sample."""
+        return reduce(self.rotor(), max_frequency=0.0, n_modes=self.n_modes)
+
+    def run(self, x, progress=None):
+        """The run-ups (:class:`~msds.solvers.runup.RunUp`) at normalised samples ``x`` (N, r)."""
+        red = self.reduced()
+        return runup(red.rotor, self.unbalances(red.rotor), speed_start=self.speed_start, speed_end=self.speed_end,
+                     alpha=self.alpha, factors=self.factors(x), disc=self.disc, reduced=red, progress=progress)
+
+    def time(self):
+        """Time steps (s) and reference speeds (rad/s) of the run-ups, as :func:`run` computes them."""
+        red = self.reduced()
+        t_end = (self.speed_end - self.speed_start) / self.alpha
+        box = self.factors(vertices(self.r))
+        dt, n = time_grid(red, speed_start=self.speed_start, alpha=self.alpha, t_end=t_end, factors=box)
+        t = np.linspace(0.0, t_end, n + 1)
+        return t, self.speed_start + self.alpha * t
+
     def axis(self):
-        """The abscissa of a run-up response (inner speed, rad/s) or None."""
-        if self.response != "runup":
+        """The abscissa of a run-up response: inner speed, rad/s (window centres or time steps), or None."""
+        if self.response != "runup" or self.target == "peak":
             return None
-        return np.linspace(self.speed_start, self.speed_end, self.n_points)
+        t, speed = self.time()
+        if self.target == "trace":
+            return speed
+        phase = self.speed_start * t + 0.5 * self.alpha * t * t
+        return window_centres(t, speed, phase, self.revolutions)[2]
 
     def __call__(self, x, progress=None):
         """Responses at normalised samples ``x`` (N, r); ``progress(fraction)`` is reported for run-ups."""
-        rotor = self.rotor()
-        f = self.factors(x)
-        ub = unbalance_set(rotor, self.unbalance, self.eccentricity)
         if self.response == "steady":
-            return steady_state(rotor, self.speed, ub, factors=f).amplitude
-        res = runup(rotor, ub, speed_start=self.speed_start, speed_end=self.speed_end, alpha=self.alpha, factors=f,
-                    progress=progress)
-        return envelope(res, n_points=self.n_points, speed_ratio=self.speed_ratio)[1]
+            rotor = self.rotor()
+            return steady_state(rotor, self.speed, self.unbalances(rotor), factors=self.factors(x),
+                                disc=self.disc).amplitude
+        res = self.run(x, progress=progress)
+        if self.target == "peak":
+            return res.peak_amplitude
+        if self.target == "trace":
+            return res.x
+        return envelope(res, revolutions=self.revolutions).amplitude
