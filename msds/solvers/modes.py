@@ -1,26 +1,60 @@
-r"""Damped complex modes of an assembled rotor at a given speed.
+r"""Damped complex modes of an assembled rotor, at one speed or at many speeds in one call.
 
 The first-order form of :math:`M\ddot q + (C + \omega_L G_\Sigma)\dot q + K q = 0`
 with :math:`G_\Sigma = \sum_s r_s G_s` is solved for eigenvalues
-:math:`\lambda = -\zeta\omega_n \pm i\omega_d`.  Each mode with
-:math:`\omega_d > 0` is reported once, in ascending :math:`\omega_d`.
+:math:`\lambda = -\zeta\omega_n \pm i\omega_d`.  Each mode is reported once, with
+:math:`\omega_d \ge 0`; :func:`modes` lists them in ascending :math:`\omega_d`.
+
+How they are computed
+    The mass matrix is reduced once by its Cholesky factor :math:`M = LL^H` (no inverse of
+    :math:`M` is formed): :math:`\hat K = L^{-1}KL^{-H}` and likewise :math:`\hat C`,
+    :math:`\hat G`, so the state matrix is
+    :math:`\begin{bmatrix}0 & I\\ -\hat K & -(\hat C + \omega_L\hat G)\end{bmatrix}`.
+    When the rotor is isotropic (every matrix unchanged by a 90 degree turn about the spin
+    axis, as for the paper's rotor: isotropic bearings, no cross-coupling) the problem is
+    written in the complex coordinates :math:`x - iy` (and :math:`\theta_x - i\theta_y`) of
+    half the size: its eigenvalues with :math:`\mathrm{Im}\,\lambda > 0` are the forward
+    modes, those with :math:`\mathrm{Im}\,\lambda < 0` the backward ones (frequency
+    :math:`|\mathrm{Im}\,\lambda|`), exactly, with no degenerate pairs at rest.  Otherwise the
+    real problem is solved.  The eigenvalues of every speed come from one batched
+    ``numpy.linalg.eigvals``; eigenvectors are computed only for the modes kept, by one step
+    of inverse iteration on the quadratic :math:`(\lambda^2 I + \lambda\hat D + \hat K)p = b`,
+    batched over all speeds and modes and checked by its residual.  At a speed where two kept
+    eigenvalues (nearly) coincide, or the residual check fails, the full eigen-decomposition
+    of that speed is used instead.
+
+Rigid-body modes
+    A free (or partly free) rotor has a stiffness matrix with a null space: rigid-body
+    motions at zero frequency.  The null space is found on the stiffness scaled to a unit
+    diagonal, :math:`\tilde K = D^{-1/2} K D^{-1/2}` with :math:`D = \mathrm{diag}\,K` (so the
+    test depends neither on units nor on how light a DOF is): its eigenvalues at or below
+    ``rigid_body_tolerance`` (default 1e-10) times the largest are null.  A rotor on soft
+    supports is not free: a bearing 1e-10 times as stiff as a shaft element still counts.
+    The rigid-body modes are reported with frequency 0, damping ratio 0, whirl ``"none"``
+    and mode type ``"rigid-body"``, their shapes a real, mass-orthonormal basis of the null
+    space; the eigenvalues that are their rounding noise (:math:`|\lambda|^2` below 1e-12 of
+    :math:`\|\hat K\|`) are not listed again.  Any other mode with
+    :math:`\phi^H K\phi \le \text{tol}\;\phi^H D\phi` (no strain energy to that tolerance, e.g.
+    the nutation of a free rigid rotor) is also ``"rigid-body"``.
 
 Whirl direction
     With :math:`x = \mathrm{Re}(X e^{i\omega t})`, :math:`y = \mathrm{Re}(Y e^{i\omega t})`,
     the forward (counter-clockwise, with the +z spin) part of a node's orbit
     has radius :math:`|X + iY|/2` and the backward part :math:`|X - iY|/2`.
     ``forward_fraction`` sums their squares over all nodes; a mode is
-    ``"forward"`` above 0.5, ``"backward"`` below.
+    ``"forward"`` above 0.5, ``"backward"`` below (``"none"`` for zero-frequency modes).
 
 Mode type
     ``shaft_energy_fraction`` is the share of the mode's strain energy
-    :math:`\tfrac12\phi^H K \phi` stored in the shafts' bending (the rest is in
-    the bearings).  ``mode_type`` is ``"bending"`` when the share exceeds
+    :math:`\tfrac12\phi^H K(f)\phi` (with the sleeve factors ``f``) stored in the shafts'
+    bending (the rest is in the bearings); it is 0 for a mode without strain energy.
+    ``mode_type`` is ``"rigid-body"`` as above, else ``"bending"`` when the share exceeds
     ``bending_threshold`` (0.5), else ``"rigid"`` (bearing-dominated).
 """
 
 from __future__ import annotations
 
+import operator
 from dataclasses import dataclass
 
 import numpy as np
@@ -31,6 +65,11 @@ from ..fe.assembly import AssembledRotor
 
 __all__ = ["Modes", "modes", "state_matrix"]
 
+#: Kept eigenvalues of one speed closer than this (relative) use the full eigen-decomposition.
+_CLUSTER_RTOL = 1e-6
+#: Largest accepted relative residual of an inverse-iteration eigenvector.
+_RESIDUAL_TOL = 1e-9
+
 
 @dataclass(frozen=True)
 class Modes:
@@ -39,23 +78,25 @@ class Modes:
     Attributes
     ----------
     speed : float
-        Inner-rotor speed, rad/s.
+        Inner-rotor (reference) speed, rad/s.
     eigenvalues : ndarray, complex
-        :math:`\\lambda`, 1/s.
+        :math:`\\lambda` with :math:`\\mathrm{Im}\\,\\lambda \\ge 0`, 1/s.
     natural_frequencies : ndarray
         Damped natural frequencies :math:`\\omega_d = \\mathrm{Im}\\,\\lambda`, rad/s.
     damping_ratios : ndarray
-        :math:`\\zeta = -\\mathrm{Re}\\,\\lambda / |\\lambda|`.
+        :math:`\\zeta = -\\mathrm{Re}\\,\\lambda / |\\lambda|` (0 for zero-frequency rigid-body modes).
     forward_fraction : ndarray
         Share of forward whirl (0..1).
     whirl : tuple of str
-        "forward" or "backward".
+        "forward", "backward" or "none" (zero frequency).
     shaft_energy_fraction : ndarray
-        Share of strain energy in the shafts' bending (0..1).
+        Share of strain energy in the shafts' bending (0..1; 0 without strain energy).
     mode_type : tuple of str
-        "bending" or "rigid".
+        "bending", "rigid" (bearing-dominated) or "rigid-body".
     shapes : ndarray (n_dof, n_modes), complex
         Displacement part of the eigenvectors, each scaled to unit largest translation.
+    warnings : tuple of str
+        Notes on the result, e.g. that fewer modes exist than were asked for.
     """
 
     speed: float
@@ -67,6 +108,7 @@ class Modes:
     shaft_energy_fraction: np.ndarray
     mode_type: tuple
     shapes: np.ndarray
+    warnings: tuple = ()
 
     def to_dict(self):
         return {
@@ -76,35 +118,200 @@ class Modes:
             "whirl": list(self.whirl),
             "mode_type": list(self.mode_type),
             "shaft_energy_fraction": self.shaft_energy_fraction.tolist(),
+            "warnings": list(self.warnings),
         }
 
 
 def state_matrix(rotor: AssembledRotor, speed, factors=None):
-    """First-order system matrix ``A`` (2n x 2n) with ``z = [q, q_dot]``, ``z_dot = A z``."""
-    K = rotor.stiffness(factors)
+    """First-order system matrix ``A`` (2n x 2n) with ``z = [q, q_dot]``, ``z_dot = A z``.
+
+    Formed with a solve against ``M`` (no explicit inverse).  The modal solvers do not use it
+    (they work on the Cholesky-reduced form); it is kept for users and tests.
+    """
+    K = _stiffness(rotor, factors)
     D = rotor.C + rotor.gyroscopic(speed)
     n = rotor.n_dof
-    Minv = np.linalg.inv(rotor.M)
-    return np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ K, -Minv @ D]])
+    MK = np.linalg.solve(rotor.M, np.hstack([K, D]))
+    return np.block([[np.zeros((n, n)), np.eye(n)], [-MK[:, :n], -MK[:, n:]]])
 
 
-def _circularise(lam, phi, rtol=1e-7):
-    """Within each degenerate pair (isotropic rotor at rest) choose the pure forward and backward
-    combinations, so that the whirl labels are well defined rather than arbitrary."""
+# ---------------------------------------------------------------- the batched solver
+
+def _stiffness(rotor, factors):
+    K = rotor.stiffness(factors)
+    if K.ndim != 2:
+        raise v.ParameterError(f"factors must be one value per sleeve (shape ({len(rotor.sleeve_names)},)) for the "
+                               f"modal solvers, got shape {np.shape(factors)}")
+    return K
+
+
+def _turned(A):
+    """``R A R^T`` for the 90 degree turn R about z: (x, y, theta_x, theta_y) -> (-y, x, -theta_y, theta_x)."""
+    n = A.shape[-1]
+    src = (np.arange(n) ^ 1)  # x <-> y, theta_x <-> theta_y within each node
+    sign = np.where(np.arange(n) % 2 == 0, -1.0, 1.0)
+    return sign[:, None] * A[np.ix_(src, src)] * sign[None, :]
+
+
+def _is_isotropic(mats, rtol=1e-12):
+    return all(np.abs(_turned(A) - A).max() <= rtol * max(np.abs(A).max(), 1e-300) for A in mats)
+
+
+def _forward_part(A):
+    """The matrix on the complex coordinates ``x - i y`` (even DOFs ``x``, ``theta_x``; odd ``y``, ``theta_y``).
+
+    ``U^H A U`` for ``U`` with columns ``(e_even - i e_odd)``; exact for a real ``A`` that commutes with the turn.
+    """
+    e, o = slice(0, None, 2), slice(1, None, 2)
+    return 0.5 * (A[e, e] + A[o, o] + 1j * (A[o, e] - A[e, o]))
+
+
+@dataclass(frozen=True)
+class _Reduced:
+    """The mass-reduced matrices of a rotor (see the module docstring); ``m`` = reduced size."""
+
+    isotropic: bool
+    L: np.ndarray  # Cholesky factor of M (or of its forward part), m x m
+    K: np.ndarray  # hat K, m x m
+    C: np.ndarray  # hat C
+    G: np.ndarray  # hat G_Sigma (per unit inner speed)
+    rigid: np.ndarray  # (n_dof, n_rigid) real rigid-body motions (null space of K), mass-orthonormal
+    N: np.ndarray  # (m, m_rigid) orthonormal rigid-body subspace in the reduced coordinates
+    E: np.ndarray  # (m, m - m_rigid) its orthonormal complement
+
+
+def _shaft_rigid_motions(rotor):
+    """(n_dof, 4 n_shafts): each shaft's rigid translations in x, y and rotations about y, x (exact for the elements)."""
+    n, d = rotor.n_dof, rotor.dofs
+    R = np.zeros((n, 4 * len(d.shaft_names)))
+    ends = list(d.node_offset[1:]) + [d.n_nodes]
+    for s, (a, b) in enumerate(zip(d.node_offset, ends)):
+        k = np.arange(a, b)
+        z = rotor.node_z[a:b] - np.mean(rotor.node_z[a:b])
+        R[4 * k, 4 * s] = 1.0  # x
+        R[4 * k + 1, 4 * s + 1] = 1.0  # y
+        R[4 * k, 4 * s + 2] = z  # theta_y = 1: x = z (x' = theta_y)
+        R[4 * k + 3, 4 * s + 2] = 1.0
+        R[4 * k + 1, 4 * s + 3] = -z  # theta_x = 1: y = -z (y' = -theta_x)
+        R[4 * k + 2, 4 * s + 3] = 1.0
+    return R
+
+
+def _rigid_body_basis(rotor, tol):
+    """Real null space of the stiffness (rigid-body motions), mass-orthonormal, shape (n_dof, n_rigid).
+
+    The shafts' bending stores no energy exactly on each shaft's rigid motions, so the null space is the
+    part of those motions the bearings do not hold: the null space of ``R^T K_bearings R`` (a matrix of
+    size 4 n_shafts in bearing stiffnesses alone, independent of the mesh), scaled to a unit diagonal;
+    eigenvalues at or below ``tol`` times the largest are null.
+    """
+    R = _shaft_rigid_motions(rotor)
+    Kr = R.T @ rotor.K_bearings @ R
+    dg = np.diag(Kr)
+    sc = 1.0 / np.sqrt(np.where(dg > 0, dg, 1.0))
+    w, V = np.linalg.eigh(sc[:, None] * Kr * sc[None, :])
+    top = max(float(w[-1]), 0.0)
+    Rn = R @ (sc[:, None] * V[:, w <= tol * top]) if top > 0 else R
+    if Rn.shape[1]:
+        c = np.linalg.cholesky(Rn.T @ rotor.M @ Rn)
+        Rn = sla.solve_triangular(c, Rn.T, lower=True).T
+    return Rn
+
+
+def _reduce(rotor, K, rigid_body_tolerance):
+    G = np.einsum("s,sab->ab", rotor.speed_ratios, rotor.G)
+    mats = (rotor.M, K, rotor.C, G)
+    iso = rotor.n_dof % 4 == 0 and _is_isotropic(mats)
+    if iso:
+        mats = tuple(_forward_part(A) for A in mats)
+    try:
+        L = np.linalg.cholesky(mats[0])
+    except np.linalg.LinAlgError:
+        raise v.ParameterError("the mass matrix is not positive definite (every DOF needs mass or inertia; "
+                               "check shaft densities and disc inertias)") from None
+
+    def red(A):
+        X = sla.solve_triangular(L, A, lower=True, check_finite=False)
+        return sla.solve_triangular(L, X.conj().T, lower=True, check_finite=False).conj().T
+
+    Kh, Ch, Gh = (red(A) for A in mats[1:])
+    rigid = _rigid_body_basis(rotor, rigid_body_tolerance)
+    m = Kh.shape[0]
+    N = np.zeros((m, 0), Kh.dtype)
+    E = np.eye(m, dtype=Kh.dtype)
+    if rigid.shape[1]:
+        Rm = rigid[0::2] + 1j * rigid[1::2] if iso else rigid  # the forward part U^H R (up to a factor)
+        Q, sv, _ = np.linalg.svd(L.conj().T @ Rm)
+        k = int(np.sum(sv > 1e-8 * sv[0]))
+        N, E = Q[:, :k], Q[:, k:]
+    return _Reduced(iso, L, 0.5 * (Kh + Kh.conj().T), Ch, Gh, rigid, N, E)
+
+
+def _eigenvalues(red, speeds):
+    """All eigenvalues at every speed, (S, size): of the first-order form with the rigid-body subspace deflated.
+
+    With ``p = N a + E b`` (``N`` the rigid-body directions, where hat K vanishes) the state
+    ``[b, b_dot, a_dot]`` obeys a system of size ``2 (m - m_r) + m_r`` whose eigenvalues are the nonzero
+    ones of the full problem plus well-conditioned zeros (the rigid-body velocities) in place of the
+    defective (Jordan) zeros, whose rounding noise would be of order sqrt(machine epsilon).
+    """
+    S = speeds.size
+    N, E = red.N, red.E
+    m, mr = red.K.shape[0], N.shape[1]
+    me = m - mr
+    D = red.C[None] + speeds[:, None, None] * red.G[None]
+    if mr == 0:
+        Z = np.zeros((S, 2 * m, 2 * m), red.K.dtype)
+        Z[:, :m, m:] = np.eye(m)
+        Z[:, m:, :m] = -red.K
+        Z[:, m:, m:] = -D
+        return np.linalg.eigvals(Z)
+    Z = np.zeros((S, 2 * me + mr, 2 * me + mr), complex)
+    Z[:, :me, me:2 * me] = np.eye(me)
+    Z[:, me:2 * me, :me] = -(E.conj().T @ red.K @ E)
+    Eh, Nh = E.conj().T, N.conj().T
+    Z[:, me:2 * me, me:2 * me] = -(Eh @ D @ E)
+    Z[:, me:2 * me, 2 * me:] = -(Eh @ D @ N)
+    Z[:, 2 * me:, me:2 * me] = -(Nh @ D @ E)
+    Z[:, 2 * me:, 2 * me:] = -(Nh @ D @ N)
+    return np.linalg.eigvals(Z)
+
+
+def _full_state(red, speed):
+    m = red.K.shape[0]
+    return np.block([[np.zeros((m, m)), np.eye(m)], [-red.K, -(red.C + speed * red.G)]])
+
+
+def _inverse_iteration(red, lam, speeds, D_norm):
+    """One step of inverse iteration for eigenvalue ``lam[p]`` at ``speeds[p]``; returns unit vectors and residuals."""
+    m = red.K.shape[0]
+    Q = lam[:, None, None] * (red.C[None] + speeds[:, None, None] * red.G[None])
+    Q += red.K
+    Q[:, np.arange(m), np.arange(m)] += (lam ** 2)[:, None]
+    rng = np.random.default_rng(20240417)
+    b = rng.standard_normal(m) + 1j * rng.standard_normal(m)
+    p = np.linalg.solve(Q, np.broadcast_to(b, lam.shape + (m,))[..., None])
+    p /= np.linalg.norm(p, axis=1, keepdims=True)
+    scale = np.abs(lam) ** 2 + np.abs(lam) * D_norm + np.linalg.norm(red.K)
+    res = np.linalg.norm(np.matmul(Q, p)[..., 0], axis=-1) / scale
+    return p[..., 0], res
+
+
+def _circular_pairs(lam, phi, rtol=1e-7):
+    """Within each degenerate pair of the real problem (an isotropic rotor at rest that the isotropy test missed)
+    choose the pure forward and backward combinations, so that the whirl labels are well defined."""
     n = phi.shape[0]
-    idx = np.arange(n // 4)
-    u = np.zeros((n // 4, n), complex)  # row k: X_k + i Y_k = u_k . phi
-    u[idx, 4 * idx] = 1.0
-    u[idx, 4 * idx + 1] = 1j
-    A = np.conj(u).T @ u  # phi^H A phi = sum_k |X_k + i Y_k|^2
-    i = 0
+    A = np.zeros((n, n), complex)  # phi^H A phi = sum_k |X_k + i Y_k|^2
+    A[0::4, 0::4] = np.eye(n // 4)
+    A[1::4, 1::4] = np.eye(n // 4)
+    A[0::4, 1::4] = 1j * np.eye(n // 4)
+    A[1::4, 0::4] = -1j * np.eye(n // 4)
     phi = phi.copy()
+    i = 0
     while i < len(lam) - 1:
         if abs(lam[i + 1] - lam[i]) <= rtol * abs(lam[i]):
             V = phi[:, i:i + 2]
-            F = V.conj().T @ A @ V
-            S = V.conj().T @ V
-            w, c = sla.eigh(F, S)  # ascending: backward first, then forward
+            _, c = sla.eigh(V.conj().T @ A @ V, V.conj().T @ V)  # ascending: backward first, then forward
             phi[:, i:i + 2] = V @ c
             i += 2
         else:
@@ -112,65 +319,186 @@ def _circularise(lam, phi, rtol=1e-7):
     return phi
 
 
-def _whirl(rotor, phi):
-    X = phi[0::4]
-    Y = phi[1::4]
-    f = np.sum(np.abs(X + 1j * Y) ** 2, axis=0)
-    b = np.sum(np.abs(X - 1j * Y) ** 2, axis=0)
-    return f / (f + b)
+def _solve(rotor, speeds, n_keep, factors=None, *, min_frequency=1e-6, rigid_body_tolerance=1e-10):
+    """Lowest ``n_keep`` modes at every speed.
+
+    Returns
+    -------
+    dict
+        ``lam`` (S, k) complex physical eigenvalues (Im >= 0), ``shapes`` (S, n, k) complex (unscaled),
+        ``valid`` (S, k) bool (False past the modes that exist at that speed), ``rigid`` (k,) bool
+        (the zero-frequency rigid-body slots), ``K`` the stiffness used, ``R`` the rigid-body basis.
+    """
+    K = _stiffness(rotor, factors)
+    red = _reduce(rotor, K, rigid_body_tolerance)
+    S, n, m = speeds.size, rotor.n_dof, red.K.shape[0]
+    n_rb = red.rigid.shape[1]
+    lam = _eigenvalues(red, speeds)
+    freq = np.abs(lam.imag) if red.isotropic else lam.imag
+    ok = freq > min_frequency
+    D_norm = np.linalg.norm(red.C) + speeds * np.linalg.norm(red.G)
+    if n_rb:  # the rigid-body velocities: zeros to rounding
+        ok &= np.abs(lam) > 1e-10 * (np.sqrt(np.linalg.norm(red.K)) + D_norm)[:, None]
+    k_osc = int(min(max(n_keep - n_rb, 0), ok.sum(axis=1).max()))
+    # Ascending frequency; of two (nearly) equal ones the backward first (an isotropic rotor at rest).
+    key = freq * (1 + 1e-9 * (lam.imag > 0)) if red.isotropic else freq
+    order = np.argsort(np.where(ok, key, np.inf), axis=1, kind="stable")[:, :k_osc]
+    lam = np.take_along_axis(lam, order, axis=1)
+    valid = np.take_along_axis(ok, order, axis=1)
+
+    # Eigenvectors of the kept modes, in the reduced coordinates.
+    P = np.zeros((S, m, k_osc), complex)
+    si, ji = np.nonzero(valid)
+    bad = np.zeros(S, bool)
+    if si.size:
+        p, res = _inverse_iteration(red, lam[si, ji], speeds[si], D_norm[si])
+        P[si, :, ji] = p
+        bad[si[res > _RESIDUAL_TOL]] = True
+    lv = np.where(valid, lam, np.nan)
+    diff = np.abs(lv[:, :, None] - lv[:, None, :])
+    np.einsum("sii->si", diff)[...] = np.inf
+    tol = _CLUSTER_RTOL * np.maximum(np.abs(lv[:, :, None]), np.abs(lv[:, None, :]))
+    bad |= np.any(diff <= tol, axis=(1, 2))
+    for s in np.nonzero(bad)[0]:
+        w, V = np.linalg.eig(_full_state(red, speeds[s]))
+        taken = np.zeros(w.size, bool)
+        for j in np.nonzero(valid[s])[0]:
+            i = int(np.argmin(np.where(taken, np.inf, np.abs(w - lam[s, j]))))
+            taken[i] = True
+            P[s, :, j] = V[:m, i]
+    # Back to the physical DOFs.
+    X = sla.solve_triangular(red.L, P.transpose(1, 0, 2).reshape(m, -1), lower=True, trans="C")
+    X = X.reshape(m, S, k_osc).transpose(1, 0, 2)
+    if red.isotropic:
+        phi = np.zeros((S, n, k_osc), complex)
+        phi[:, 0::2] = X
+        phi[:, 1::2] = -1j * X
+        back = lam.imag < 0
+        phi = np.where(back[:, None, :], phi.conj(), phi)
+        lam = np.where(back, lam.conj(), lam)
+    else:
+        phi = X.astype(complex)
+        for s in np.nonzero(bad)[0]:
+            j = np.nonzero(valid[s])[0]
+            phi[s][:, j] = _circular_pairs(lam[s, j], phi[s][:, j])
+    lam = np.where(valid, lam, 0.0)
+    k_rb = min(n_rb, n_keep)
+    lam = np.concatenate([np.zeros((S, k_rb), complex), lam], axis=1)
+    phi = np.concatenate([np.broadcast_to(red.rigid[None, :, :k_rb].astype(complex), (S, n, k_rb)), phi], axis=2)
+    valid = np.concatenate([np.ones((S, k_rb), bool), valid], axis=1)
+    rigid = np.arange(lam.shape[1]) < k_rb
+    return {"lam": lam, "shapes": phi, "valid": valid, "rigid": rigid, "K": K, "R": red.rigid}
+
+
+def _classify(rotor, sol, bending_threshold, rigid_body_tolerance):
+    """Scale the shapes and derive frequencies, damping, whirl, energy shares and types; arrays (S, k)."""
+    lam, phi = sol["lam"], sol["shapes"]
+    S, n, k = phi.shape
+    trans = np.zeros(n, bool)
+    trans[0::4] = trans[1::4] = True
+    amp = np.abs(phi) * trans[None, :, None]
+    idx = np.where(amp.max(axis=1) > 0, np.argmax(amp, axis=1), np.argmax(np.abs(phi), axis=1))
+    ref = np.take_along_axis(phi, idx[:, None, :], axis=1)
+    phi = phi / np.where(ref == 0, 1.0, ref)
+    flat = phi.transpose(1, 0, 2).reshape(n, S * k)
+
+    def quad(A):  # phi^H A phi for every speed and mode, (S, k)
+        return np.real(np.sum(flat.conj() * (A @ flat), axis=0)).reshape(S, k)
+
+    u_tot, u_b = quad(sol["K"]), quad(rotor.K_bearings)
+    # Rigid-body content: the mass-weighted share of the shape in the rigid-body motions.
+    R = sol["R"]
+    if R.shape[1]:
+        Mflat = rotor.M @ flat
+        kin = np.real(np.sum(flat.conj() * Mflat, axis=0)).reshape(S, k)
+        in_rb = np.sum(np.abs(R.T @ Mflat) ** 2, axis=0).reshape(S, k)
+        rigid_body = sol["rigid"][None, :] | (kin - in_rb <= rigid_body_tolerance * kin)
+    else:
+        rigid_body = np.zeros((S, k), bool)
+    strained = ~rigid_body & (u_tot > 0)
+    share = np.where(strained, np.clip((u_tot - u_b) / np.where(strained, u_tot, 1.0), 0.0, 1.0), 0.0)
+    X, Y = phi[:, 0::4], phi[:, 1::4]
+    f = np.sum(np.abs(X + 1j * Y) ** 2, axis=1)
+    b = np.sum(np.abs(X - 1j * Y) ** 2, axis=1)
+    ff = np.where(f + b > 0, f / np.where(f + b > 0, f + b, 1.0), 0.5)
+    freq = lam.imag.copy()
+    mag = np.abs(lam)
+    zeta = np.where(mag > 0, -lam.real / np.where(mag > 0, mag, 1.0), 0.0)
+    zero = sol["rigid"][None, :] | (freq == 0)
+    whirl = np.where(zero, "none", np.where(ff > 0.5, "forward", "backward")).astype(object)
+    mtype = np.where(rigid_body, "rigid-body", np.where(share > bending_threshold, "bending", "rigid")).astype(object)
+    return {"eigenvalues": lam, "natural_frequencies": freq, "damping_ratios": zeta, "forward_fraction": ff,
+            "whirl": whirl, "shaft_energy_fraction": share, "mode_type": mtype, "shapes": phi}
+
+
+def _count(name, value, low=1):
+    try:
+        i = operator.index(value)
+    except TypeError:
+        raise v.ParameterError(f"{name} must be a whole number >= {low}, got {value!r}") from None
+    if isinstance(value, bool) or i < low:
+        raise v.ParameterError(f"{name} must be a whole number >= {low}, got {value!r}")
+    return i
+
+
+def _options(bending_threshold, min_frequency, rigid_body_tolerance):
+    v.in_range("bending_threshold", bending_threshold, 0.0, 1.0)
+    v.nonnegative("min_frequency", min_frequency)
+    v.in_range("rigid_body_tolerance", rigid_body_tolerance, 0.0, 1e-2)
 
 
 def modes(rotor: AssembledRotor, speed=0.0, *, n_modes=None, factors=None, bending_threshold=0.5,
-          min_frequency=1e-6):
-    """Damped modes of ``rotor`` at inner-rotor speed ``speed`` (rad/s).
+          min_frequency=1e-6, rigid_body_tolerance=1e-10):
+    """Damped modes of ``rotor`` at inner-rotor speed ``speed`` (rad/s), in ascending damped frequency.
 
     Parameters
     ----------
     rotor : AssembledRotor
     speed : float
-        Inner-rotor speed, rad/s (>= 0).
+        Inner-rotor (reference) speed, rad/s (>= 0); shaft ``s`` turns at ``r_s * speed``.
     n_modes : int, optional
-        Keep the lowest ``n_modes`` (default: all oscillatory modes).
+        Keep the lowest ``n_modes`` (>= 1; default: all).  When fewer exist, all are returned
+        and ``warnings`` says so.
     factors : array_like (n_sleeves,), optional
-        Sleeve stiffness factors (see :meth:`AssembledRotor.stiffness`).
+        Sleeve stiffness factors (see :meth:`AssembledRotor.stiffness`); they enter the
+        eigenproblem and the strain-energy shares.
     bending_threshold : float
-        Shaft strain-energy share above which a mode is called "bending".
+        Shaft strain-energy share above which a mode is called "bending" (0..1).
     min_frequency : float
-        Modes with damped frequency below this (rad/s) are dropped (rigid or overdamped).
+        Modes with damped frequency at or below this (rad/s) are dropped (overdamped); the
+        zero-frequency rigid-body modes are reported regardless.
+    rigid_body_tolerance : float
+        Generalised eigenvalues of ``(K, M)`` at or below this times the largest count as
+        rigid-body (zero) modes (see the module docstring); 1/s^2 relative, in [0, 1e-2].
 
     Returns
     -------
     Modes
     """
     v.nonnegative("speed", speed)
-    v.in_range("bending_threshold", bending_threshold, 0.0, 1.0)
-    n = rotor.n_dof
-    lam, vec = sla.eig(state_matrix(rotor, speed, factors))
-    keep = lam.imag > min_frequency
-    lam, vec = lam[keep], vec[:n, keep]
-    order = np.argsort(lam.imag)
-    lam, phi = lam[order], vec[:, order]
-    phi = _circularise(lam, phi)
-    if n_modes is not None:
-        lam, phi = lam[:n_modes], phi[:, :n_modes]
-    # Scale each shape to unit largest translation with real phase there.
-    trans = np.zeros(n, bool)
-    trans[0::4] = trans[1::4] = True
-    idx = np.argmax(np.abs(phi * trans[:, None]), axis=0)
-    phi = phi / phi[idx, np.arange(phi.shape[1])]
-    Ksh = rotor.stiffness(factors) - rotor.K_bearings
-    u_sh = np.real(np.einsum("im,ij,jm->m", phi.conj(), Ksh, phi))
-    u_b = np.real(np.einsum("im,ij,jm->m", phi.conj(), rotor.K_bearings, phi))
-    share = u_sh / (u_sh + u_b)
-    ff = _whirl(rotor, phi)
+    if np.ndim(speed) != 0:
+        raise v.ParameterError(f"speed must be a single number (rad/s), got shape {np.shape(speed)}; "
+                               "use campbell() for many speeds")
+    _options(bending_threshold, min_frequency, rigid_body_tolerance)
+    wanted = None if n_modes is None else _count("n_modes", n_modes)
+    n_keep = 2 * rotor.n_dof if wanted is None else wanted
+    sol = _solve(rotor, np.array([float(speed)]), n_keep, factors, min_frequency=min_frequency,
+                 rigid_body_tolerance=rigid_body_tolerance)
+    keep = sol["valid"][0]
+    c = _classify(rotor, sol, bending_threshold, rigid_body_tolerance)
+    notes = ()
+    if wanted is not None and keep.sum() < wanted:
+        notes = (f"asked for {wanted} modes, the model has {int(keep.sum())} at {float(speed):g} rad/s "
+                 f"({rotor.n_dof} DOFs; overdamped modes are not counted); returning those",)
     return Modes(
         speed=float(speed),
-        eigenvalues=lam,
-        natural_frequencies=lam.imag.copy(),
-        damping_ratios=-lam.real / np.abs(lam),
-        forward_fraction=ff,
-        whirl=tuple("forward" if f > 0.5 else "backward" for f in ff),
-        shaft_energy_fraction=share,
-        mode_type=tuple("bending" if s > bending_threshold else "rigid" for s in share),
-        shapes=phi,
+        eigenvalues=c["eigenvalues"][0, keep],
+        natural_frequencies=c["natural_frequencies"][0, keep],
+        damping_ratios=c["damping_ratios"][0, keep],
+        forward_fraction=c["forward_fraction"][0, keep],
+        whirl=tuple(c["whirl"][0, keep]),
+        shaft_energy_fraction=c["shaft_energy_fraction"][0, keep],
+        mode_type=tuple(c["mode_type"][0, keep]),
+        shapes=c["shapes"][0][:, keep],
+        warnings=notes,
     )
