@@ -247,7 +247,7 @@ def _reduce(rotor, K, rigid_body_tolerance):
     return _Reduced(iso, L, 0.5 * (Kh + Kh.conj().T), Ch, Gh, rigid, N, E)
 
 
-def _eigenvalues(red, speeds):
+def _eigenvalues(red, D):
     """All eigenvalues at every speed, (S, size): of the first-order form with the rigid-body subspace deflated.
 
     With ``p = N a + E b`` (``N`` the rigid-body directions, where hat K vanishes) the state
@@ -255,11 +255,10 @@ def _eigenvalues(red, speeds):
     ones of the full problem plus well-conditioned zeros (the rigid-body velocities) in place of the
     defective (Jordan) zeros, whose rounding noise would be of order sqrt(machine epsilon).
     """
-    S = speeds.size
+    S = D.shape[0]
     N, E = red.N, red.E
     m, mr = red.K.shape[0], N.shape[1]
     me = m - mr
-    D = red.C[None] + speeds[:, None, None] * red.G[None]
     if mr == 0:
         Z = np.zeros((S, 2 * m, 2 * m), red.K.dtype)
         Z[:, :m, m:] = np.eye(m)
@@ -282,17 +281,25 @@ def _full_state(red, speed):
     return np.block([[np.zeros((m, m)), np.eye(m)], [-red.K, -(red.C + speed * red.G)]])
 
 
-def _inverse_iteration(red, lam, speeds, D_norm):
-    """One step of inverse iteration for eigenvalue ``lam[p]`` at ``speeds[p]``; returns unit vectors and residuals."""
+def _inverse_iteration(red, lam, D, D_norm, K_norm):
+    """One step of inverse iteration on ``(lam^2 I + lam D + hat K) p = b`` for every eigenvalue ``lam[p]`` with its
+    damping-and-gyroscopic matrix ``D[p]``; returns unit vectors (P, m) and relative residuals (P,)."""
     m = red.K.shape[0]
-    Q = lam[:, None, None] * (red.C[None] + speeds[:, None, None] * red.G[None])
+    Q = lam[:, None, None] * D
     Q += red.K
-    Q[:, np.arange(m), np.arange(m)] += (lam ** 2)[:, None]
+    Q.reshape(lam.size, -1)[:, ::m + 1] += (lam * lam)[:, None]
     rng = np.random.default_rng(20240417)
     b = rng.standard_normal(m) + 1j * rng.standard_normal(m)
-    p = np.linalg.solve(Q, np.broadcast_to(b, lam.shape + (m,))[..., None])
+    # Shift a few roundings off the eigenvalue, so that an exactly singular Q (e.g. a decoupled model whose
+    # eigenvalue is exact) still factorises; the step is then dominated by the wanted eigenvector all the same.
+    Qs = Q.copy()
+    Qs.reshape(lam.size, -1)[:, ::m + 1] += (1e-13 * lam * (2 * lam + np.trace(D, axis1=1, axis2=2) / m))[:, None]
+    try:
+        p = np.linalg.solve(Qs, np.broadcast_to(b, lam.shape + (m,))[..., None])
+    except np.linalg.LinAlgError:  # still singular: the null vector from the SVD
+        p = np.linalg.svd(Q)[2][:, -1, :].conj()[..., None]
     p /= np.linalg.norm(p, axis=1, keepdims=True)
-    scale = np.abs(lam) ** 2 + np.abs(lam) * D_norm + np.linalg.norm(red.K)
+    scale = np.abs(lam) ** 2 + np.abs(lam) * D_norm + K_norm
     res = np.linalg.norm(np.matmul(Q, p)[..., 0], axis=-1) / scale
     return p[..., 0], res
 
@@ -333,12 +340,13 @@ def _solve(rotor, speeds, n_keep, factors=None, *, min_frequency=1e-6, rigid_bod
     red = _reduce(rotor, K, rigid_body_tolerance)
     S, n, m = speeds.size, rotor.n_dof, red.K.shape[0]
     n_rb = red.rigid.shape[1]
-    lam = _eigenvalues(red, speeds)
+    D = red.C[None] + speeds[:, None, None] * red.G[None]
+    lam = _eigenvalues(red, D)
     freq = np.abs(lam.imag) if red.isotropic else lam.imag
     ok = freq > min_frequency
-    D_norm = np.linalg.norm(red.C) + speeds * np.linalg.norm(red.G)
+    D_norm, K_norm = np.linalg.norm(D, axis=(1, 2)), np.linalg.norm(red.K)
     if n_rb:  # the rigid-body velocities: zeros to rounding
-        ok &= np.abs(lam) > 1e-10 * (np.sqrt(np.linalg.norm(red.K)) + D_norm)[:, None]
+        ok &= np.abs(lam) > 1e-10 * (np.sqrt(K_norm) + D_norm)[:, None]
     k_osc = int(min(max(n_keep - n_rb, 0), ok.sum(axis=1).max()))
     # Ascending frequency; of two (nearly) equal ones the backward first (an isotropic rotor at rest).
     key = freq * (1 + 1e-9 * (lam.imag > 0)) if red.isotropic else freq
@@ -351,7 +359,7 @@ def _solve(rotor, speeds, n_keep, factors=None, *, min_frequency=1e-6, rigid_bod
     si, ji = np.nonzero(valid)
     bad = np.zeros(S, bool)
     if si.size:
-        p, res = _inverse_iteration(red, lam[si, ji], speeds[si], D_norm[si])
+        p, res = _inverse_iteration(red, lam[si, ji], D[si], D_norm[si], K_norm)
         P[si, :, ji] = p
         bad[si[res > _RESIDUAL_TOL]] = True
     lv = np.where(valid, lam, np.nan)

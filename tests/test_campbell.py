@@ -1,0 +1,318 @@
+"""Modes and Campbell diagrams: tracking against closed forms, rigid-body modes, shaft roles, the reference solver."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from msds._validate import ParameterError
+from msds.fe import assemble
+from msds.fe.assembly import AssembledRotor, DofMap
+from msds.generated import beam_element as gb
+from msds.parameters import Disc, LinearBearing, Material, RotorModel, Shaft, ShaftBearing
+from msds.solvers import campbell, critical_speeds, first_bending_critical, modes
+from msds.solvers._reference import reference_campbell, reference_modes
+
+STEEL = Material(E=211e9, nu=0.3, rho=7810.0)
+
+
+# ---------------------------------------------------------------- a rigid rotor in closed form
+
+def rigid_rotor(m=10.0, Id=0.2, Ip=0.3, bearings=((1e5, 0.2), (1e5, -0.2)), c=0.0):
+    """A rigid rotor with its centre of mass at z = 0 on isotropic bearings ``(k, z)``: 4 DOFs [x, y, theta_x, theta_y].
+
+    Built directly from the generated disc matrices and the rigid-body kinematics x(z) = x + z theta_y,
+    y(z) = y - z theta_x, independently of the shaft elements and of the assembly.
+    """
+    K = np.zeros((4, 4))
+    C = np.zeros((4, 4))
+    for k, z in bearings:
+        T = np.array([[1.0, 0, 0, z], [0, 1.0, -z, 0]])
+        K += k * T.T @ T
+        C += c * T.T @ T
+    return AssembledRotor(
+        M=gb.disc_mass(m, Id), K_base=K, K_sleeves=np.zeros((0, 4, 4)), K_bearings=K, C=C,
+        G=gb.disc_gyroscopic(Ip)[None], speed_ratios=np.array([1.0]), dofs=DofMap(("rotor",), (0,), 1),
+        node_z=np.array([0.0]), disc_dofs=np.array([[0, 1]]), disc_names=("rotor",), disc_mass=np.array([m]),
+        sleeve_names=(), sleeve_K_i=np.zeros(0), stiffness_model="rigid", model=None)
+
+
+def whirl_roots(speed, m, Id, Ip, bearings):
+    """Roots of det [[k_tt - m w^2, k_tr], [k_tr, k_rr - Id w^2 + Ip speed w]] = 0 in the complex coordinates
+    x + i y, theta_y - i theta_x: w > 0 forward, w < 0 backward (frequency |w|)."""
+    ktt = sum(k for k, z in bearings)
+    ktr = sum(k * z for k, z in bearings)
+    krr = sum(k * z * z for k, z in bearings)
+    coeffs = [m * Id, -m * Ip * speed, -(m * krr + Id * ktt), ktt * Ip * speed, ktt * krr - ktr ** 2]
+    w = np.roots(coeffs)
+    assert np.all(np.abs(w.imag) < 1e-9 * np.abs(w))
+    w = np.sort(w.real)
+    shapes = []
+    for x in w:  # null vector (W, Psi) -> physical [X, Y, Theta_x, Theta_y] of the positive-frequency motion
+        W, Psi = krr - Id * x * x + Ip * speed * x, -ktr
+        if abs(W) + abs(Psi) < 1e-9 * (krr + ktt):
+            W, Psi = -ktr, ktt - m * x * x
+        if abs(W) + abs(Psi) < 1e-12 * (krr + ktt):  # decoupled (k_tr = 0): pure translation or pure tilt
+            W, Psi = (1.0, 0.0) if abs(ktt - m * x * x) < abs(krr - Id * x * x + Ip * speed * x) else (0.0, 1.0)
+        phi = np.array([W, -1j * W, 1j * Psi, Psi])
+        shapes.append(phi if x > 0 else phi.conj())
+    return np.abs(w), w > 0, np.array(shapes).T
+
+
+def mac(a, b):
+    return np.abs(np.vdot(a, b)) ** 2 / (np.vdot(a, a).real * np.vdot(b, b).real)
+
+
+def test_rigid_rotor_modes_match_the_closed_form():
+    bear = ((1e5, 0.2), (1.3e5, -0.15))
+    r = rigid_rotor(bearings=bear)
+    for speed in (0.0, 80.0, 400.0):
+        m = modes(r, speed)
+        f, fwd, _ = whirl_roots(speed, 10.0, 0.2, 0.3, bear)
+        order = np.lexsort((~fwd, f))
+        np.testing.assert_allclose(m.natural_frequencies, f[order], rtol=1e-10)
+        if speed > 0:
+            assert m.whirl == tuple("forward" if x else "backward" for x in fwd[order])
+
+
+def test_true_crossing_of_forward_and_backward_branches():
+    """Symmetric rigid rotor: cylindrical (translation) and conical (tilt) modes are decoupled. The backward conical
+    branch falls through both cylindrical branches (forward and backward, at sqrt(k/m)) near 94 rad/s; every tracked
+    branch must stay on its own closed-form curve, shape and whirl across the crossing."""
+    bear = ((1e5, 0.2), (1e5, -0.2))
+    r = rigid_rotor(bearings=bear)
+    speeds = np.linspace(0.0, 300.0, 61)
+    c = campbell(r, speeds, n_modes=4, keep_shapes=True)
+    assert c.frequencies.shape == (61, 4) and c.warnings == ()
+    crossing = [j for j in range(4) if c.frequencies[0, j] > c.frequencies[-1, j] + 1.0]
+    assert len(crossing) == 1  # the backward conical branch, the only one that falls
+    j = crossing[0]
+    assert c.frequencies[0, j] > np.sqrt(2e5 / 10.0) > c.frequencies[-1, j]  # it does cross the cylindrical level
+    for i, w in enumerate(speeds):
+        f, fwd, shapes = whirl_roots(w, 10.0, 0.2, 0.3, bear)
+        for b in range(4):
+            if i == 0:
+                continue  # at rest forward and backward are degenerate
+            # the closed-form mode this branch must be: same shape family and whirl as at the previous speed
+            macs = [mac(c.shapes[i, :, b], shapes[:, q]) for q in range(4)]
+            q = int(np.argmax(macs))
+            assert macs[q] > 1 - 1e-9
+            assert c.frequencies[i, b] == pytest.approx(f[q], rel=1e-9)
+            assert c.whirl[i, b] == ("forward" if fwd[q] else "backward")
+    for b in range(4):  # each branch keeps one whirl and one shape family (tilt or translation) all along
+        assert len(set(c.whirl[1:, b])) == 1
+        tilt = np.abs(c.shapes[1:, 3, b]) > np.abs(c.shapes[1:, 0, b])
+        assert tilt.all() or not tilt.any()
+    bw_cyl = [b for b in range(4) if c.whirl[-1, b] == "backward" and b != j]
+    assert len(bw_cyl) == 1
+    np.testing.assert_allclose(c.frequencies[:, bw_cyl[0]], np.sqrt(2e5 / 10.0), rtol=1e-10)
+
+
+def test_veering_follows_the_continuous_branch():
+    """Slightly asymmetric rigid rotor: the rising forward conical branch and the flat forward cylindrical one are
+    weakly coupled and veer near 94 rad/s. On a grid that resolves the veering the tracked branches follow the
+    closed-form roots without crossing, and their shapes turn into each other's (tilt <-> translation)."""
+    bear = ((1e5, 0.2), (1e5, -0.18))
+    m, Id, Ip = 10.0, 0.6, 0.3
+    r = rigid_rotor(m, Id, Ip, bear)
+    speeds = np.linspace(0.0, 300.0, 151)
+    c = campbell(r, speeds, n_modes=4, keep_shapes=True)
+    fw = [b for b in range(4) if c.whirl[-1, b] == "forward"]
+    assert len(fw) == 2
+    lo, hi = sorted(fw, key=lambda b: c.frequencies[-1, b])
+    gap = []
+    for i, w in enumerate(speeds[1:], start=1):
+        f, fwd, shapes = whirl_roots(w, m, Id, Ip, bear)
+        ff, sf = f[fwd], shapes[:, fwd]  # ascending forward roots
+        assert c.frequencies[i, lo] == pytest.approx(ff[0], rel=1e-9)
+        assert c.frequencies[i, hi] == pytest.approx(ff[1], rel=1e-9)
+        assert mac(c.shapes[i, :, lo], sf[:, 0]) > 1 - 1e-9
+        gap.append(ff[1] - ff[0])
+    # It is a veering: the gap closes to a few per cent of the frequency somewhere inside the range, not at an end
+    k = int(np.argmin(gap))
+    assert 5 < k < len(gap) - 5 and gap[k] < 0.1 * c.frequencies[k + 1, lo]
+    # and the lower branch starts as a tilt and ends as a translation
+    s0, s1 = c.shapes[1, :, lo], c.shapes[-1, :, lo]
+    assert abs(s0[3]) > 3 * abs(s0[0]) and abs(s1[0]) > 3 * abs(s1[3])
+
+
+# ---------------------------------------------------------------- the paper preset against the reference solver
+
+def test_paper_preset_matches_the_reference_solver(paper_rotor):
+    speeds = np.linspace(0.0, 1500.0, 50)
+    new = campbell(paper_rotor, speeds, n_modes=12)
+    old = reference_campbell(paper_rotor, speeds, n_modes=12)
+    np.testing.assert_allclose(new.frequencies, old["frequencies"], rtol=1e-9)
+    np.testing.assert_allclose(new.damping_ratios, old["damping_ratios"], rtol=1e-7, atol=1e-12)
+    np.testing.assert_allclose(new.shaft_energy_fraction, old["shaft_energy_fraction"], atol=1e-9)
+    assert (new.whirl == old["whirl"]).all() and (new.mode_type == old["mode_type"]).all()
+    for w in (0.0, 580.0):
+        a, b = modes(paper_rotor, w, n_modes=14), reference_modes(paper_rotor, w, n_modes=14)
+        np.testing.assert_allclose(a.eigenvalues, b["eigenvalues"], rtol=1e-9)
+        assert a.whirl == b["whirl"]
+        assert min(mac(a.shapes[:, j], b["shapes"][:, j]) for j in range(14)) > 1 - 1e-9
+
+
+def test_sleeve_factors_enter_the_strain_energy_share(paper_rotor):
+    f = np.array([0.3, 2.0, 1.0])
+    m = modes(paper_rotor, 580.0, n_modes=12, factors=f)
+    K = paper_rotor.stiffness(f)
+    phi = m.shapes
+    u = np.real(np.einsum("im,ij,jm->m", phi.conj(), K, phi))
+    ub = np.real(np.einsum("im,ij,jm->m", phi.conj(), paper_rotor.K_bearings, phi))
+    np.testing.assert_allclose(m.shaft_energy_fraction, (u - ub) / u, atol=1e-12)
+    nominal = np.real(np.einsum("im,ij,jm->m", phi.conj(), paper_rotor.K - paper_rotor.K_bearings, phi))
+    nominal /= nominal + ub
+    assert np.abs(nominal - m.shaft_energy_fraction).max() > 0.01  # the check above can tell the two apart
+
+
+# ---------------------------------------------------------------- any model: rigid-body modes, few modes, one speed
+
+def free_shaft(n_el=20, length=1.0, d=0.05, bearings=()):
+    sh = Shaft("s", tuple(np.linspace(0.0, length, n_el + 1)), d / 2, 0.0, STEEL)
+    return RotorModel((sh,), (), (), bearings)
+
+
+def test_free_free_shaft_at_rest():
+    """A free-free shaft: exactly four rigid-body modes at zero frequency (share 0, type rigid-body, no whirl), then
+    the first bending pair at the Euler-Bernoulli free-free value (beta L = 4.7300; a slender shaft, so that rotary
+    inertia lowers it by only ~1e-4)."""
+    r = assemble(free_shaft(d=0.01))
+    m = modes(r, 0.0, n_modes=8)
+    np.testing.assert_array_equal(m.natural_frequencies[:4], 0.0)
+    assert m.mode_type[:4] == ("rigid-body",) * 4 and m.whirl[:4] == ("none",) * 4
+    assert m.mode_type[4:] == ("bending",) * 4
+    np.testing.assert_array_equal(m.shaft_energy_fraction[:4], 0.0)
+    np.testing.assert_array_equal(m.damping_ratios[:4], 0.0)
+    EI, mu = STEEL.E * np.pi * 0.01 ** 4 / 64, STEEL.rho * np.pi * 0.01 ** 2 / 4
+    exact = 4.730040745 ** 2 * np.sqrt(EI / mu)
+    np.testing.assert_allclose(m.natural_frequencies[4:6], exact, rtol=5e-4)
+    # the rigid-body shapes really are free motions: no strain energy
+    np.testing.assert_allclose(r.K @ m.shapes[:, :4].real, 0.0, atol=1e-9 * np.abs(r.K).max())
+
+
+def test_free_free_shaft_spinning():
+    """Spinning, the free shaft keeps its four zero-frequency rigid-body modes and nutates forward at
+    (Ip / Id) speed like a free rigid body (also rigid-body: no strain energy); every number is finite."""
+    r = assemble(free_shaft(d=0.01))
+    speed = 500.0
+    m = modes(r, speed, n_modes=9)
+    np.testing.assert_array_equal(m.natural_frequencies[:4], 0.0)
+    assert m.mode_type[:5] == ("rigid-body",) * 5 and "rigid-body" not in m.mode_type[5:]
+    assert m.whirl[:5] == ("none",) * 4 + ("forward",)
+    ro, L = 0.005, 1.0
+    assert m.natural_frequencies[4] == pytest.approx(speed * (ro ** 2 / 2) / (L ** 2 / 12 + ro ** 2 / 4), rel=1e-3)
+    for arr in (m.natural_frequencies, m.damping_ratios, m.shaft_energy_fraction, m.forward_fraction):
+        assert np.all(np.isfinite(arr))
+    assert np.all(m.shaft_energy_fraction[5:] > 0.99)
+
+
+def test_rigid_body_count_follows_the_supports():
+    """Free: 4; one bearing (a pivot): 2 (the tilts about it); two shafts joined by one inter-shaft bearing and
+    otherwise free: 6; a rotor on very soft supports (1e-8 of the shaft's stiffness) is not free."""
+    def n_rb(model):
+        m = modes(assemble(model), 100.0)
+        zero = m.natural_frequencies == 0
+        assert all(t == "rigid-body" for t in np.array(m.mode_type)[zero])
+        return int(zero.sum())
+
+    assert n_rb(free_shaft()) == 4
+    assert n_rb(free_shaft(bearings=(LinearBearing("b", "s", 10, 1e6, 1e6),))) == 2
+    a = Shaft("a", (0.0, 0.5, 1.0), 0.02, 0.0, STEEL)
+    b = Shaft("b", (0.2, 0.6, 0.9), 0.04, 0.03, STEEL, speed_ratio=1.5)
+    assert n_rb(RotorModel((a, b), (), (), (ShaftBearing("i", "a", 1, "b", 1, 1e7),))) == 6
+    soft = free_shaft(bearings=(LinearBearing("b1", "s", 0, 1e-1, 1e-1), LinearBearing("b2", "s", 20, 1e-1, 1e-1)))
+    ms = modes(assemble(soft), 0.0, n_modes=4)
+    assert "rigid-body" not in ms.mode_type and np.all(ms.natural_frequencies > 0)
+
+
+def test_free_shaft_has_no_critical_speed_at_rest():
+    r = assemble(free_shaft())
+    c = campbell(r, np.linspace(0.0, 3000.0, 31), n_modes=8)
+    crit = critical_speeds(c)
+    assert all(x.speed > 100.0 for x in crit)
+    assert all(x.mode_type != "rigid-body" for x in crit)
+    assert np.all(np.isfinite(c.shaft_energy_fraction)) and np.all(np.isfinite(c.damping_ratios))
+
+
+def test_more_modes_than_exist_returns_what_exists():
+    model = RotorModel((Shaft("s", (0.0, 0.5), 0.02, 0.0, STEEL),), (),
+                       bearings=(LinearBearing("a", "s", 0, 1e6, 1e6), LinearBearing("b", "s", 1, 1e6, 1e6)))
+    r = assemble(model)  # one element: 8 DOFs, 8 modes
+    m = modes(r, 100.0, n_modes=40)
+    assert m.natural_frequencies.size == 8 and len(m.warnings) == 1 and "40" in m.warnings[0]
+    assert modes(r, 100.0, n_modes=8).warnings == ()
+    c = campbell(r, np.linspace(0.0, 1000.0, 11), n_modes=40)
+    assert c.frequencies.shape == (11, 8) and "40" in c.warnings[0]
+    with pytest.raises(ParameterError, match="n_modes"):
+        modes(r, 0.0, n_modes=0)
+    with pytest.raises(ParameterError, match="n_modes"):
+        campbell(r, [0.0, 1.0], n_modes=2.5)
+
+
+def test_single_speed_campbell(paper_rotor):
+    c = campbell(paper_rotor, [580.0], n_modes=12)
+    m = modes(paper_rotor, 580.0, n_modes=12)
+    assert c.frequencies.shape == (1, 12)
+    np.testing.assert_allclose(c.frequencies[0], m.natural_frequencies, rtol=1e-12)
+    assert critical_speeds(c) == []
+    for bad in ([], [[1.0, 2.0]], [5.0, 5.0], [3.0, 1.0], [-1.0, 2.0], [0.0, np.nan]):
+        with pytest.raises(ParameterError, match="speeds"):
+            campbell(paper_rotor, bad)
+
+
+# ---------------------------------------------------------------- shaft roles and excitation lines
+
+def test_reversed_shafts_give_the_same_critical_speeds(paper_model):
+    speeds = np.linspace(0.0, 1500.0, 76)
+    a = campbell(assemble(paper_model), speeds, n_modes=12)
+    b = campbell(assemble(dataclasses.replace(paper_model, shafts=paper_model.shafts[::-1])), speeds, n_modes=12)
+    assert a.excitations == b.excitations == {"inner": 1.0, "outer": 1.2}
+    assert a.speed_ratio == b.speed_ratio == 1.2
+    ca, cb = critical_speeds(a), critical_speeds(b)
+    assert len(ca) == len(cb) > 10
+    np.testing.assert_allclose([c.speed for c in ca], [c.speed for c in cb], rtol=1e-9)
+    assert [(c.excitation, c.whirl, c.mode_type) for c in ca] == [(c.excitation, c.whirl, c.mode_type) for c in cb]
+    assert {c.excitation for c in ca} == {"inner", "outer"}
+
+
+def test_single_shaft_at_ratio_two_gets_its_2x_line():
+    """Jeffcott rotor (massless shaft, central disc, no gyroscopic shift) turning at twice the reference speed:
+    its only excitation line is 2x, so the critical reference speed is w_n / 2 (exact: the branch is flat)."""
+    L, d, kb, m = 0.8, 0.02, 5e5, 12.0
+    mat = Material(E=2.0e11, nu=0.3, rho=1e-3)
+    sh = Shaft("s", tuple(np.linspace(0, L, 9)), d / 2, 0.0, mat, speed_ratio=2.0)
+    model = RotorModel((sh,), (Disc("d", "s", 4, m, 0.05, 0.1),),
+                       bearings=(LinearBearing("a", "s", 0, kb, kb), LinearBearing("b", "s", 8, kb, kb)))
+    r = assemble(model)
+    wn = modes(r, 0.0, n_modes=1).natural_frequencies[0]
+    c = campbell(r, np.linspace(0.0, 400.0, 41), n_modes=2)
+    assert c.excitations == {"s": 2.0} and c.speed_ratio == 2.0
+    fwd = critical_speeds(c, forward_only=True)
+    assert len(fwd) == 1 and fwd[0].excitation == "s" and fwd[0].ratio == 2.0 and fwd[0].shafts == ("s",)
+    assert fwd[0].speed == pytest.approx(wn / 2, rel=1e-6)
+    assert fwd[0].frequency == pytest.approx(wn, rel=1e-6)
+
+
+def test_shafts_at_one_ratio_share_one_line(paper_model):
+    r = assemble(paper_model.with_speed_ratio(1.0))
+    c = campbell(r, np.linspace(0.0, 1200.0, 61), n_modes=12)
+    assert c.excitations == {"inner+outer": 1.0}
+    crit = critical_speeds(c, forward_only=True)
+    assert crit and all(x.excitation == "inner+outer" and x.shafts == ("inner", "outer") for x in crit)
+    # first_bending_critical finds the line by a shaft's name
+    assert first_bending_critical(crit, "inner") is first_bending_critical(crit, "inner+outer")
+
+
+def test_forward_first_order(paper_rotor):
+    c = campbell(paper_rotor, np.linspace(0.0, 1500.0, 76), n_modes=12)
+    by_speed = critical_speeds(c)
+    grouped = critical_speeds(c, order="forward-first")
+    assert sorted(by_speed, key=lambda x: x.speed) == by_speed
+    assert sorted(grouped, key=lambda x: x.speed) == by_speed
+    w = [x.whirl for x in grouped]
+    assert w == sorted(w, key=lambda s: s != "forward") and "backward" in w and "forward" in w
+    fwd = [x for x in grouped if x.whirl == "forward"]
+    assert fwd == sorted(fwd, key=lambda x: x.speed)
+    with pytest.raises(ParameterError, match="order"):
+        critical_speeds(c, order="whirl")
