@@ -71,7 +71,7 @@ def matrix_structure(A, ax=None, title=None, dofs_per_node=4):
 
 
 def campbell_diagram(cmp, criticals=(), ax=None, show_backward=True):
-    """Tracked damped frequencies against inner speed, the 1x and r_u x lines, labelled critical speeds."""
+    """Tracked damped frequencies against inner speed, one excitation line per shaft speed ratio, labelled critical speeds."""
     ax = _ax(ax, (7, 5))
     for j in range(cmp.frequencies.shape[1]):
         fwd = np.array([w == "forward" for w in cmp.whirl[:, j]])
@@ -81,9 +81,9 @@ def campbell_diagram(cmp, criticals=(), ax=None, show_backward=True):
         if show_backward and (~fwd).any():
             ax.plot(cmp.speeds, np.where(~fwd, f, np.nan), "--", color="tab:gray", lw=1.0)
     w = cmp.speeds
-    ax.plot(w, w, "k-", lw=0.8, label="1x inner")
-    if cmp.speed_ratio != 1.0:
-        ax.plot(w, cmp.speed_ratio * w, "k:", lw=0.8, label=f"{cmp.speed_ratio:g}x (outer)")
+    lines = cmp.excitations or ({"inner": 1.0, "outer": cmp.speed_ratio} if cmp.speed_ratio != 1.0 else {"inner": 1.0})
+    for k, (label, r) in enumerate(lines.items()):
+        ax.plot(w, r * w, "k" + ("-", ":", "-.", "--")[k % 4], lw=0.8, label=f"{r:g}x ({label})")
     for c in criticals:
         mk = "o" if c.mode_type == "bending" else "s"
         ax.plot(c.speed, c.frequency, mk, mfc="none", mec="tab:red", ms=7)
@@ -95,7 +95,7 @@ def campbell_diagram(cmp, criticals=(), ax=None, show_backward=True):
     ax.plot([], [], "s", mfc="none", mec="tab:red", label="critical (rigid)")
     ax.plot([], [], "o", mfc="none", mec="tab:red", label="critical (bending)")
     ax.set_xlim(w[0], w[-1])
-    ax.set_ylim(0, max(np.nanmax(cmp.frequencies[0]) * 1.05, w[-1] * cmp.speed_ratio * 1.05))
+    ax.set_ylim(0, max(np.nanmax(cmp.frequencies[0]) * 1.05, w[-1] * max(lines.values()) * 1.05))
     ax.set_xlabel("inner-rotor speed ω_L (rad/s)")
     ax.set_ylabel("damped natural frequency (rad/s)")
     ax.legend(fontsize=8, loc="upper left")
