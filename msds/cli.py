@@ -265,16 +265,48 @@ def _speeds(text):
     return np.linspace(a, b, n)
 
 
+def _modes_speeds(text):
+    """``START:STOP:N`` for ``modes``: N >= 1; one speed is ``S:S:1``."""
+    from . import _validate as v
+
+    try:
+        a, b, n = text.split(":")
+        a, b, n = float(a), float(b), int(n)
+    except ValueError:
+        raise v.ParameterError(f"--speeds must be START:STOP:N (rad/s, rad/s, count), got {text!r}") from None
+    v.nonnegative("--speeds START", a)
+    v.finite("--speeds STOP", b)
+    v.in_range("--speeds N", n, 1, 100000)
+    if n == 1:
+        if b != a:
+            raise v.ParameterError(f"--speeds with N=1 is a single speed: STOP must equal START={a!r}, got {b!r}")
+        return np.array([a])
+    if not b > a:
+        raise v.ParameterError(f"--speeds STOP must be > START={a!r} (N={n}), got {b!r}")
+    return np.linspace(a, b, n)
+
+
 def _add_modes(sub):
-    p = sub.add_parser("modes", help="damped modes over speed, Campbell data, critical speeds",
-                       description="Damped natural frequencies, whirl and mode type over a speed range, the "
-                       "critical speeds where they cross the 1x inner and r_u x outer excitation lines, and the "
-                       "first bending critical.")
+    p = sub.add_parser("modes", help="damped modes over speed, Campbell data, critical speeds (forward first)",
+                       description="Damped natural frequencies, whirl and mode type over a speed range, and the "
+                       "critical speeds where they cross the excitation lines: one line per distinct shaft speed "
+                       "ratio r_s (frequency = r_s x inner speed), named after its shaft(s). Critical speeds are "
+                       "listed forward whirl first (the ones unbalance excites), then backward; rigid-body "
+                       "(zero-frequency) modes of a free rotor are reported but are never critical speeds.")
     _add_model_source(p)
-    p.add_argument("--speeds", default="0:1500:151", help="START:STOP:N inner speeds, rad/s (default 0:1500:151)")
-    p.add_argument("--n-modes", type=int, default=12, help="modes tracked per speed (default 12)")
+    p.add_argument("--speeds", default="0:1500:151",
+                   help="START:STOP:N inner speeds, rad/s (default 0:1500:151; one speed: S:S:1)")
+    p.add_argument("--n-modes", type=int, default=12,
+                   help="modes tracked per speed (default 12; when the model has fewer, those are given and a "
+                   "note says so)")
     p.add_argument("--bending-threshold", type=float, default=0.5,
                    help="shaft strain-energy share above which a mode is 'bending' (default 0.5)")
+    p.add_argument("--sort", choices=("frequency", "tracked"), default="frequency",
+                   help="order of the modes at each speed: 'frequency' ascending (default) or 'tracked' (Campbell "
+                   "branch order, the same branch in the same place at every speed); each row has a 'branch' list")
+    p.add_argument("--critical-order", choices=("forward-first", "speed"), default="forward-first",
+                   help="order of the critical speeds: forward whirl first, each group by speed (default), or all "
+                   "by speed")
     p.add_argument("--json", action="store_true", help="print JSON on stdout")
     p.set_defaults(run=_run_modes)
 
@@ -283,30 +315,50 @@ def _run_modes(ns):
     from . import _validate as v
     from .solvers import campbell, critical_speeds, first_bending_critical
 
-    speeds = _speeds(ns.speeds)
+    speeds = _modes_speeds(ns.speeds)
     v.in_range("--n-modes", ns.n_modes, 1, 200)
     v.in_range("--bending-threshold", ns.bending_threshold, 0.0, 1.0)
     model, rotor = _load(ns)
     cmp = campbell(rotor, speeds, n_modes=ns.n_modes, bending_threshold=ns.bending_threshold)
-    crit = critical_speeds(cmp)
-    fb = first_bending_critical(crit)
+    crit = critical_speeds(cmp, order=ns.critical_order)
+    # The reference line (ratio 1: the inner speed itself) for the first bending critical; else the slowest line.
+    ref = min(cmp.excitations, key=lambda k: (abs(cmp.excitations[k] - 1.0) > 1e-12, cmp.excitations[k]))
+    fb = first_bending_critical(crit, ref)
+    order = cmp.ascending() if ns.sort == "frequency" else np.broadcast_to(np.arange(cmp.n_modes), cmp.frequencies.shape)
     rows = []
     for i, w in enumerate(speeds):
-        order = np.argsort(cmp.frequencies[i])
-        rows.append({"speed": float(w), "natural_frequencies": cmp.frequencies[i, order].tolist(),
-                     "damping_ratios": cmp.damping_ratios[i, order].tolist(),
-                     "whirl": [cmp.whirl[i, j] for j in order], "mode_type": [cmp.mode_type[i, j] for j in order],
-                     "shaft_energy_fraction": cmp.shaft_energy_fraction[i, order].tolist()})
-    payload = {"speed_ratio": cmp.speed_ratio, "speeds": rows,
-               "critical_speeds": [{"speed": c.speed, "frequency": c.frequency, "excitation": c.excitation,
-                                    "whirl": c.whirl, "mode_type": c.mode_type,
-                                    "shaft_energy_fraction": c.shaft_energy_fraction} for c in crit],
+        o = order[i]
+        rows.append({"speed": float(w), "branch": o.tolist(), "natural_frequencies": cmp.frequencies[i, o].tolist(),
+                     "damping_ratios": cmp.damping_ratios[i, o].tolist(),
+                     "whirl": [cmp.whirl[i, j] for j in o], "mode_type": [cmp.mode_type[i, j] for j in o],
+                     "shaft_energy_fraction": cmp.shaft_energy_fraction[i, o].tolist()})
+
+    def entry(c):
+        return {"speed": c.speed, "frequency": c.frequency, "excitation": c.excitation, "ratio": c.ratio,
+                "shafts": list(c.shafts), "whirl": c.whirl, "mode_type": c.mode_type, "branch": c.branch,
+                "shaft_energy_fraction": c.shaft_energy_fraction}
+
+    payload = {"speed_ratio": cmp.speed_ratio, "excitations": dict(cmp.excitations),
+               "excitation_shafts": {k: list(x) for k, x in cmp.excitation_shafts.items()},
+               "sort": ns.sort, "critical_order": ns.critical_order, "n_modes": cmp.n_modes,
+               "warnings": list(cmp.warnings), "speeds": rows,
+               "critical_speeds": [entry(c) for c in crit],
                "first_bending_critical": fb.speed if fb is not None else None,
+               "first_bending_excitation": ref,
                "bending_threshold": ns.bending_threshold}
-    lines = [f"{len(crit)} critical speeds in {speeds[0]:g}-{speeds[-1]:g} rad/s:"]
-    lines += [f"  {c.speed:8.1f} rad/s  {c.excitation:5s} {c.whirl:8s} {c.mode_type:7s} "
-              f"shaft energy {c.shaft_energy_fraction:.2f}" for c in crit]
-    lines.append("first bending critical: " + (f"{fb.speed:.1f} rad/s" if fb else "none in range"))
+    lines = [f"note: {w}" for w in cmp.warnings]
+    span = f"{speeds[0]:g}-{speeds[-1]:g} rad/s" if speeds.size > 1 else f"{speeds[0]:g} rad/s (one speed: none)"
+    lines.append(f"{len(crit)} critical speeds in {span}; excitation lines "
+                 + ", ".join(f"{r:g}x ({k})" for k, r in cmp.excitations.items()) + ":")
+    groups = ((("forward", "backward"), ("forward whirl", "backward whirl")) if ns.critical_order == "forward-first"
+              else ((None,), (None,)))
+    for key, title in zip(*groups):
+        sel = [c for c in crit if key is None or c.whirl == key]
+        if title is not None:
+            lines.append(f" {title} ({len(sel)}):")
+        lines += [f"  {c.speed:8.1f} rad/s  {c.excitation:11s} {c.whirl:8s} {c.mode_type:10s} "
+                  f"shaft energy {c.shaft_energy_fraction:.2f}" for c in sel]
+    lines.append(f"first bending critical ({ref} excitation): " + (f"{fb.speed:.1f} rad/s" if fb else "none in range"))
     _emit(payload, ns.json, "\n".join(lines))
 
 
