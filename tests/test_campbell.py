@@ -316,3 +316,57 @@ def test_forward_first_order(paper_rotor):
     assert fwd == sorted(fwd, key=lambda x: x.speed)
     with pytest.raises(ParameterError, match="order"):
         critical_speeds(c, order="whirl")
+
+
+# ---------------------------------------------------------------- anisotropic rotors (the real formulation)
+
+def anisotropic(kyy=4e5):
+    return RotorModel((Shaft("s", tuple(np.linspace(0.0, 1.2, 13)), 0.025, 0.0, STEEL),),
+                      (Disc.from_geometry("d", "s", 4, density=7810, thickness=0.05, outer_radius=0.12,
+                                          inner_radius=0.025),),
+                      bearings=(LinearBearing("a", "s", 0, 1e6, kyy, kxy=2e4, kyx=-1e4, cxx=300.0, cyy=100.0),
+                                LinearBearing("b", "s", 12, 1e6, kyy, cxx=200.0, cyy=200.0)))
+
+
+def test_anisotropic_rotor_matches_the_reference_solver():
+    """Anisotropic, cross-coupled, damped bearings: the real formulation, elliptical whirl."""
+    r = assemble(anisotropic())
+    for w in (0.0, 300.0, 2000.0):
+        a, b = modes(r, w, n_modes=10), reference_modes(r, w, n_modes=10)
+        np.testing.assert_allclose(a.eigenvalues, b["eigenvalues"], rtol=1e-9)
+        np.testing.assert_allclose(a.forward_fraction, b["forward_fraction"], atol=1e-9)
+        assert a.whirl == b["whirl"] and a.mode_type == b["mode_type"]
+        np.testing.assert_allclose(a.shaft_energy_fraction, b["shaft_energy_fraction"], atol=1e-9)
+        assert min(mac(a.shapes[:, j], b["shapes"][:, j]) for j in range(10)) > 1 - 1e-9
+    assert np.any((a.forward_fraction > 0.01) & (a.forward_fraction < 0.99))  # elliptical orbits
+    speeds = np.linspace(0.0, 2000.0, 41)
+    new, old = campbell(r, speeds, n_modes=8), reference_campbell(r, speeds, n_modes=8)
+    np.testing.assert_allclose(new.frequencies, old["frequencies"], rtol=1e-9)
+    assert (new.whirl == old["whirl"]).all()
+
+
+def test_rigid_body_modes_of_a_partly_held_anisotropic_rotor():
+    """One bearing stiff in x only: free in y (translation and tilt) and free to tilt about the bearing in x: 3."""
+    model = RotorModel((Shaft("s", tuple(np.linspace(0.0, 1.0, 11)), 0.02, 0.0, STEEL),), (),
+                       bearings=(LinearBearing("a", "s", 3, 1e6, 0.0),))
+    for speed in (0.0, 200.0):
+        m = modes(assemble(model), speed, n_modes=8)
+        zero = m.natural_frequencies == 0
+        assert zero.sum() == 3 and all(t == "rigid-body" for t in np.array(m.mode_type)[zero])
+        assert np.all(np.isfinite(m.shaft_energy_fraction)) and np.all(np.isfinite(m.damping_ratios))
+    at_rest = modes(assemble(model), 0.0, n_modes=8).natural_frequencies
+    assert np.all(at_rest[3:] > 100.0)  # nothing else near zero at rest (no leftover rounding noise)
+
+
+def test_isotropic_cross_coupled_bearings_match_the_reference_solver():
+    """k_xy = -k_yx (a circulatory, isotropic cross-coupling): isotropic, so the complex formulation is used, with a
+    stiffness matrix that is not symmetric; it must not be symmetrised away (it moves the damping ratios)."""
+    model = dataclasses.replace(anisotropic(), bearings=(
+        LinearBearing("a", "s", 0, 1e6, 1e6, kxy=5e4, kyx=-5e4, cxx=300.0, cyy=300.0),
+        LinearBearing("b", "s", 12, 1e6, 1e6, cxx=200.0, cyy=200.0)))
+    r = assemble(model)
+    assert np.abs(r.K - r.K.T).max() > 0
+    for w in (0.0, 300.0):
+        a, b = modes(r, w, n_modes=10), reference_modes(r, w, n_modes=10)
+        np.testing.assert_allclose(a.eigenvalues, b["eigenvalues"], rtol=1e-9)
+        assert a.whirl == b["whirl"]

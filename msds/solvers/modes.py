@@ -203,15 +203,15 @@ def _rigid_body_basis(rotor, tol):
     The shafts' bending stores no energy exactly on each shaft's rigid motions, so the null space is the
     part of those motions the bearings do not hold: the null space of ``R^T K_bearings R`` (a matrix of
     size 4 n_shafts in bearing stiffnesses alone, independent of the mesh), scaled to a unit diagonal;
-    eigenvalues at or below ``tol`` times the largest are null.
+    singular values at or below ``tol`` times the largest are null.
     """
     R = _shaft_rigid_motions(rotor)
     Kr = R.T @ rotor.K_bearings @ R
-    dg = np.diag(Kr)
+    dg = np.abs(np.diag(Kr))
     sc = 1.0 / np.sqrt(np.where(dg > 0, dg, 1.0))
-    w, V = np.linalg.eigh(sc[:, None] * Kr * sc[None, :])
-    top = max(float(w[-1]), 0.0)
-    Rn = R @ (sc[:, None] * V[:, w <= tol * top]) if top > 0 else R
+    _, sv, Vh = np.linalg.svd(sc[:, None] * Kr * sc[None, :])  # cross-coupled bearings: K is not symmetric
+    sv = np.concatenate([sv, np.zeros(Kr.shape[0] - sv.size)])
+    Rn = R @ (sc[:, None] * Vh.T[:, sv <= tol * sv[0]]) if sv[0] > 0 else R
     if Rn.shape[1]:
         c = np.linalg.cholesky(Rn.T @ rotor.M @ Rn)
         Rn = sla.solve_triangular(c, Rn.T, lower=True).T
@@ -244,7 +244,7 @@ def _reduce(rotor, K, rigid_body_tolerance):
         Q, sv, _ = np.linalg.svd(L.conj().T @ Rm)
         k = int(np.sum(sv > 1e-8 * sv[0]))
         N, E = Q[:, :k], Q[:, k:]
-    return _Reduced(iso, L, 0.5 * (Kh + Kh.conj().T), Ch, Gh, rigid, N, E)
+    return _Reduced(iso, L, Kh, Ch, Gh, rigid, N, E)
 
 
 def _eigenvalues(red, D):
