@@ -10,7 +10,7 @@ from msds.fe import assemble
 from msds.fe.assembly import AssembledRotor, DofMap
 from msds.generated import beam_element as gb
 from msds.parameters import Disc, LinearBearing, Material, RotorModel, Shaft, ShaftBearing
-from msds.solvers import campbell, critical_speeds, first_bending_critical, modes
+from msds.solvers import Campbell, campbell, critical_speeds, first_bending_critical, modes
 from msds.solvers._reference import reference_campbell, reference_modes
 
 STEEL = Material(E=211e9, nu=0.3, rho=7810.0)
@@ -207,6 +207,17 @@ def test_free_free_shaft_spinning():
     assert np.all(m.shaft_energy_fraction[5:] > 0.99)
 
 
+def test_free_rotor_with_a_disc_nutates_at_ip_over_id():
+    """Massless free shaft carrying a disc (Ip / Id = 2): zero-frequency rigid-body modes and forward nutation at
+    2 x speed; with min_frequency = 0 nothing else appears near zero (the deflated zeros are not listed again)."""
+    sh = Shaft("s", tuple(np.linspace(0.0, 1.0, 33)), 0.01, 0.0, Material(E=2e11, nu=0.3, rho=1e-3))
+    r = assemble(RotorModel((sh,), (Disc("d", "s", 10, 12.0, 0.05, 0.1),)))
+    m = modes(r, 300.0, n_modes=6, min_frequency=0.0)
+    np.testing.assert_array_equal(m.natural_frequencies[:4], 0.0)
+    assert m.natural_frequencies[4] == pytest.approx(600.0, rel=1e-5) and m.whirl[4] == "forward"
+    assert m.natural_frequencies[5] > 1e4
+
+
 def test_rigid_body_count_follows_the_supports():
     """Free: 4; one bearing (a pivot): 2 (the tilts about it); two shafts joined by one inter-shaft bearing and
     otherwise free: 6; a rotor on very soft supports (1e-8 of the shaft's stiffness) is not free."""
@@ -295,13 +306,28 @@ def test_single_shaft_at_ratio_two_gets_its_2x_line():
 
 
 def test_shafts_at_one_ratio_share_one_line(paper_model):
-    r = assemble(paper_model.with_speed_ratio(1.0))
-    c = campbell(r, np.linspace(0.0, 1200.0, 61), n_modes=12)
+    together = paper_model.with_speed_ratio(1.0)
+    speeds = np.linspace(0.0, 2500.0, 101)
+    c = campbell(assemble(together), speeds, n_modes=12)
     assert c.excitations == {"inner+outer": 1.0}
     crit = critical_speeds(c, forward_only=True)
     assert crit and all(x.excitation == "inner+outer" and x.shafts == ("inner", "outer") for x in crit)
     # first_bending_critical finds the line by a shaft's name
-    assert first_bending_critical(crit, "inner") is first_bending_critical(crit, "inner+outer")
+    fb = first_bending_critical(crit, "inner")
+    assert fb is not None and fb is first_bending_critical(crit, "inner+outer") and fb.mode_type == "bending"
+    rev = campbell(assemble(dataclasses.replace(together, shafts=together.shafts[::-1])), speeds, n_modes=12)
+    assert rev.excitations == {"inner+outer": 1.0}  # the label does not depend on the shaft order
+
+
+def test_rigid_body_branches_are_never_critical():
+    """Even a (hand-made) rigid-body branch that crosses a line is not a critical speed."""
+    w = np.array([0.0, 100.0, 200.0])
+    f = np.array([[50.0, 50.0], [80.0, 150.0], [250.0, 150.0]])  # rows: speeds; branch 0 crosses 1x twice, branch 1 once
+    typ = np.array([["rigid-body", "rigid"]] * 3, dtype=object)
+    whirl = np.array([["forward", "forward"]] * 3, dtype=object)
+    c = Campbell(w, f, np.zeros_like(f), np.ones_like(f), np.zeros_like(f), whirl, typ, 1.0, excitations={"s": 1.0})
+    crit = critical_speeds(c)
+    assert [x.branch for x in crit] == [1]
 
 
 def test_forward_first_order(paper_rotor):
@@ -370,3 +396,16 @@ def test_isotropic_cross_coupled_bearings_match_the_reference_solver():
         a, b = modes(r, w, n_modes=10), reference_modes(r, w, n_modes=10)
         np.testing.assert_allclose(a.eigenvalues, b["eigenvalues"], rtol=1e-9)
         assert a.whirl == b["whirl"]
+
+
+def test_nearly_isotropic_rotor_gets_pure_whirl_at_rest():
+    """Bearings anisotropic by 1e-8: the real formulation, with (nearly) degenerate forward/backward pairs at rest.
+    Those speeds fall back to the full eigen-decomposition and pure circular combinations, so the whirl labels are
+    the isotropic rotor's, not an arbitrary mix."""
+    iso = free_shaft(n_el=12, d=0.03, bearings=(LinearBearing("a", "s", 0, 1e6, 1e6), LinearBearing("b", "s", 12, 1e6, 1e6)))
+    near = free_shaft(n_el=12, d=0.03, bearings=(LinearBearing("a", "s", 0, 1e6, 1e6 * (1 + 1e-8)),
+                                                 LinearBearing("b", "s", 12, 1e6, 1e6)))
+    a, b = modes(assemble(iso), 0.0, n_modes=8), modes(assemble(near), 0.0, n_modes=8)
+    np.testing.assert_allclose(b.natural_frequencies, a.natural_frequencies, rtol=1e-8)  # split ~2e-9
+    assert np.all((b.forward_fraction > 1 - 1e-6) | (b.forward_fraction < 1e-6))
+    assert b.whirl == a.whirl == ("backward", "forward") * 4
