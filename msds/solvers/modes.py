@@ -247,33 +247,51 @@ def _reduce(rotor, K, rigid_body_tolerance):
     return _Reduced(iso, L, Kh, Ch, Gh, rigid, N, E)
 
 
-def _eigenvalues(red, D):
+def _chunks(n, size, budget=1 << 22):
+    """Slices of ``range(n)`` with at most ``budget`` array elements each (``size`` elements per item)."""
+    step = max(1, budget // max(size, 1))
+    return [slice(i, min(i + step, n)) for i in range(0, n, step)]
+
+
+def _damping(red, speeds):
+    """hat C + speed * hat G for every speed, (S, m, m)."""
+    return red.C[None] + np.asarray(speeds)[:, None, None] * red.G[None]
+
+
+def _eigenvalues(red, speeds):
     """All eigenvalues at every speed, (S, size): of the first-order form with the rigid-body subspace deflated.
 
     With ``p = N a + E b`` (``N`` the rigid-body directions, where hat K vanishes) the state
     ``[b, b_dot, a_dot]`` obeys a system of size ``2 (m - m_r) + m_r`` whose eigenvalues are the nonzero
     ones of the full problem plus well-conditioned zeros (the rigid-body velocities) in place of the
     defective (Jordan) zeros, whose rounding noise would be of order sqrt(machine epsilon).
+    Batched over the speeds (in chunks of bounded memory).
     """
-    S = D.shape[0]
     N, E = red.N, red.E
     m, mr = red.K.shape[0], N.shape[1]
     me = m - mr
-    if mr == 0:
-        Z = np.zeros((S, 2 * m, 2 * m), red.K.dtype)
-        Z[:, :m, m:] = np.eye(m)
-        Z[:, m:, :m] = -red.K
-        Z[:, m:, m:] = -D
-        return np.linalg.eigvals(Z)
-    Z = np.zeros((S, 2 * me + mr, 2 * me + mr), complex)
-    Z[:, :me, me:2 * me] = np.eye(me)
-    Z[:, me:2 * me, :me] = -(E.conj().T @ red.K @ E)
-    Eh, Nh = E.conj().T, N.conj().T
-    Z[:, me:2 * me, me:2 * me] = -(Eh @ D @ E)
-    Z[:, me:2 * me, 2 * me:] = -(Eh @ D @ N)
-    Z[:, 2 * me:, me:2 * me] = -(Nh @ D @ E)
-    Z[:, 2 * me:, 2 * me:] = -(Nh @ D @ N)
-    return np.linalg.eigvals(Z)
+    size = 2 * me + mr
+    dtype = red.K.dtype if mr == 0 else complex
+    if mr:
+        Eh, Nh = E.conj().T, N.conj().T
+        Ke = Eh @ red.K @ E
+    out = np.empty((speeds.size, size), complex)
+    for sl in _chunks(speeds.size, size * size + m * m):
+        D = _damping(red, speeds[sl])
+        Z = np.zeros((D.shape[0], size, size), dtype)
+        if mr == 0:
+            Z[:, :m, m:] = np.eye(m)
+            Z[:, m:, :m] = -red.K
+            Z[:, m:, m:] = -D
+        else:
+            Z[:, :me, me:2 * me] = np.eye(me)
+            Z[:, me:2 * me, :me] = -Ke
+            Z[:, me:2 * me, me:2 * me] = -(Eh @ D @ E)
+            Z[:, me:2 * me, 2 * me:] = -(Eh @ D @ N)
+            Z[:, 2 * me:, me:2 * me] = -(Nh @ D @ E)
+            Z[:, 2 * me:, 2 * me:] = -(Nh @ D @ N)
+        out[sl] = np.linalg.eigvals(Z)
+    return out
 
 
 def _full_state(red, speed):
@@ -283,23 +301,25 @@ def _full_state(red, speed):
 
 def _inverse_iteration(red, lam, D, D_norm, K_norm):
     """One step of inverse iteration on ``(lam^2 I + lam D + hat K) p = b`` for every eigenvalue ``lam[p]`` with its
-    damping-and-gyroscopic matrix ``D[p]``; returns unit vectors (P, m) and relative residuals (P,)."""
+    damping-and-gyroscopic matrix ``D[p]`` (overwritten); returns unit vectors (P, m) and relative residuals (P,).
+
+    The shift is moved a few roundings off the eigenvalue, so that an exactly singular matrix (a decoupled model
+    whose eigenvalue is exact) still factorises; the step is dominated by the wanted eigenvector all the same.
+    """
     m = red.K.shape[0]
-    Q = lam[:, None, None] * D
+    mu = lam * (1 + 1e-13)
+    Q = D if np.iscomplexobj(D) else D.astype(complex)
+    Q *= mu[:, None, None]
     Q += red.K
-    Q.reshape(lam.size, -1)[:, ::m + 1] += (lam * lam)[:, None]
+    Q.reshape(mu.size, -1)[:, ::m + 1] += (mu * mu)[:, None]
     rng = np.random.default_rng(20240417)
     b = rng.standard_normal(m) + 1j * rng.standard_normal(m)
-    # Shift a few roundings off the eigenvalue, so that an exactly singular Q (e.g. a decoupled model whose
-    # eigenvalue is exact) still factorises; the step is then dominated by the wanted eigenvector all the same.
-    Qs = Q.copy()
-    Qs.reshape(lam.size, -1)[:, ::m + 1] += (1e-13 * lam * (2 * lam + np.trace(D, axis1=1, axis2=2) / m))[:, None]
     try:
-        p = np.linalg.solve(Qs, np.broadcast_to(b, lam.shape + (m,))[..., None])
+        p = np.linalg.solve(Q, np.broadcast_to(b, mu.shape + (m,))[..., None])
     except np.linalg.LinAlgError:  # still singular: the null vector from the SVD
         p = np.linalg.svd(Q)[2][:, -1, :].conj()[..., None]
     p /= np.linalg.norm(p, axis=1, keepdims=True)
-    scale = np.abs(lam) ** 2 + np.abs(lam) * D_norm + K_norm
+    scale = np.abs(mu) ** 2 + np.abs(mu) * D_norm + K_norm
     res = np.linalg.norm(np.matmul(Q, p)[..., 0], axis=-1) / scale
     return p[..., 0], res
 
@@ -340,11 +360,13 @@ def _solve(rotor, speeds, n_keep, factors=None, *, min_frequency=1e-6, rigid_bod
     red = _reduce(rotor, K, rigid_body_tolerance)
     S, n, m = speeds.size, rotor.n_dof, red.K.shape[0]
     n_rb = red.rigid.shape[1]
-    D = red.C[None] + speeds[:, None, None] * red.G[None]
-    lam = _eigenvalues(red, D)
+    lam = _eigenvalues(red, speeds)
     freq = np.abs(lam.imag) if red.isotropic else lam.imag
     ok = freq > min_frequency
-    D_norm, K_norm = np.linalg.norm(D, axis=(1, 2)), np.linalg.norm(red.K)
+    # Frobenius norm of hat C + speed hat G, without forming it
+    cc, cg, gg = (np.real(np.vdot(a, b)) for a, b in ((red.C, red.C), (red.C, red.G), (red.G, red.G)))
+    D_norm = np.sqrt(np.maximum(cc + 2 * speeds * cg + speeds ** 2 * gg, 0.0))
+    K_norm = np.linalg.norm(red.K)
     if n_rb:  # the rigid-body velocities: zeros to rounding
         ok &= np.abs(lam) > 1e-10 * (np.sqrt(K_norm) + D_norm)[:, None]
     k_osc = int(min(max(n_keep - n_rb, 0), ok.sum(axis=1).max()))
@@ -358,10 +380,11 @@ def _solve(rotor, speeds, n_keep, factors=None, *, min_frequency=1e-6, rigid_bod
     P = np.zeros((S, m, k_osc), complex)
     si, ji = np.nonzero(valid)
     bad = np.zeros(S, bool)
-    if si.size:
-        p, res = _inverse_iteration(red, lam[si, ji], D[si], D_norm[si], K_norm)
-        P[si, :, ji] = p
-        bad[si[res > _RESIDUAL_TOL]] = True
+    for sl in _chunks(si.size, 3 * m * m):
+        s_, j_ = si[sl], ji[sl]
+        p, res = _inverse_iteration(red, lam[s_, j_], _damping(red, speeds[s_]), D_norm[s_], K_norm)
+        P[s_, :, j_] = p
+        bad[s_[res > _RESIDUAL_TOL]] = True
     lv = np.where(valid, lam, np.nan)
     diff = np.abs(lv[:, :, None] - lv[:, None, :])
     np.einsum("sii->si", diff)[...] = np.inf
