@@ -320,6 +320,11 @@ def _run_modes(ns):
     v.in_range("--bending-threshold", ns.bending_threshold, 0.0, 1.0)
     model, rotor = _load(ns)
     cmp = campbell(rotor, speeds, n_modes=ns.n_modes, bending_threshold=ns.bending_threshold)
+    for what, x in (("natural frequencies", cmp.frequencies), ("damping ratios", cmp.damping_ratios),
+                    ("strain-energy shares", cmp.shaft_energy_fraction)):
+        if not np.all(np.isfinite(x)):  # the JSON must stay valid: refuse rather than write NaN
+            raise v.ParameterError(f"modes: the model gives non-finite {what} (check its stiffness, mass and "
+                                   "damping values for overflow)")
     crit = critical_speeds(cmp, order=ns.critical_order)
     # The reference line (ratio 1: the inner speed itself) for the first bending critical; else the slowest line.
     ref = min(cmp.excitations, key=lambda k: (abs(cmp.excitations[k] - 1.0) > 1e-12, cmp.excitations[k]))

@@ -108,3 +108,22 @@ def test_sort_frequency_or_tracked():
     for a, b in zip(f["speeds"], t["speeds"]):
         assert [b["natural_frequencies"][j] for j in a["branch"]] == a["natural_frequencies"]
     assert_usage_error(run("modes", "--sort", "name"), "--sort")
+
+
+def test_non_finite_results_are_refused_not_written(monkeypatch, capsys):
+    """Should the solver ever return NaN, the command exits 2 with one line instead of writing invalid JSON."""
+    import msds.solvers as solvers
+    from msds.cli import main
+
+    real = solvers.campbell
+
+    def poisoned(*args, **kw):
+        c = real(*args, **kw)
+        f = c.frequencies.copy()
+        f[1, 2] = np.nan
+        return dataclasses.replace(c, frequencies=f)
+
+    monkeypatch.setattr(solvers, "campbell", poisoned)
+    assert main(["modes", "--speeds", "0:100:3", "--json"]) == 2
+    out, err = capsys.readouterr()
+    assert out == "" and len(err.strip().splitlines()) == 1 and "non-finite natural frequencies" in err
