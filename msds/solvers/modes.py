@@ -12,7 +12,7 @@ How they are computed
     :math:`\begin{bmatrix}0 & I\\ -\hat K & -(\hat C + \omega_L\hat G)\end{bmatrix}`.
     When the rotor is isotropic (every matrix unchanged by a 90 degree turn about the spin
     axis, as for the paper's rotor: isotropic bearings, no cross-coupling) the problem is
-    written in the complex coordinates :math:`x - iy` (and :math:`\theta_x - i\theta_y`) of
+    written in the complex coordinates :math:`x + iy` (and :math:`\theta_x + i\theta_y`) of
     half the size: its eigenvalues with :math:`\mathrm{Im}\,\lambda > 0` are the forward
     modes, those with :math:`\mathrm{Im}\,\lambda < 0` the backward ones (frequency
     :math:`|\mathrm{Im}\,\lambda|`), exactly, with no degenerate pairs at rest.  Otherwise the
@@ -24,18 +24,21 @@ How they are computed
     of that speed is used instead.
 
 Rigid-body modes
-    A free (or partly free) rotor has a stiffness matrix with a null space: rigid-body
-    motions at zero frequency.  The null space is found on the stiffness scaled to a unit
-    diagonal, :math:`\tilde K = D^{-1/2} K D^{-1/2}` with :math:`D = \mathrm{diag}\,K` (so the
-    test depends neither on units nor on how light a DOF is): its eigenvalues at or below
-    ``rigid_body_tolerance`` (default 1e-10) times the largest are null.  A rotor on soft
-    supports is not free: a bearing 1e-10 times as stiff as a shaft element still counts.
-    The rigid-body modes are reported with frequency 0, damping ratio 0, whirl ``"none"``
-    and mode type ``"rigid-body"``, their shapes a real, mass-orthonormal basis of the null
-    space; the eigenvalues that are their rounding noise (:math:`|\lambda|^2` below 1e-12 of
-    :math:`\|\hat K\|`) are not listed again.  Any other mode with
-    :math:`\phi^H K\phi \le \text{tol}\;\phi^H D\phi` (no strain energy to that tolerance, e.g.
-    the nutation of a free rigid rotor) is also ``"rigid-body"``.
+    A free (or partly free) rotor has rigid-body motions at zero frequency.  They are found
+    from the model, not from a threshold on the eigenvalues (which would depend on the mesh
+    and on how light a DOF is): the shafts' bending stores no energy exactly on each
+    shaft's rigid translations and rotations, so the rigid-body motions are those of them
+    that the bearings' stiffness does not resist, the null space of
+    :math:`R^T K_{bearings} R` (a matrix of bearing stiffnesses alone; singular values at or
+    below ``rigid_body_tolerance``, default 1e-10, times the largest are null).  A rotor on
+    soft supports is therefore not free, however soft.  The rigid-body modes are reported
+    with frequency 0, damping ratio 0, whirl ``"none"``, strain-energy share 0 and mode type
+    ``"rigid-body"``, their shapes a real, mass-orthonormal basis of that null space, and
+    their subspace is deflated from the eigenvalue problem, so that no rounding noise around
+    zero (of order the square root of the machine precision for these defective
+    eigenvalues) is listed as a mode.  Any other mode whose shape lies in the rigid-body
+    motions to that tolerance (share of its kinetic energy outside them), such as the
+    nutation of a free rotor, is also ``"rigid-body"``.
 
 Whirl direction
     With :math:`x = \mathrm{Re}(X e^{i\omega t})`, :math:`y = \mathrm{Re}(Y e^{i\omega t})`,
@@ -47,7 +50,8 @@ Whirl direction
 Mode type
     ``shaft_energy_fraction`` is the share of the mode's strain energy
     :math:`\tfrac12\phi^H K(f)\phi` (with the sleeve factors ``f``) stored in the shafts'
-    bending (the rest is in the bearings); it is 0 for a mode without strain energy.
+    bending (the rest is in the bearings); it is 0 for rigid-body modes (no strain energy), so
+    it is never undefined.
     ``mode_type`` is ``"rigid-body"`` as above, else ``"bending"`` when the share exceeds
     ``bending_threshold`` (0.5), else ``"rigid"`` (bearing-dominated).
 """
@@ -127,6 +131,18 @@ def state_matrix(rotor: AssembledRotor, speed, factors=None):
 
     Formed with a solve against ``M`` (no explicit inverse).  The modal solvers do not use it
     (they work on the Cholesky-reduced form); it is kept for users and tests.
+
+    Parameters
+    ----------
+    rotor : AssembledRotor
+    speed : float
+        Inner-rotor (reference) speed, rad/s.
+    factors : array_like (n_sleeves,), optional
+        Sleeve stiffness factors.
+
+    Returns
+    -------
+    ndarray (2 n_dof, 2 n_dof), 1/s and 1/s^2 blocks
     """
     K = _stiffness(rotor, factors)
     D = rotor.C + rotor.gyroscopic(speed)
@@ -158,9 +174,11 @@ def _is_isotropic(mats, rtol=1e-12):
 
 
 def _forward_part(A):
-    """The matrix on the complex coordinates ``x - i y`` (even DOFs ``x``, ``theta_x``; odd ``y``, ``theta_y``).
+    """The matrix on the complex coordinates ``v = U^H q = (x + i y) / sqrt 2`` (per node: translation, rotation).
 
-    ``U^H A U`` for ``U`` with columns ``(e_even - i e_odd)``; exact for a real ``A`` that commutes with the turn.
+    ``U^H A U`` for ``U`` with columns ``(e_even - i e_odd) / sqrt 2`` (even DOFs ``x``, ``theta_x``; odd ``y``,
+    ``theta_y``): the invariant subspace of the turn with eigenvalue ``i``, where the motion ``U v e^{i w t}`` is a
+    forward whirl for ``w > 0``.  Exact (the problem splits) for a real ``A`` that commutes with the turn.
     """
     e, o = slice(0, None, 2), slice(1, None, 2)
     return 0.5 * (A[e, e] + A[o, o] + 1j * (A[o, e] - A[e, o]))
