@@ -409,3 +409,12 @@ def test_nearly_isotropic_rotor_gets_pure_whirl_at_rest():
     np.testing.assert_allclose(b.natural_frequencies, a.natural_frequencies, rtol=1e-8)  # split ~2e-9
     assert np.all((b.forward_fraction > 1 - 1e-6) | (b.forward_fraction < 1e-6))
     assert b.whirl == a.whirl == ("backward", "forward") * 4
+
+
+def test_critical_speed_to_dict_keeps_its_keys(paper_rotor):
+    """Stored results (notebook references, widget data) compare the keys: the default dict is unchanged."""
+    c = critical_speeds(campbell(paper_rotor, np.linspace(0.0, 800.0, 41), n_modes=8))[0]
+    assert set(c.to_dict()) == {"speed", "frequency", "excitation", "branch", "whirl", "mode_type",
+                                "shaft_energy_fraction"}
+    d = c.to_dict(lines=True)
+    assert d["ratio"] in (1.0, 1.2) and d["shafts"] == [d["excitation"]]

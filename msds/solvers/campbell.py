@@ -105,9 +105,13 @@ class CriticalSpeed:
     ratio: float = None  #: the line's speed ratio (frequency = ratio * speed)
     shafts: tuple = ()  #: names of the shafts whose unbalance excites the line
 
-    def to_dict(self):
+    def to_dict(self, *, lines=False):
+        """Plain data; ``lines=True`` adds ``ratio`` and ``shafts`` (left out by default, so that stored results
+        written before they existed still compare equal)."""
         out = {}
         for k, x in self.__dict__.items():
+            if k in ("ratio", "shafts") and not lines:
+                continue
             if isinstance(x, (float, np.floating)):
                 x = float(x)
             elif isinstance(x, tuple):

@@ -122,7 +122,6 @@ class Modes:
             "whirl": list(self.whirl),
             "mode_type": list(self.mode_type),
             "shaft_energy_fraction": self.shaft_energy_fraction.tolist(),
-            "warnings": list(self.warnings),
         }
 
 
