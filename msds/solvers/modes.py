@@ -399,7 +399,8 @@ def _solve(rotor, speeds, n_keep, factors=None, *, min_frequency=1e-6, rigid_bod
     bad = np.zeros(S, bool)
     for sl in _chunks(si.size, 3 * m * m):
         s_, j_ = si[sl], ji[sl]
-        p, res = _inverse_iteration(red, lam[s_, j_], _damping(red, speeds[s_]), D_norm[s_], K_norm)
+        u, at = np.unique(s_, return_inverse=True)  # C + speed G once per speed, then gathered per mode
+        p, res = _inverse_iteration(red, lam[s_, j_], _damping(red, speeds[u])[at], D_norm[s_], K_norm)
         P[s_, :, j_] = p
         bad[s_[res > _RESIDUAL_TOL]] = True
     lv = np.where(valid, lam, np.nan)
