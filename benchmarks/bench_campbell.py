@@ -65,7 +65,8 @@ def main(argv=None):
     print(f"  old (_reference, per speed)  median {np.median(t_old):7.2f} ms   min {t_old.min():7.2f} ms")
     print(f"  eigenvalues alone (floor)    median {np.median(t_floor):7.2f} ms   min {t_floor.min():7.2f} ms   "
           f"({red.K.shape[0]}-DOF {'complex' if red.isotropic else 'real'} quadratic problem, all speeds batched)")
-    print(f"  speed-up: {np.median(t_old) / np.median(t_new):.1f}x (medians), {t_old.min() / t_new.min():.1f}x (minima); "
+    print(f"  speed-up: {np.median(t_old) / np.median(t_new):.1f}x (medians), "
+          f"{t_old.min() / t_new.min():.1f}x (minima); "
           f"new is {np.median(t_new) / np.median(t_floor):.2f}x its eigenvalue floor")
     print(f"  agreement: max |f_new - f_old| = {np.abs(c.frequencies - r['frequencies']).max():.2e} rad/s; "
           f"{len(crit)} critical speeds")

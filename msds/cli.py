@@ -329,7 +329,8 @@ def _run_modes(ns):
     # The reference line (ratio 1: the inner speed itself) for the first bending critical; else the slowest line.
     ref = min(cmp.excitations, key=lambda k: (abs(cmp.excitations[k] - 1.0) > 1e-12, cmp.excitations[k]))
     fb = first_bending_critical(crit, ref)
-    order = cmp.ascending() if ns.sort == "frequency" else np.broadcast_to(np.arange(cmp.n_modes), cmp.frequencies.shape)
+    tracked = np.broadcast_to(np.arange(cmp.n_modes), cmp.frequencies.shape)
+    order = cmp.ascending() if ns.sort == "frequency" else tracked
     rows = []
     for i, w in enumerate(speeds):
         o = order[i]

@@ -71,7 +71,8 @@ def matrix_structure(A, ax=None, title=None, dofs_per_node=4):
 
 
 def campbell_diagram(cmp, criticals=(), ax=None, show_backward=True):
-    """Tracked damped frequencies against inner speed, one excitation line per shaft speed ratio, labelled critical speeds."""
+    """Tracked damped frequencies against inner speed, one excitation line per shaft speed ratio (from
+    ``cmp.excitations``), and the critical speeds, labelled."""
     ax = _ax(ax, (7, 5))
     for j in range(cmp.frequencies.shape[1]):
         fwd = np.array([w == "forward" for w in cmp.whirl[:, j]])

@@ -322,7 +322,7 @@ def test_shafts_at_one_ratio_share_one_line(paper_model):
 def test_rigid_body_branches_are_never_critical():
     """Even a (hand-made) rigid-body branch that crosses a line is not a critical speed."""
     w = np.array([0.0, 100.0, 200.0])
-    f = np.array([[50.0, 50.0], [80.0, 150.0], [250.0, 150.0]])  # rows: speeds; branch 0 crosses 1x twice, branch 1 once
+    f = np.array([[50.0, 50.0], [80.0, 150.0], [250.0, 150.0]])  # rows: speeds; branch 0 crosses 1x twice, 1 once
     typ = np.array([["rigid-body", "rigid"]] * 3, dtype=object)
     whirl = np.array([["forward", "forward"]] * 3, dtype=object)
     c = Campbell(w, f, np.zeros_like(f), np.ones_like(f), np.zeros_like(f), whirl, typ, 1.0, excitations={"s": 1.0})
@@ -402,7 +402,8 @@ def test_nearly_isotropic_rotor_gets_pure_whirl_at_rest():
     """Bearings anisotropic by 1e-8: the real formulation, with (nearly) degenerate forward/backward pairs at rest.
     Those speeds fall back to the full eigen-decomposition and pure circular combinations, so the whirl labels are
     the isotropic rotor's, not an arbitrary mix."""
-    iso = free_shaft(n_el=12, d=0.03, bearings=(LinearBearing("a", "s", 0, 1e6, 1e6), LinearBearing("b", "s", 12, 1e6, 1e6)))
+    iso = free_shaft(n_el=12, d=0.03, bearings=(LinearBearing("a", "s", 0, 1e6, 1e6),
+                                                LinearBearing("b", "s", 12, 1e6, 1e6)))
     near = free_shaft(n_el=12, d=0.03, bearings=(LinearBearing("a", "s", 0, 1e6, 1e6 * (1 + 1e-8)),
                                                  LinearBearing("b", "s", 12, 1e6, 1e6)))
     a, b = modes(assemble(iso), 0.0, n_modes=8), modes(assemble(near), 0.0, n_modes=8)

@@ -198,7 +198,9 @@ class _Reduced:
 
 
 def _shaft_rigid_motions(rotor):
-    """(n_dof, 4 n_shafts): each shaft's rigid translations in x, y and rotations about y, x (exact for the elements)."""
+    """(n_dof, 4 n_shafts): each shaft's rigid translations in x, y and rotations about y, x.
+
+    Exact null vectors of every shaft element's stiffness (cubic Hermite elements represent them exactly)."""
     n, d = rotor.n_dof, rotor.dofs
     R = np.zeros((n, 4 * len(d.shaft_names)))
     ends = list(d.node_offset[1:]) + [d.n_nodes]
