@@ -266,24 +266,21 @@ def _speeds(text):
 
 
 def _modes_speeds(text):
-    """``START:STOP:N`` for ``modes``: N >= 1; one speed is ``S:S:1``."""
+    """``--speeds`` of ``modes``: ``START:STOP:N`` as for the other commands, or one speed ``S:S:1``."""
     from . import _validate as v
 
+    parts = text.split(":")
     try:
-        a, b, n = text.split(":")
-        a, b, n = float(a), float(b), int(n)
+        one = len(parts) == 3 and int(parts[2]) == 1
+        a, b = float(parts[0]), float(parts[1])
     except ValueError:
-        raise v.ParameterError(f"--speeds must be START:STOP:N (rad/s, rad/s, count), got {text!r}") from None
+        one = False
+    if not one:
+        return _speeds(text)
     v.nonnegative("--speeds START", a)
-    v.finite("--speeds STOP", b)
-    v.in_range("--speeds N", n, 1, 100000)
-    if n == 1:
-        if b != a:
-            raise v.ParameterError(f"--speeds with N=1 is a single speed: STOP must equal START={a!r}, got {b!r}")
-        return np.array([a])
-    if not b > a:
-        raise v.ParameterError(f"--speeds STOP must be > START={a!r} (N={n}), got {b!r}")
-    return np.linspace(a, b, n)
+    if b != a:
+        raise v.ParameterError(f"--speeds with N=1 is a single speed: STOP must equal START={a!r}, got {b!r}")
+    return np.array([a])
 
 
 def _add_modes(sub):
@@ -353,6 +350,12 @@ def _run_modes(ns):
                "first_bending_excitation": ref,
                "bending_threshold": ns.bending_threshold}
     lines = [f"note: {w}" for w in cmp.warnings]
+    if speeds.size == 1:
+        r = rows[0]
+        lines.append(f"{cmp.n_modes} modes at {speeds[0]:g} rad/s:")
+        lines += [f"  {f:10.2f} rad/s  {w:8s} {t:10s} damping {z:.4f}  shaft energy {e:.2f}"
+                  for f, w, t, z, e in zip(r["natural_frequencies"], r["whirl"], r["mode_type"], r["damping_ratios"],
+                                           r["shaft_energy_fraction"])]
     span = f"{speeds[0]:g}-{speeds[-1]:g} rad/s" if speeds.size > 1 else f"{speeds[0]:g} rad/s (one speed: none)"
     lines.append(f"{len(crit)} critical speeds in {span}; excitation lines "
                  + ", ".join(f"{r:g}x ({k})" for k, r in cmp.excitations.items()) + ":")

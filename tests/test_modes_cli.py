@@ -31,6 +31,7 @@ def test_one_speed(tmp_path):
     d = strict_json(r.stdout)
     assert [row["speed"] for row in d["speeds"]] == [580.0]
     assert len(d["speeds"][0]["natural_frequencies"]) == 12 and d["critical_speeds"] == []
+    assert "12 modes at 580 rad/s" in r.stderr and r.stderr.count(" rad/s  ") >= 12  # the modes, one a line
     assert_usage_error(run("modes", "--speeds", "580:600:1"), "--speeds")
     assert_usage_error(run("modes", "--speeds", "0:100:0"), "--speeds N")
 
