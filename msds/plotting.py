@@ -83,8 +83,9 @@ def campbell_diagram(cmp, criticals=(), ax=None, show_backward=True):
             ax.plot(cmp.speeds, np.where(~fwd, f, np.nan), "--", color="tab:gray", lw=1.0)
     w = cmp.speeds
     lines = cmp.excitations or ({"inner": 1.0, "outer": cmp.speed_ratio} if cmp.speed_ratio != 1.0 else {"inner": 1.0})
-    for k, (label, r) in enumerate(lines.items()):
-        ax.plot(w, r * w, "k" + ("-", ":", "-.", "--")[k % 4], lw=0.8, label=f"{r:g}x ({label})")
+    for k, (label, r) in enumerate(lines.items()):  # labels as before for the paper's rotor: "1x inner", "1.2x (outer)"
+        ax.plot(w, r * w, "k" + ("-", ":", "-.", "--")[k % 4], lw=0.8,
+                label=f"1x {label}" if r == 1.0 else f"{r:g}x ({label})")
     for c in criticals:
         mk = "o" if c.mode_type == "bending" else "s"
         ax.plot(c.speed, c.frequency, mk, mfc="none", mec="tab:red", ms=7)
