@@ -309,7 +309,7 @@ def test_shafts_at_one_ratio_share_one_line(paper_model):
     together = paper_model.with_speed_ratio(1.0)
     speeds = np.linspace(0.0, 2500.0, 101)
     c = campbell(assemble(together), speeds, n_modes=12)
-    assert c.excitations == {"inner+outer": 1.0}
+    assert c.excitations == {"inner+outer": 1.0} and c.speed_ratio == 1.0
     crit = critical_speeds(c, forward_only=True)
     assert crit and all(x.excitation == "inner+outer" and x.shafts == ("inner", "outer") for x in crit)
     # first_bending_critical finds the line by a shaft's name
@@ -419,3 +419,9 @@ def test_critical_speed_to_dict_keeps_its_keys(paper_rotor):
                                 "shaft_energy_fraction"}
     d = c.to_dict(lines=True)
     assert d["ratio"] in (1.0, 1.2) and d["shafts"] == [d["excitation"]]
+
+
+def test_outer_slower_than_inner(paper_model):
+    """r_u = 0.8: the lines are 0.8x (outer) and 1x (inner), ascending; speed_ratio is still r_u."""
+    c = campbell(assemble(paper_model.with_speed_ratio(0.8)), np.linspace(0.0, 1500.0, 31), n_modes=8)
+    assert list(c.excitations.items()) == [("outer", 0.8), ("inner", 1.0)] and c.speed_ratio == 0.8

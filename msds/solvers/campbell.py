@@ -54,8 +54,9 @@ class Campbell:
     whirl, mode_type : ndarray of str (n_speeds, n_modes)
         As in :class:`~msds.solvers.modes.Modes`.
     speed_ratio : float
-        The largest shaft speed ratio (for the paper's rotor, the outer/inner ratio r_u);
-        kept for backward compatibility: use ``excitations``.
+        The shaft speed ratio farthest from 1 (for the paper's rotor, the outer/inner ratio r_u,
+        also when r_u < 1; 1 when every shaft turns at the reference speed); kept for backward
+        compatibility: use ``excitations``.
     excitations : dict
         ``{label: ratio}``, one excitation line per distinct shaft speed ratio, ascending.
     excitation_shafts : dict
@@ -239,7 +240,8 @@ def campbell(rotor: AssembledRotor, speeds, *, n_modes=8, factors=None, bending_
     return Campbell(
         speeds=speeds, frequencies=pick(c["natural_frequencies"]), damping_ratios=pick(c["damping_ratios"]),
         forward_fraction=pick(c["forward_fraction"]), shaft_energy_fraction=pick(c["shaft_energy_fraction"]),
-        whirl=pick(c["whirl"]), mode_type=pick(c["mode_type"]), speed_ratio=max(ratios.values()),
+        whirl=pick(c["whirl"]), mode_type=pick(c["mode_type"]),
+        speed_ratio=max(ratios.values(), key=lambda r: abs(np.log(r))),
         excitations=ratios, excitation_shafts=shafts, eigenvalues=pick(c["eigenvalues"]),
         shapes=np.take_along_axis(c["shapes"], sel[:, None, :], axis=2) if keep_shapes else None,
         warnings=notes)
