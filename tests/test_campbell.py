@@ -425,3 +425,14 @@ def test_outer_slower_than_inner(paper_model):
     """r_u = 0.8: the lines are 0.8x (outer) and 1x (inner), ascending; speed_ratio is still r_u."""
     c = campbell(assemble(paper_model.with_speed_ratio(0.8)), np.linspace(0.0, 1500.0, 31), n_modes=8)
     assert list(c.excitations.items()) == [("outer", 0.8), ("inner", 1.0)] and c.speed_ratio == 0.8
+
+
+def test_mild_anisotropy_is_not_taken_for_isotropy():
+    """kyy = kxx (1 + 1e-4): the split of the pairs (about 1e-6 here) must be resolved, not rounded away by treating
+    the rotor as isotropic."""
+    model = free_shaft(n_el=12, d=0.03, bearings=(LinearBearing("a", "s", 0, 1e6, 1e6 * (1 + 1e-4)),
+                                                  LinearBearing("b", "s", 12, 1e6, 1e6)))
+    r = assemble(model)
+    a, b = modes(r, 0.0, n_modes=8), reference_modes(r, 0.0, n_modes=8)
+    np.testing.assert_allclose(a.natural_frequencies, b["natural_frequencies"], rtol=1e-10)
+    assert np.min(np.diff(a.natural_frequencies)[::2]) > 1e-7 * a.natural_frequencies[0]
