@@ -31,7 +31,8 @@ Rigid-body modes
     that the bearings' stiffness does not resist, the null space of
     :math:`R^T K_{bearings} R` (a matrix of bearing stiffnesses alone; singular values at or
     below ``rigid_body_tolerance``, default 1e-10, times the largest are null).  A rotor on
-    soft supports is therefore not free, however soft.  The rigid-body modes are reported
+    soft supports is therefore not free, however soft they are against the shaft (only a
+    support 1e-10 times as stiff as the stiffest bearing counts as absent).  Rigid-body modes are reported
     with frequency 0, damping ratio 0, whirl ``"none"``, strain-energy share 0 and mode type
     ``"rigid-body"``, their shapes a real, mass-orthonormal basis of that null space, and
     their subspace is deflated from the eigenvalue problem, so that no rounding noise around
