@@ -42,11 +42,12 @@ from . import _validate as v
 from .presets import load_preset
 
 __all__ = ["CALIBRATED", "LAYOUT", "TARGET_PEAK", "TARGET_LAMBDA", "Calibration", "from_unit", "to_unit",
-           "screen", "steady_peak", "runup_peak", "lambda_at", "evaluate", "calibrate"]
+           "screen", "steady_peak", "runup_peak", "lambda_at", "evaluate", "calibrate", "check", "write_register"]
 
 #: Layout parameters (sampled inside the feasible polytope, see :func:`from_unit`).
-LAYOUT = ("z_intershaft", "z_disc1", "z_disc2_from_end", "outer_disc4_offset", "outer_disc3_offset")
-#: Every parameter the calibration varies (names in the assumptions register).
+LAYOUT = ("z_disc1", "z_intershaft", "z_disc2_from_end", "outer_disc4_offset", "outer_disc3_offset")
+#: Every parameter the calibration varies (names in the assumptions register), in the order of the
+#: coordinates of :func:`from_unit` (and of the Sobol points).
 CALIBRATED = LAYOUT + ("amb_air_gap", "amb_pole_area", "amb_turns", "amb_bias_current", "amb_sensor_gain",
                        "amb_amplifier_gain", "amb_kp", "amb_kd", "intershaft_k", "intershaft_c")
 #: Parameters sampled on a log scale (they span a decade or more).
@@ -120,10 +121,11 @@ def _rotor(p):
 
 
 def steady_peak(p, speeds=None):
-    """Speed (rad/s) and size (m) of the largest steady disc-1 radius in the Fig. 4 case.
+    """The steady disc-1 response in the Fig. 4 case: ``(speed, size, maxima)`` of its largest radius.
 
     The radius of the two-frequency steady orbit is at most the sum of the two components'
-    circular radii; that sum is the screen's measure (exact for isotropic bearings' circular orbits).
+    circular radii; that sum is the screen's measure (exact for isotropic bearings' circular
+    orbits).  ``maxima`` lists ``(speed, size)`` of every local maximum on the grid (rad/s, m).
     """
     from .solvers.harmonic import harmonic_response, unbalance_set
 
@@ -133,7 +135,8 @@ def steady_peak(p, speeds=None):
     ix, iy = r.disc_dofs[r.disc_index("disc1")]
     amp = sum(np.sqrt((np.abs(Q[:, ix]) ** 2 + np.abs(Q[:, iy]) ** 2) / 2) for _, Q in resp.values())
     k = int(np.argmax(amp))
-    return float(speeds[k]), float(amp[k])
+    loc = [i for i in range(1, amp.size - 1) if amp[i] > amp[i - 1] and amp[i] >= amp[i + 1]]
+    return float(speeds[k]), float(amp[k]), [(float(speeds[i]), float(amp[i])) for i in loc]
 
 
 def runup_peak(p, *, n_modes=None):
@@ -188,8 +191,12 @@ def _objective(speed, lam, peak_tolerance=0.01, lambda_tolerance=0.1):
     return float(((speed / TARGET_PEAK - 1) / peak_tolerance) ** 2 + ((lam / TARGET_LAMBDA - 1) / lambda_tolerance) ** 2)
 
 
-def screen(n, seed, *, band=(0.92, 1.06)):
-    """Step 1: ``n`` scrambled-Sobol points (seeded); returns the valid ones with their steady peak.
+def screen(n, seed, *, band=(500.0, 660.0)):
+    """Step 1: ``n`` scrambled-Sobol points (seeded); the valid ones with their steady response.
+
+    A point is kept when its steady disc-1 response has a local maximum inside ``band`` (rad/s):
+    a resonance near the target (the run-up's largest peak need not be the steady one's: a fast
+    passage attenuates lightly damped resonances more).
 
     Returns
     -------
@@ -204,11 +211,11 @@ def screen(n, seed, *, band=(0.92, 1.06)):
     for u in U:
         p = from_unit(u)
         try:
-            ws, a = steady_peak(p)
+            ws, a, maxima = steady_peak(p)
         except v.ParameterError:  # e.g. a PD gain below the negative stiffness
             continue
         out.append({"u": u.tolist(), "values": p, "steady_speed": ws, "steady_amplitude": a,
-                    "kept": bool(band[0] * TARGET_PEAK <= ws <= band[1] * TARGET_PEAK)})
+                    "kept": any(band[0] <= w <= band[1] for w, _ in maxima)})
     return out
 
 
@@ -244,8 +251,9 @@ class Calibration:
         return dataclasses.asdict(self)
 
 
-def calibrate(*, n_screen=4096, seed=2, n_modes=None, peak_tolerance=0.01, lambda_tolerance=0.1, refine=("amb_kp",
-              "amb_kd", "z_disc1"), max_refine=60, max_candidates=40, progress=None):
+def calibrate(*, n_screen=4096, seed=2, n_modes=None, n_modes_screen=20, peak_tolerance=0.01,
+              lambda_tolerance=0.1, refine=("amb_kp", "amb_kd", "z_disc1"), max_refine=40, runup_window=0.05,
+              rank_window=30.0, progress=None):
     """Run the calibration described in the module docstring.
 
     Parameters
@@ -253,15 +261,20 @@ def calibrate(*, n_screen=4096, seed=2, n_modes=None, peak_tolerance=0.01, lambd
     n_screen, seed : int
         Size and seed of the Sobol screen.
     n_modes : int, optional
-        Ritz modes of the run-ups (default :data:`msds.solvers.runup.N_MODES`).
+        Ritz modes of the refinement and the final values (default :data:`msds.solvers.runup.N_MODES`,
+        converged in lambda).
+    n_modes_screen : int
+        Ritz modes of the run-up screen and the ranking (cheaper; the peak speed hardly depends on it,
+        lambda is biased low by about 10 % at 20 modes, which the refinement removes).
     peak_tolerance, lambda_tolerance : float
         Relative tolerances of the two targets.
     refine : tuple of str
         Parameters moved by the final Nelder-Mead refinement.
     max_refine : int
         Largest number of refinement evaluations.
-    max_candidates : int
-        Largest number of run-up survivors whose lambda is bounded (the nearest peaks first).
+    runup_window, rank_window : float
+        Run-up survivors: peak within ``runup_window`` (relative) of the target; ranked: peak within
+        ``rank_window`` rad/s.
     progress : callable, optional
         ``progress(message)`` for each stage.
 
@@ -272,28 +285,27 @@ def calibrate(*, n_screen=4096, seed=2, n_modes=None, peak_tolerance=0.01, lambd
     from scipy.optimize import minimize
 
     say = progress or (lambda msg: None)
-    settings = dict(n_screen=n_screen, seed=seed, n_modes=n_modes, peak_tolerance=peak_tolerance,
-                    lambda_tolerance=lambda_tolerance, refine=list(refine), max_refine=max_refine,
-                    max_candidates=max_candidates)
+    settings = dict(n_screen=n_screen, seed=seed, n_modes=n_modes, n_modes_screen=n_modes_screen,
+                    peak_tolerance=peak_tolerance, lambda_tolerance=lambda_tolerance, refine=list(refine),
+                    max_refine=max_refine, runup_window=runup_window, rank_window=rank_window)
     for k in refine:
         if k not in CALIBRATED:
             raise v.ParameterError(f"refine: unknown parameter {k!r} (one of {', '.join(CALIBRATED)})")
     pts = [c for c in screen(n_screen, seed) if c["kept"]]
-    say(f"screen: {len(pts)} of {n_screen} within the steady band")
+    say(f"screen: {len(pts)} of {n_screen} points have a steady resonance near {TARGET_PEAK:g} rad/s")
     survivors = []
     for c in pts:
-        ws, a = runup_peak(c["values"], n_modes=n_modes)
-        if abs(ws / TARGET_PEAK - 1) <= 3 * peak_tolerance:
-            survivors.append({**c, "peak_speed": ws, "peak_amplitude": a})
-    survivors.sort(key=lambda c: abs(c["peak_speed"] - TARGET_PEAK))
-    survivors = survivors[:max_candidates]
-    say(f"run-up: {len(survivors)} peaks within {3 * peak_tolerance:.0%}")
-    if not survivors:
+        ws, a = runup_peak(c["values"], n_modes=n_modes_screen)
+        if abs(ws / TARGET_PEAK - 1) <= runup_window:
+            survivors.append({**c, "runup_speed": ws, "runup_amplitude": a})
+    say(f"run-up: {len(survivors)} peaks within {runup_window:.0%} of the target")
+    ranked = [c for c in survivors if abs(c["runup_speed"] - TARGET_PEAK) < rank_window]
+    if not ranked:
         raise v.ParameterError("no screened variant has its run-up peak near the target; raise n_screen")
-    for c in survivors:
-        c.update(evaluate(c["values"], n_modes=n_modes))
-        say(f"  peak {c['peak_speed']:.1f} rad/s, lambda {c['lambda_peak']:.3%}")
-    best = min(survivors, key=lambda c: c["objective"])
+    for c in ranked:
+        c.update(evaluate(c["values"], n_modes=n_modes_screen))
+    say(f"ranked {len(ranked)} by lambda at 90 %")
+    best = min(ranked, key=lambda c: c["objective"])
     base_u = to_unit(best["values"])
     idx = [CALIBRATED.index(k) for k in refine]
     cache = {}
@@ -307,16 +319,60 @@ def calibrate(*, n_screen=4096, seed=2, n_modes=None, peak_tolerance=0.01, lambd
                 cache[key] = (evaluate(from_unit(u), n_modes=n_modes), u)
             except v.ParameterError:
                 cache[key] = ({"objective": 1e9}, u)
+            e = cache[key][0]
+            say(f"  refine: peak {e.get('peak_speed', float('nan')):.2f} rad/s, lambda "
+                f"{e.get('lambda_peak', float('nan')):.3%}")
         return cache[key][0]["objective"]
 
-    minimize(objective, base_u[idx], method="Nelder-Mead",
-             options={"maxfev": int(max_refine), "xatol": 1e-4, "fatol": 1e-3, "initial_simplex": None})
+    minimize(objective, base_u[idx], method="Nelder-Mead", options={"maxfev": int(max_refine), "xatol": 1e-4,
+                                                                     "fatol": 0.01})
     out, u = min(cache.values(), key=lambda e: e[0]["objective"])
-    if out["objective"] >= best["objective"]:
-        out, u = best, base_u
     values = from_unit(u)
     ok = (abs(out["peak_speed"] / TARGET_PEAK - 1) <= peak_tolerance
           and abs(out["lambda_peak"] / TARGET_LAMBDA - 1) <= lambda_tolerance)
     say(f"refined: peak {out['peak_speed']:.2f} rad/s, lambda {out['lambda_peak']:.3%}, success {ok}")
     return Calibration(values=values, peak_speed=float(out["peak_speed"]), peak_amplitude=float(out["peak_amplitude"]),
-                       lambda_peak=float(out["lambda_peak"]), success=bool(ok), candidates=survivors, settings=settings)
+                       lambda_peak=float(out["lambda_peak"]), success=bool(ok),
+                       candidates=[{k: c[k] for k in c if k != "u"} for c in ranked], settings=settings)
+
+
+def check(values=None, *, n_modes=None, peak_tolerance=0.01, lambda_tolerance=0.1):
+    """Both targets at ``values`` (default: the register's current values): the quick re-run of the result.
+
+    Returns
+    -------
+    dict
+        ``peak_speed``, ``lambda_peak``, ``objective``, ``success``.
+    """
+    _, reg = _register()
+    p = {k: reg[k]["value"] for k in CALIBRATED} if values is None else dict(values)
+    out = evaluate(p, n_modes=n_modes)
+    out["success"] = bool(abs(out["peak_speed"] / TARGET_PEAK - 1) <= peak_tolerance
+                          and abs(out["lambda_peak"] / TARGET_LAMBDA - 1) <= lambda_tolerance)
+    return out
+
+
+def write_register(values, path=None):
+    """Write ``values`` into the ``value = ...`` lines of the register (``msds/presets/paper.toml``).
+
+    Only the ``value`` line of each named ``[assumptions.NAME]`` table changes; comments, sources and
+    ranges stay.  Every value must lie inside its register range.  Returns the new text.
+    """
+    import re
+    from importlib import resources
+
+    _, reg = _register()
+    path = resources.files("msds.presets").joinpath("paper.toml") if path is None else path
+    text = path.read_text()
+    for k, x in values.items():
+        if k not in reg:
+            raise v.ParameterError(f"unknown assumption {k!r}")
+        lo, hi = reg[k]["range"]
+        if not lo - 1e-12 <= x <= hi + 1e-12:
+            raise v.ParameterError(f"{k} = {x!r} is outside its register range [{lo}, {hi}]")
+        pat = re.compile(rf"(\[assumptions\.{re.escape(k)}\]\nvalue = )([^\n]*)")
+        if not pat.search(text):
+            raise v.ParameterError(f"cannot find the value line of [assumptions.{k}]")
+        text = pat.sub(lambda m: m.group(1) + repr(float(f"{x:.6g}")), text)
+    path.write_text(text)
+    return text

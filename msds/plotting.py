@@ -7,7 +7,8 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["rotor_layout", "matrix_structure", "campbell_diagram", "mode_shape", "response_curve", "orbit"]
+__all__ = ["rotor_layout", "matrix_structure", "campbell_diagram", "mode_shape", "response_curve", "orbit",
+           "runup_trace", "interval_band"]
 
 
 def _ax(ax, figsize=(7, 4)):
@@ -33,10 +34,11 @@ def rotor_layout(model, ax=None):
         z = model.shaft(d.shaft).nodes[d.node]
         ax.plot([z, z], [-0.2, 0.2], lw=5, color="0.3", solid_capstyle="butt")
         ax.annotate(d.name, (z, 0.21), ha="center", fontsize=8)
+    from matplotlib.patches import Rectangle
+
     for s in model.sleeves:
-        z = model.shaft(s.shaft).nodes[s.node]
-        ax.add_patch(__import__("matplotlib.patches", fromlist=["Rectangle"]).Rectangle(
-            (z - s.length / 2, -5 * s.outer_radius), s.length, 10 * s.outer_radius, fill=False, ec="tab:green"))
+        z0 = s.span[0] if s.distributed else model.shaft(s.shaft).nodes[s.node] - s.length / 2
+        ax.add_patch(Rectangle((z0, -5 * s.outer_radius), s.length, 10 * s.outer_radius, fill=False, ec="tab:green"))
     for b in model.bearings:
         if hasattr(b, "shaft_a"):
             z = model.shaft(b.shaft_a).nodes[b.node_a]
@@ -139,4 +141,57 @@ def orbit(x, y, ax=None, label=None, **kw):
     ax.set_ylabel("y (µm)")
     if label:
         ax.legend(fontsize=8)
+    return ax
+
+
+def runup_trace(result, ax=None, *, sample=None, label="x(t)", envelope=True, revolutions=1.0, colour="0.2",
+                air_gap=None, anchor=None):
+    """The paper's Fig. 4 form: a disc's x(t) against the reference speed, with its envelope (+/-).
+
+    Parameters
+    ----------
+    result : RunUp
+    sample : int, optional
+        Which sample of a batch (default: the first).
+    envelope : bool
+        Also draw +/- the largest radius per window of ``revolutions`` revolutions
+        (:func:`msds.solvers.runup.envelope`).
+    air_gap : float, optional
+        Mark +/- this radial clearance (m), e.g. the AMB air gap.
+    anchor : float, optional
+        Mark this speed (rad/s) with a vertical line, e.g. the paper's 580 rad/s.
+    """
+    from .solvers.runup import envelope as _envelope
+
+    ax = _ax(ax, (9, 4))
+    pick = (lambda a: a) if np.ndim(result.x) == 1 else (lambda a: a[0 if sample is None else sample])
+    ax.plot(result.speed, pick(result.x) * 1e6, "-", color=colour, lw=0.4, label=label)
+    if envelope:
+        env = _envelope(result, revolutions=revolutions)
+        amp = pick(env.amplitude) * 1e6
+        ax.plot(env.speed, amp, "-", color="tab:red", lw=1.0, label=f"envelope ({revolutions:g} rev.)")
+        ax.plot(env.speed, -amp, "-", color="tab:red", lw=1.0)
+    if air_gap is not None:
+        for sgn in (1, -1):
+            ax.axhline(sgn * air_gap * 1e6, color="tab:purple", ls=":", lw=1.0,
+                       label=f"AMB air gap ±{air_gap * 1e3:g} mm" if sgn > 0 else None)
+    if anchor is not None:
+        ax.axvline(anchor, color="tab:green", ls="--", lw=0.8, label=f"{anchor:g} rad/s (paper)")
+    ax.set_xlabel("inner-rotor speed ω_L (rad/s)")
+    ax.set_ylabel("disc displacement x (µm)")
+    ax.legend(fontsize=8, loc="upper right")
+    return ax
+
+
+def interval_band(speed, lower, upper, nominal=None, ax=None, *, label="interval bounds", colour="tab:blue",
+                  scale=1e6, **kw):
+    """An interval band (filled between ``lower`` and ``upper``) and the nominal curve, in micrometres."""
+    ax = _ax(ax, (9, 4))
+    ax.fill_between(speed, np.asarray(lower) * scale, np.asarray(upper) * scale, color=colour, alpha=0.35, lw=0,
+                    label=label, **kw)
+    if nominal is not None:
+        ax.plot(speed, np.asarray(nominal) * scale, "k-", lw=0.8, label="deterministic")
+    ax.set_xlabel("inner-rotor speed ω_L (rad/s)")
+    ax.set_ylabel("µm")
+    ax.legend(fontsize=8)
     return ax

@@ -1,12 +1,14 @@
 """Every number the paper states, recomputed: ``python -m msds reproduce [--quick] --out DIR``.
 
-:func:`reproduction` returns a list of rows ``{figure, quantity, paper, ours, unit, model}`` and
-the data behind each figure; :func:`write` saves ``DIR/reproduction.json`` and one PNG per figure.
-The book's reproduction table is rendered from :func:`reproduction`, so it cannot drift from the code.
+:func:`compute` runs every study once (one model: the calibrated preset under its stiffness reading,
+:func:`msds.presets.paper_rotor.paper_stiffness`); :func:`rows` turns the results into the
+reproduction table, one row per number or claim of the paper with our value and a verdict;
+:func:`write` saves ``DIR/reproduction.json`` and one PNG per figure.  The book's reproduction
+table is rendered from the same functions, so it cannot drift from the code.
 
-The default reading for Fig. 5-9 is the one that reproduces the paper's magnitudes: three
-independent fits at 60 % mapped through Eq. (13) as printed (``literal``, pi/64); the consistent
-``contracted`` model is reported beside it.
+Kinds of rows: ``calibrated`` (a target of :mod:`msds.calibration`: met or missed, never a
+prediction), ``prediction`` (computed from the calibrated model, compared within the row's stated
+tolerance), ``check`` (a qualitative claim, tested by the computation named in the row).
 """
 
 from __future__ import annotations
@@ -19,182 +21,343 @@ import numpy as np
 
 from . import _validate as v
 
-__all__ = ["reproduction", "write", "PAPER"]
+__all__ = ["compute", "rows", "reproduction", "write", "PAPER", "LAMBDA_TOLERANCE"]
 
-#: The paper's numbers: (figure, quantity, value, unit).
+#: Relative tolerance under which a predicted lambda "agrees" with the paper's.
+LAMBDA_TOLERANCE = 0.25
+
+#: The paper's numbers and claims: (key, figure, quantity, paper value, unit, kind).
 PAPER = [
-    ("Fig. 3", "contact pressure at delta = 0.015 mm (textbook, NOTES.md)", None, "Pa"),
-    ("Fig. 3", "K_i grows with delta over 0.005-0.02 mm", "increases", "-"),
-    ("Sec. 4.2", "first-order bending resonance of disc 1", 580.0, "rad/s"),
-    ("Fig. 4", "nominal response enveloped by the shaft-only and bonded bounds", "yes", "-"),
-    ("Fig. 5", "speed where the 60 % band is widest (the resonance near 580 rad/s)", 580.0, "rad/s"),
-    ("Sec. 4.3.1", "disc 1: inner unbalance (discs 1-2) dominates outer (discs 3-4), amplitude ratio", "much greater",
-     "-"),
-    ("Fig. 7", "largest lambda over uncertain degrees 10-90 %", 0.05, "-"),
-    ("Fig. 7", "lambda grows like a power of the uncertain degree", "power law", "-"),
-    ("Fig. 8a", "lambda, discs 1-2, e = 2e-4 m", 0.043, "-"),
-    ("Fig. 8b", "lambda, discs 1-2, e = 2e-3 m", 0.044, "-"),
-    ("Fig. 8c", "lambda, discs 3-4, e = 2e-4 m", 0.049, "-"),
-    ("Fig. 8d", "lambda, discs 3-4, e = 2e-3 m", 0.049, "-"),
-    ("Fig. 9a", "lambda, r_u = 1.2", 0.044, "-"),
-    ("Fig. 9b", "lambda, r_u = 1.4", 0.042, "-"),
-    ("Fig. 9c", "lambda, r_u = 1.6", 0.043, "-"),
+    ("pressure", "Fig. 3", "contact pressure at delta = 0.015 mm (Lamé, radial delta, radii)", None, "Pa", "check"),
+    ("ki_grows", "Fig. 3", "K_i grows with delta over 0.005-0.02 mm", "increases", "-", "check"),
+    ("peak", "Sec. 4.2, Fig. 4-6", "disc 1's run-up peak (largest radius of the trace)", 580.0, "rad/s",
+     "calibrated"),
+    ("crossing", "Sec. 4.2", "Campbell crossing of the mode behind the peak (its excitation line)", 580.0, "rad/s",
+     "prediction"),
+    ("bending", "Sec. 4.2", "the peak is the first-order bending mode (shaft strain-energy share > 0.5)", "bending",
+     "-", "check"),
+    ("fig4_inside", "Fig. 4", "the nominal run-up lies between the shaft-only and bonded bounds", "yes", "-", "check"),
+    ("fig5_widest", "Fig. 5", "speed where the 60 % band (envelope) is widest", 580.0, "rad/s", "prediction"),
+    ("fig6_grows", "Fig. 6", "the band widens as the uncertain degree grows (at the peak)", "grows", "-", "check"),
+    ("fig6_below", "Fig. 6", "the band is concentrated below 1000 rad/s (share of its area)", "mostly", "-", "check"),
+    ("fig7_lambda", "Fig. 7", "lambda on the peak at 90 % (the largest)", 0.05, "-", "calibrated"),
+    ("fig7_power", "Fig. 7", "lambda grows like a power of the uncertain degree", "power law", "-", "check"),
+    ("inner_dominates", "Sec. 4.3.1", "inner unbalance (discs 1-2) dominates outer (discs 3-4): Z ratio",
+     "much greater", "-", "check"),
+    ("fig8a", "Fig. 8a", "lambda, discs 1-2, e = 2e-4 m", 0.043, "-", "prediction"),
+    ("fig8b", "Fig. 8b", "lambda, discs 1-2, e = 2e-3 m", 0.044, "-", "prediction"),
+    ("fig8c", "Fig. 8c", "lambda, discs 3-4, e = 2e-4 m", 0.049, "-", "prediction"),
+    ("fig8d", "Fig. 8d", "lambda, discs 3-4, e = 2e-3 m", 0.049, "-", "prediction"),
+    ("fig8_whirl", "Fig. 8", "the uncertain rotor whirls the same way as the deterministic one", "same", "-",
+     "check"),
+    ("fig9a", "Fig. 9a", "lambda, discs 1-3, r_u = 1.2", 0.044, "-", "prediction"),
+    ("fig9b", "Fig. 9b", "lambda, discs 1-3, r_u = 1.4", 0.042, "-", "prediction"),
+    ("fig9c", "Fig. 9c", "lambda, discs 1-3, r_u = 1.6", 0.043, "-", "prediction"),
+    ("fig9_period", "Fig. 9", "the motion period decreases as r_u increases (1.2, 1.4, 1.6)", "decreases", "-",
+     "check"),
 ]
 
+#: Fig. 8 and 9 cases: (unbalanced discs, eccentricity m, speed ratio).
+FIG8 = {"fig8a": (("disc1", "disc2"), 2e-4, 1.2), "fig8b": (("disc1", "disc2"), 2e-3, 1.2),
+        "fig8c": (("disc3", "disc4"), 2e-4, 1.2), "fig8d": (("disc3", "disc4"), 2e-3, 1.2)}
+FIG9 = {"fig9a": 1.2, "fig9b": 1.4, "fig9c": 1.6}
 
-def _row(figure, quantity, paper, ours, unit, model):
-    return {"figure": figure, "quantity": quantity, "paper": paper, "ours": ours, "unit": unit, "model": model}
+
+def _register_value(name):
+    from .presets import load_preset
+
+    return load_preset("paper")["assumptions"][name]["value"]
 
 
-def reproduction(quick=False):
-    """Recompute every number of :data:`PAPER`.
+def runup_bands(prob, *, order=4):
+    """Interval bounds of a run-up problem for three expansion targets from ONE batch of run-ups.
 
     Returns
     -------
-    (rows, data)
-        ``rows`` as in :data:`PAPER` with ``ours`` and ``model`` filled in; ``data`` the curves per figure.
+    dict
+        ``{"envelope", "trace", "peak"}`` -> :class:`~msds.uncertainty.IntervalResult`, plus
+        ``"speed"`` (window centres, rad/s) and ``"trace_speed"`` (time steps' speeds, rad/s) and
+        ``"nominal_run"`` (the nominal :class:`~msds.solvers.runup.RunUp`).
     """
-    from .calibration import critical_near
+    from .solvers.runup import envelope
+    from .uncertainty import interval_analysis
+    from .uncertainty.chebyshev import collocation_points
+
+    X = np.vstack([collocation_points(prob.r, order + 1), np.zeros((1, prob.r))])
+    res = prob.run(X)
+    env = envelope(res, revolutions=prob.revolutions)
+    values = {"envelope": env.amplitude, "trace": res.x, "peak": res.peak_amplitude}
+    out = {}
+    for name, y in values.items():
+        def f(x, y=y):  # the batch is already computed: look the rows up (X is the grid plus the nominal)
+            return y if len(x) == len(X) else y[:-1]
+        out[name] = interval_analysis(f, prob.r, order=order, signed=(name == "trace"))
+    last = dataclasses.replace(res, x=res.x[-1], y=res.y[-1], state=None)
+    return {**out, "speed": env.speed, "trace_speed": res.speed, "nominal_run": last}
+
+
+def compute(quick=False, progress=None):
+    """Run every study of the paper on the calibrated preset; returns a dict of results (SI units).
+
+    ``quick`` shortens the run-ups to 0-800 rad/s and the degree sweep to 10/60/90 %.
+    """
+    from .calibration import FIG4
     from .fe import assemble
     from .fit import InterferenceFit, bending_stiffness, fit_state
-    from .presets.paper_rotor import paper_model
-    from .solvers.harmonic import unbalance_set
-    from .solvers.runup import envelope, runup
+    from .presets.paper_rotor import paper_model, paper_stiffness
+    from .solvers import campbell, critical_speeds
+    from .solvers.harmonic import orbit_window, steady_state, unbalance_set
+    from .solvers.participation import mode_behind
+    from .solvers.runup import N_MODES, runup
     from .uncertainty import RotorProblem, interval_analysis
 
-    rows, data = [], {}
+    say = progress or (lambda msg: None)
+    d = {"quick": bool(quick)}
+    st = paper_stiffness()
+    opts = {k: x for k, x in st.items() if k != "stiffness_model"}
     # Fig. 3
-    fit = InterferenceFit(delta=1.5e-5)
-    rows.append(_row("Fig. 3", PAPER[0][1], None, float(fit_state(fit).contact_pressure), "Pa",
-                     "Lame, radial delta, radii (Shigley)"))
     deltas = np.linspace(0.005e-3, 0.02e-3, 7 if quick else 31)
-    f = InterferenceFit(delta=deltas)
-    lit, con = bending_stiffness(f, "literal"), bending_stiffness(f, "contracted")
-    data["fig3"] = {"delta": deltas, "literal": lit, "contracted": con}
-    rows.append(_row("Fig. 3", PAPER[1][1], "increases", f"literal: {lit[-1] / lit[0] - 1:+.1%}; "
-                     f"consistent: {con[-1] / con[0] - 1:+.2%}", "-", "literal (pi/64) vs contracted"))
-    # Anchor
-    wc, share, _ = critical_near(None, speeds=np.linspace(0, 1200, 61 if quick else 241))
-    rows.append(_row("Sec. 4.2", PAPER[2][1], 580.0, float(wc), "rad/s",
-                     f"calibrated preset; shaft strain-energy share {share:.2f} (bending if > 0.5)"))
-    # Fig. 4
+    fit = InterferenceFit(delta=deltas)
+    d["fig3"] = {"delta": deltas, "literal": bending_stiffness(fit, "literal"),
+                 "contracted": bending_stiffness(fit, "contracted"),
+                 "pressure": float(fit_state(InterferenceFit(delta=1.5e-5)).contact_pressure)}
+    # Fig. 4: nominal and the two bounds of Sec. 4.1
+    speed_end = 800.0 if quick else FIG4["speed_end"]
     model = paper_model()
-    speed_end = 700.0 if quick else 1500.0
-    curves = {}
-    for name, kw in (("shaft", dict(stiffness_model="shaft")), ("bonded", dict(stiffness_model="bonded")),
-                     ("contracted", dict(stiffness_model="contracted", interference=[1.5e-5] * 3)),
-                     ("literal", dict(stiffness_model="literal", interference=[1.5e-5] * 3))):
+    runs = {}
+    for name, kw in (("nominal", st), ("shaft", {"stiffness_model": "shaft"}),
+                     ("bonded", {"stiffness_model": "bonded"}), ("contracted", {"stiffness_model": "contracted"})):
         rotor = assemble(model, **kw)
-        res = runup(rotor, unbalance_set(rotor, ("disc2", "disc3"), 2e-5), speed_end=speed_end, alpha=500.0)
-        c, a = envelope(res, speed_ratio=1.2, n_points=150 if quick else 300)
-        curves[name] = a
-    data["fig4"] = {"speed": c, **curves}
-    lo, hi = np.minimum(curves["shaft"], curves["bonded"]), np.maximum(curves["shaft"], curves["bonded"])
-    inside = {k: float(np.mean((curves[k] >= lo * (1 - 1e-3)) & (curves[k] <= hi * (1 + 1e-3))))
-              for k in ("contracted", "literal")}
-    rows.append(_row("Fig. 4", PAPER[3][1], "yes", f"contracted: {inside['contracted']:.0%} of speeds; "
-                     f"literal: {inside['literal']:.0%}", "-", "run-up, alpha = 500, r_u = 1.2"))
-    # Fig. 5-7
-    base = RotorProblem(response="runup", variables="fits", degree=0.6, stiffness_model="literal",
-                        speed_end=speed_end, n_points=150 if quick else 300)
-    fig5 = interval_analysis(base, 3)
-    degrees = (0.1, 0.5, 0.9) if quick else tuple(np.round(np.arange(0.1, 0.91, 0.1), 2))
-    sweep = {b: interval_analysis(dataclasses.replace(base, degree=float(b)), 3) for b in degrees}
-    b = np.array(degrees)
-    lp = np.array([sweep[x].lambda_peak for x in degrees])
-    p, a = np.polyfit(np.log(b), np.log(lp), 1)
-    data["fig5"] = {"speed": base.axis(), "nominal": fig5.nominal, "lower": fig5.lower, "upper": fig5.upper}
-    data["fig6"] = {"speed": base.axis(), **{f"{x:.1f}": (sweep[x].lower, sweep[x].upper) for x in degrees}}
-    data["fig7"] = {"degree": b, "lambda_peak": lp, "lambda_max": np.array([sweep[x].lambda_max for x in degrees])}
-    width = fig5.upper - fig5.lower
-    wl, sl, _ = critical_near(None, speeds=np.linspace(0, 1200, 61 if quick else 241), stiffness_model="literal")
-    rows.append(_row("Fig. 5", PAPER[4][1], 580.0, float(base.axis()[np.argmax(width)]), "rad/s",
-                     "literal, 3 fits at 60 %, widest absolute band; the preset is calibrated with the consistent "
-                     f"model, and the literal formula's 15x softer sleeve spans move the critical near 580 to "
-                     f"{wl:.0f} rad/s"))
-    rows.append(_row("Fig. 7", PAPER[6][1], 0.05, float(lp.max()), "-",
-                     "literal, 3 fits; lambda on the peak (pointwise max: "
-                     f"{max(s.lambda_max for s in sweep.values()):.1%})"))
-    rows.append(_row("Fig. 7", PAPER[7][1], "power law", f"lambda = {np.exp(a):.3f} beta^{p:.2f}", "-",
-                     "literal, 3 fits, lambda on the peak"))
-    # Fig. 8
-    steady = RotorProblem(response="steady", variables="fits", degree=0.6, stiffness_model="literal", speed=580.0)
-    data["fig8"] = {}
-    for (fig, q, val, unit), (discs, e) in zip(PAPER[8:12], ((("disc1", "disc2"), 2e-4), (("disc1", "disc2"), 2e-3),
-                                                             (("disc3", "disc4"), 2e-4), (("disc3", "disc4"), 2e-3))):
-        pr = dataclasses.replace(steady, unbalance=discs, eccentricity=e)
-        res = interval_analysis(pr, 3)
-        cons = interval_analysis(dataclasses.replace(pr, stiffness_model="contracted"), 3).lambda_peak
-        data["fig8"][fig] = float(res.lambda_peak)
-        data.setdefault("fig8_Z", {})[fig] = float(res.nominal)
-        rows.append(_row(fig, q, val, float(res.lambda_peak), unit,
-                         f"literal, 3 fits at 60 %, 580 rad/s (contracted: {cons:.3%})"))
-    z = data["fig8_Z"]
-    rows.insert(5, _row("Sec. 4.3.1", PAPER[5][1], "much greater", float(z["Fig. 8a"] / z["Fig. 8c"]), "-",
-                        "steady 580 rad/s, e = 2e-4 m, Z(discs 1-2) / Z(discs 3-4)"))
-    # Fig. 9
-    data["fig9"] = {}
-    for (fig, q, val, unit), ru in zip(PAPER[12:15], (1.2, 1.4, 1.6)):
-        pr = dataclasses.replace(steady, unbalance=("disc1", "disc2", "disc3"), eccentricity=2e-4, speed_ratio=ru)
-        lam = float(interval_analysis(pr, 3).lambda_peak)
-        data["fig9"][fig] = lam
-        rows.append(_row(fig, q, val, lam, unit, "literal, 3 fits at 60 %, discs 1-3, e = 2e-4 m"))
-    return rows, data
+        runs[name] = runup(rotor, unbalance_set(rotor, FIG4["unbalance"], FIG4["eccentricity"]), speed_end=speed_end,
+                           alpha=FIG4["alpha"], n_modes=N_MODES, cutoff=1e-9)
+    d["fig4"] = runs
+    say("Fig. 4 run-ups done")
+    # The mode behind the peak, and its Campbell crossing
+    rotor = assemble(model, **st)
+    ub = unbalance_set(rotor, FIG4["unbalance"], FIG4["eccentricity"])
+    peak_speed = float(runs["nominal"].peak_speed)
+    mb = mode_behind(rotor, peak_speed, ub)
+    cmp = campbell(rotor, np.linspace(0.0, 1500.0, 151), n_modes=16)
+    crits = [c for c in critical_speeds(cmp, forward_only=True) if mb.excitation in getattr(c, "shafts", (c.excitation,))
+             or c.excitation == mb.excitation]
+    near = min(crits, key=lambda c: abs(c.frequency - mb.frequency)) if crits else None
+    d["mode"] = {"behind": mb, "crossing": near, "campbell": cmp}
+    # Fig. 5-7: one problem, every degree
+    base = RotorProblem(response="runup", target="envelope", degree=0.6, unbalance=FIG4["unbalance"],
+                        eccentricity=FIG4["eccentricity"], alpha=FIG4["alpha"], speed_end=speed_end)
+    degrees = (0.1, 0.6, 0.9) if quick else tuple(np.round(np.arange(0.1, 0.91, 0.1), 2))
+    sweep = {}
+    for b in degrees:
+        sweep[float(b)] = runup_bands(dataclasses.replace(base, degree=float(b)))
+        say(f"degree {b:.0%} done")
+    d["sweep"] = sweep
+    # Fig. 8-9: steady state at 580 rad/s
+    degree = float(_register_value("steady_uncertain_degree"))
+    steady = RotorProblem(response="steady", degree=degree, speed=580.0)
+    fig8 = {}
+    for key, (discs, e, ru) in FIG8.items():
+        pr = dataclasses.replace(steady, unbalance=discs, eccentricity=e, speed_ratio=ru)
+        fig8[key] = {"interval": interval_analysis(pr, pr.r), "problem": pr}
+    e9 = float(_register_value("fig9_eccentricity"))
+    fig9 = {}
+    for key, ru in FIG9.items():
+        pr = dataclasses.replace(steady, unbalance=("disc1", "disc2", "disc3"), eccentricity=e9, speed_ratio=ru)
+        fig9[key] = {"interval": interval_analysis(pr, pr.r), "problem": pr, "window": orbit_window(ru)}
+    d["fig8"], d["fig9"] = fig8, fig9
+    # Orbits of the deterministic rotor and of the box's vertices (whirl direction)
+    from .uncertainty.intervals import vertices
+
+    pr = fig8["fig8a"]["problem"]
+    r8 = pr.rotor()
+    orbits = steady_state(r8, 580.0, pr.unbalances(r8), factors=pr.factors(np.vstack([np.zeros(3), vertices(3)])),
+                          disc=pr.disc)
+    d["fig8_orbits"] = orbits
+    say("Fig. 8-9 done")
+    return d
 
 
-def _plots(data, out):
+def _turning(x, y):
+    """Net rotation of an orbit, in turns (positive: counter-clockwise, i.e. forward with the +z spin)."""
+    ang = np.unwrap(np.arctan2(y, x), axis=-1)
+    return (ang[..., -1] - ang[..., 0]) / (2 * np.pi)
+
+
+def _row(key, ours, verdict, model, note=""):
+    base = next(p for p in PAPER if p[0] == key)
+    return {"key": key, "figure": base[1], "quantity": base[2], "paper": base[3], "ours": ours, "unit": base[4],
+            "kind": base[5], "verdict": verdict, "model": model, "note": note}
+
+
+def _lambda_verdict(ours, paper):
+    rel = ours / paper - 1
+    ok = abs(rel) <= LAMBDA_TOLERANCE
+    return (f"agrees ({rel:+.0%}, tolerance ±{LAMBDA_TOLERANCE:.0%})" if ok else
+            f"differs ({rel:+.0%}, beyond ±{LAMBDA_TOLERANCE:.0%})")
+
+
+def rows(d):
+    """The reproduction table from :func:`compute`'s results: a list of dicts
+    ``{key, figure, quantity, paper, ours, unit, kind, verdict, model, note}``."""
+    from .calibration import TARGET_LAMBDA, TARGET_PEAK
+
+    out = []
+    reading = "preset (calibrated), Eq. (13) as printed"
+    f3 = d["fig3"]
+    out.append(_row("pressure", f3["pressure"], "textbook value (Shigley): 71 MPa", "Lamé, radial delta, radii"))
+    g_lit, g_con = f3["literal"][-1] / f3["literal"][0] - 1, f3["contracted"][-1] / f3["contracted"][0] - 1
+    out.append(_row("ki_grows", f"printed: {g_lit:+.1%}; consistent: {g_con:+.2%}",
+                    "agrees for the printed formula only" if g_lit > 0 > g_con else "check the readings",
+                    "Eq. (13) as printed vs the contracted section"))
+    nom = d["fig4"]["nominal"]
+    ps = float(nom.peak_speed)
+    miss = ps / TARGET_PEAK - 1
+    out.append(_row("peak", ps, f"calibrated: target {'met' if abs(miss) <= 0.01 else 'MISSED'} ({miss:+.2%}, "
+                    "tolerance ±1 %)", reading, "a target of the calibration, not a prediction"))
+    mb, near = d["mode"]["behind"], d["mode"]["crossing"]
+    if near is not None:
+        out.append(_row("crossing", float(near.speed), f"{near.speed / TARGET_PEAK - 1:+.1%} from 580 rad/s",
+                        reading, f"{mb.whirl} mode at {mb.frequency:.0f} rad/s driven by the {mb.excitation} shaft's "
+                        f"unbalance ({mb.excitation_frequency:.0f} rad/s at the peak); the run-up peak lags the "
+                        "crossing"))
+    bending = mb.shaft_energy_fraction > 0.5
+    out.append(_row("bending", f"{mb.shaft_energy_fraction:.2f} shaft share ({mb.sleeve_energy_fraction:.2f} in the "
+                    f"sleeves), damping ratio {mb.damping_ratio:.3f}",
+                    "agrees: a bending mode" if bending else "differs: the mode is bearing-dominated", reading))
+    runs = d["fig4"]
+    from .solvers.runup import envelope
+
+    env = {k: envelope(r).amplitude for k, r in runs.items()}
+    lo, hi = np.minimum(env["shaft"], env["bonded"]), np.maximum(env["shaft"], env["bonded"])
+    inside = float(np.mean((env["nominal"] >= lo * (1 - 1e-3)) & (env["nominal"] <= hi * (1 + 1e-3))))
+    inside_c = float(np.mean((env["contracted"] >= lo * (1 - 1e-3)) & (env["contracted"] <= hi * (1 + 1e-3))))
+    out.append(_row("fig4_inside", f"printed reading: {inside:.0%} of the revolutions; consistent: {inside_c:.0%}",
+                    "agrees" if inside > 0.99 else f"differs ({inside:.0%} inside)", "envelopes, 1 revolution"))
+    sweep = d["sweep"]
+    s60 = sweep[0.6] if 0.6 in sweep else sweep[min(sweep, key=lambda b: abs(b - 0.6))]
+    width = s60["envelope"].upper - s60["envelope"].lower
+    w_at = float(s60["speed"][np.argmax(width)])
+    out.append(_row("fig5_widest", w_at, f"{w_at / TARGET_PEAK - 1:+.1%} from 580 rad/s "
+                    + ("(agrees within ±5 %)" if abs(w_at / TARGET_PEAK - 1) <= 0.05 else "(differs beyond ±5 %)"),
+                    reading, "absolute band width of the per-revolution envelope"))
+    degs = np.array(sorted(sweep))
+    pk_width = np.array([sweep[b]["peak"].upper - sweep[b]["peak"].lower for b in degs])
+    grows = bool(np.all(np.diff(pk_width) > 0))
+    out.append(_row("fig6_grows", "monotone" if grows else "not monotone", "agrees" if grows else "differs", reading,
+                    "width of the bounds of the peak, degree by degree"))
+    sp = s60["speed"]
+    share = float(np.trapezoid(np.where(sp < 1000, width, 0.0), sp) / np.trapezoid(width, sp))
+    out.append(_row("fig6_below", f"{share:.0%} of the 60 % band's area below 1000 rad/s",
+                    "agrees" if share > 0.5 else "differs", reading))
+    lam = np.array([sweep[b]["envelope"].lambda_peak for b in degs])
+    l90 = float(lam[-1])
+    miss = l90 / TARGET_LAMBDA - 1
+    out.append(_row("fig7_lambda", l90, f"calibrated: target {'met' if abs(miss) <= 0.1 else 'MISSED'} ({miss:+.0%}, "
+                    "tolerance ±10 %)", reading, "lambda on the peak of the envelope (the peak target gives "
+                    f"{sweep[degs[-1]]['peak'].lambda_peak:.2%}, x(t) {sweep[degs[-1]]['trace'].lambda_peak:.2%})"))
+    p, a = np.polyfit(np.log(degs), np.log(lam), 1)
+    resid = float(np.max(np.abs(np.log(lam) - (a + p * np.log(degs)))))
+    out.append(_row("fig7_power", f"lambda = {np.exp(a):.3f} beta^{p:.2f} (largest log residual {resid:.2f})",
+                    "agrees" if resid < 0.25 else "differs: not a single power law", reading))
+    z8 = {k: float(x["interval"].nominal) for k, x in d["fig8"].items()}
+    ratio = z8["fig8a"] / z8["fig8c"]
+    out.append(_row("inner_dominates", ratio, "agrees" if ratio > 3 else "differs",
+                    reading, "steady Z at 580 rad/s, e = 2e-4 m"))
+    for key in FIG8:
+        lam8 = float(d["fig8"][key]["interval"].lambda_peak)
+        out.append(_row(key, lam8, _lambda_verdict(lam8, next(p for p in PAPER if p[0] == key)[3]), reading,
+                        f"steady state at 580 rad/s, {d['fig8'][key]['problem'].degree:.0%} uncertain degree"))
+    turns = _turning(d["fig8_orbits"].x, d["fig8_orbits"].y)
+    same = bool(np.all(np.sign(turns) == np.sign(turns[0])))
+    out.append(_row("fig8_whirl", f"{turns[0]:+.2f} turns per window (nominal); same sign at all 8 vertices: {same}",
+                    "agrees" if same else "differs", reading, "discs 1-2, e = 2e-4 m"))
+    for key in FIG9:
+        lam9 = float(d["fig9"][key]["interval"].lambda_peak)
+        out.append(_row(key, lam9, _lambda_verdict(lam9, next(p for p in PAPER if p[0] == key)[3]), reading,
+                        "steady state at 580 rad/s, discs 1-3"))
+    wins = [d["fig9"][k]["window"] for k in FIG9]
+    dec = bool(np.all(np.diff(wins) < 0))
+    out.append(_row("fig9_period", f"common period: {', '.join(str(w) for w in wins)} inner revolutions",
+                    "agrees" if dec else "differs: r_u = 6/5, 7/5, 8/5 all repeat after 5 inner revolutions", reading))
+    return out
+
+
+def reproduction(quick=False, progress=None):
+    """``(rows, data)``: :func:`rows` of :func:`compute`."""
+    d = compute(quick=quick, progress=progress)
+    return rows(d), d
+
+
+def _plots(d, out):
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    from . import plotting
+
     files = []
 
     def save(fig, name):
+        fig.tight_layout()
         p = out / f"{name}.png"
-        fig.savefig(p, dpi=100, metadata={"Software": None})
+        fig.savefig(p, dpi=110, metadata={"Software": None})
         plt.close(fig)
         files.append(p)
 
-    d = data["fig3"]
+    f3 = d["fig3"]
     fig, ax = plt.subplots(figsize=(6, 3.5))
-    ax.plot(d["delta"] * 1e3, d["literal"], label="Eq. (13) as printed")
+    ax.plot(f3["delta"] * 1e3, f3["literal"], label="Eq. (13) as printed")
     ax.set_xlabel("δ (mm)"); ax.set_ylabel("K_i (N m²)"); ax.legend(); save(fig, "fig3")  # noqa: E702
-    d = data["fig4"]
-    fig, ax = plt.subplots(figsize=(7, 3.5))
-    for k in ("shaft", "bonded", "contracted", "literal"):
-        ax.plot(d["speed"], d[k] * 1e6, label=k)
-    ax.set_xlabel("ω_L (rad/s)"); ax.set_ylabel("disc 1 (µm)"); ax.legend(); save(fig, "fig4")  # noqa: E702
-    d = data["fig5"]
-    fig, ax = plt.subplots(figsize=(7, 3.5))
-    ax.fill_between(d["speed"], d["lower"] * 1e6, d["upper"] * 1e6, alpha=0.3)
-    ax.plot(d["speed"], d["nominal"] * 1e6, "k-")
-    ax.set_xlabel("ω_L (rad/s)"); ax.set_ylabel("disc 1 (µm)"); save(fig, "fig5")  # noqa: E702
-    d = data["fig6"]
-    fig, ax = plt.subplots(figsize=(7, 3.5))
-    for k in sorted((k for k in d if k != "speed"), reverse=True):
-        ax.fill_between(d["speed"], d[k][0] * 1e6, d[k][1] * 1e6, alpha=0.4, label=f"{float(k):.0%}")
-    ax.set_xlabel("ω_L (rad/s)"); ax.set_ylabel("disc 1 (µm)"); ax.legend(fontsize=7); save(fig, "fig6")  # noqa: E702
-    d = data["fig7"]
-    fig, ax = plt.subplots(figsize=(5, 3.5))
-    ax.plot(d["degree"] * 100, d["lambda_peak"] * 100, "o-", label="on the peak")
-    ax.plot(d["degree"] * 100, d["lambda_max"] * 100, "s-", label="pointwise max")
-    ax.set_xlabel("uncertain degree (%)"); ax.set_ylabel("λ (%)"); ax.legend(); save(fig, "fig7")  # noqa: E702
-    for key in ("fig8", "fig9"):
-        fig, ax = plt.subplots(figsize=(5, 3.5))
-        names = list(data[key])
-        ax.bar(names, [data[key][n] * 100 for n in names])
-        ax.set_ylabel("λ (%)"); save(fig, key)  # noqa: E702
+    gap = float(_register_value("amb_air_gap"))
+    fig, ax = plt.subplots(figsize=(9, 4))
+    plotting.runup_trace(d["fig4"]["nominal"], ax=ax, anchor=580.0, air_gap=None)
+    save(fig, "fig4")
+    s = d["sweep"]
+    b60 = s[min(s, key=lambda b: abs(b - 0.6))]
+    fig, ax = plt.subplots(figsize=(9, 4))
+    plotting.interval_band(b60["speed"], b60["envelope"].lower, b60["envelope"].upper, b60["envelope"].nominal, ax=ax)
+    ax.axvline(580.0, color="tab:green", ls="--", lw=0.8)
+    ax.set_ylabel("disc 1 envelope (µm)"); save(fig, "fig5")  # noqa: E702
+    fig, ax = plt.subplots(figsize=(9, 4))
+    cmap = plt.get_cmap("viridis")
+    for k, b in enumerate(sorted(s, reverse=True)):
+        ax.fill_between(s[b]["speed"], s[b]["envelope"].lower * 1e6, s[b]["envelope"].upper * 1e6,
+                        color=cmap(k / len(s)), alpha=0.6, label=f"{b:.0%}")
+    ax.set_xlabel("ω_L (rad/s)"); ax.set_ylabel("disc 1 envelope (µm)"); ax.legend(fontsize=7, ncol=3)  # noqa: E702
+    save(fig, "fig6")
+    degs = np.array(sorted(s))
+    fig, ax = plt.subplots(figsize=(5.5, 3.5))
+    ax.plot(degs * 100, [s[b]["envelope"].lambda_peak * 100 for b in degs], "o-", label="on the envelope's peak")
+    ax.plot(degs * 100, [s[b]["trace"].lambda_peak * 100 for b in degs], "s--", label="on x(t)")
+    ax.axhline(5, color="tab:red", ls=":", label="paper: close to 5 %")
+    ax.set_xlabel("uncertain degree (%)"); ax.set_ylabel("λ (%)"); ax.legend(fontsize=8); save(fig, "fig7")  # noqa: E702
+    for key, cases in (("fig8", d["fig8"]), ("fig9", d["fig9"])):
+        fig, ax = plt.subplots(figsize=(6, 3.5))
+        names = list(cases)
+        ours = [cases[n]["interval"].lambda_peak * 100 for n in names]
+        paper = [next(p for p in PAPER if p[0] == n)[3] * 100 for n in names]
+        x = np.arange(len(names))
+        ax.bar(x - 0.2, paper, 0.4, label="paper")
+        ax.bar(x + 0.2, ours, 0.4, label="msds")
+        ax.set_xticks(x, [n.replace("fig", "Fig. ") for n in names])
+        ax.set_ylabel("λ (%)"); ax.legend(fontsize=8); save(fig, key)  # noqa: E702
+    del gap
     return files
 
 
-def write(out, quick=False):
+def _jsonable_rows(rs):
+    return [{k: (float(x) if isinstance(x, (np.floating, float)) else x) for k, x in r.items()} for r in rs]
+
+
+def write(out, quick=False, progress=None):
     """Compute everything and write ``out/reproduction.json`` and ``out/fig*.png``; returns the rows."""
     out = Path(out)
+    if str(out) == "" or str(out) == ".":
+        raise v.ParameterError("--out must name a folder for the figures, got an empty path")
     if out.exists() and not out.is_dir():
         raise v.ParameterError(f"--out must be a folder, got the file {str(out)!r}")
     out.mkdir(parents=True, exist_ok=True)
-    rows, data = reproduction(quick=quick)
-    (out / "reproduction.json").write_text(json.dumps(rows, indent=1) + "\n")
-    _plots(data, out)
-    return rows
+    rs, d = reproduction(quick=quick, progress=progress)
+    (out / "reproduction.json").write_text(json.dumps(_jsonable_rows(rs), indent=1) + "\n")
+    _plots(d, out)
+    return rs
