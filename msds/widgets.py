@@ -148,12 +148,12 @@ class _Campbell(Explorer):
     def compute_and_draw(self, v):
         from .fe import assemble
         from .plotting import campbell_diagram
-        from .presets.paper_rotor import paper_model
+        from .presets.paper_rotor import paper_model, paper_stiffness
         from .solvers import campbell, critical_speeds
 
         model = paper_model({"amb_kp": v["kp"], "amb_kd": v["kd_ms"] * 1e-3, "intershaft_k": 10 ** v["log_kisb"],
                              "speed_ratio": v["ratio"]})
-        rotor = assemble(model)
+        rotor = assemble(model, **paper_stiffness())
         cmp = campbell(rotor, self.speeds, n_modes=8)
         crit = critical_speeds(cmp, forward_only=True)
         ax = self.fig.subplots()
@@ -164,7 +164,7 @@ class _Campbell(Explorer):
         amb = model.bearings[0]
         self.data = {"k_eq": amb.k_eq, "c_eq": amb.c_eq, "criticals": [c.to_dict() for c in crit],
                      "frequencies": cmp.frequencies.tolist()}
-        near = [c.speed for c in crit if c.excitation == "inner"]
+        near = [c.speed for c in crit if "inner" in getattr(c, "shafts", (c.excitation,))]
         return (f"AMB k_eq = {amb.k_eq / 1e6:.2f} MN/m, c_eq = {amb.c_eq:.0f} N s/m; forward inner criticals: "
                 + ", ".join(f"{x:.0f}" for x in near) + " rad/s")
 
@@ -175,7 +175,7 @@ def campbell_explorer():
 
     a = load_preset()["assumptions"]
     c = {"kp": W.FloatSlider(value=a["amb_kp"]["value"], min=1.3, max=4.0, step=0.05, description="AMB kp"),
-         "kd_ms": W.FloatSlider(value=a["amb_kd"]["value"] * 1e3, min=0.5, max=5.0, step=0.1,
+         "kd_ms": W.FloatSlider(value=a["amb_kd"]["value"] * 1e3, min=0.5, max=5.0, step=0.02,
                                 description="AMB kd (ms)"),
          "log_kisb": W.FloatSlider(value=float(np.log10(a["intershaft_k"]["value"])), min=7.0, max=8.0, step=0.05,
                                    description="log10 k_isb"),
@@ -253,7 +253,7 @@ class _RunUp(Explorer):
         from .uncertainty import RotorProblem, interval_analysis
 
         prob = RotorProblem(response="runup", variables="fits", degree=v["degree"], stiffness_model=v["model"],
-                            alpha=v["alpha"], speed_end=v["speed_end"], n_points=150)
+                            alpha=v["alpha"], speed_end=v["speed_end"])
         self.progress.value = 0.0
         res = interval_analysis(prob, prob.r, order=v["order"], progress=lambda f: setattr(self.progress, "value", f))
         w = prob.axis()

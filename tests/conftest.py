@@ -24,3 +24,12 @@ def paper_rotor(paper_model):
     from msds.fe import assemble
 
     return assemble(paper_model)
+
+
+@pytest.fixture(scope="session")
+def preset_rotor(paper_model):
+    """The calibrated preset under its own stiffness reading (what the CLI and every paper figure use)."""
+    from msds.fe import assemble
+    from msds.presets.paper_rotor import paper_stiffness
+
+    return assemble(paper_model, **paper_stiffness())

@@ -22,13 +22,27 @@ def test_interval_steady_json_and_api_agree():
 
 
 def test_interval_runup_json():
-    r = run("interval", "runup", "--uncertainty", "0.3", "--stiffness-model", "literal", "--speed-end", "400",
-            "--n-points", "50", "--json")
+    r = run("interval", "runup", "--uncertainty", "0.3", "--speed-end", "400", "--json")
     assert r.returncode == 0, r.stderr
     d = json.loads(r.stdout)
-    assert len(d["speed"]) == len(d["nominal"]) == len(d["lower"]) == len(d["upper"]) == 50
+    assert len(d["speed"]) == len(d["nominal"]) == len(d["lower"]) == len(d["upper"]) == 26  # 25.5 revolutions
     assert all(lo <= n <= up for lo, n, up in zip(d["lower"], d["nominal"], d["upper"]))
-    assert d["lambda_max"] >= d["lambda_peak"] >= 0 and d["evaluations"] == 126
+    assert d["lambda_max"] >= d["lambda_peak"] > 0 and d["evaluations"] == 126
+    by = d["lambda_by_bounds"]
+    assert by["scan"] == d["lambda_peak"] and by["inclusion"] >= by["scan"]
+    assert d["stiffness_model"] == "literal"
+
+
+def test_interval_runup_targets_agree_with_the_api():
+    from msds.uncertainty import RotorProblem, interval_analysis
+
+    for target in ("peak", "trace"):
+        r = run("interval", "runup", "--uncertainty", "0.5", "--speed-end", "300", "--target", target, "--json")
+        assert r.returncode == 0, r.stderr
+        d = json.loads(r.stdout)
+        p = RotorProblem(response="runup", degree=0.5, speed_end=300.0, target=target)
+        assert d["lambda_peak"] == pytest.approx(interval_analysis(p, 3, signed=target == "trace").lambda_peak,
+                                                 rel=1e-9)
 
 
 def test_interval_variants():

@@ -9,20 +9,40 @@ from cli_helpers import assert_usage_error, run
 
 
 def test_runup_json_defaults_fig4():
-    r = run("runup", "--speed-end", "600", "--json")
+    """The Fig. 4 case on the calibrated preset: the peak of the trace is the calibrated 580 rad/s (within 1 %),
+    and the per-revolution envelope reaches exactly the trace's peak."""
+    r = run("runup", "--json")
     assert r.returncode == 0, r.stderr
     d = json.loads(r.stdout)
-    assert len(d["speed"]) == len(d["amplitude"]) == 300
+    assert len(d["speed"]) == len(d["amplitude"]) == len(d["speed_at_max"])
+    # 0-1500 rad/s at 500 rad/s^2: phase 1500^2 / (2 * 500) = 2250 rad, 358.1 revolutions -> 359 windows
+    assert len(d["speed"]) == 359
     k = int(np.argmax(d["amplitude"]))
-    assert d["peak_speed"] == d["speed"][k] and d["peak_amplitude"] == d["amplitude"][k]
-    assert 150 < d["peak_speed"] < 250  # the lowest forward critical (rigid-body) near 170-230 rad/s
+    assert d["peak_amplitude"] == d["amplitude"][k] and d["peak_speed"] == d["speed_at_max"][k]
+    assert d["peak_speed"] == pytest.approx(580.0, rel=0.01)
+    assert d["stiffness_model"] == "literal" and d["section"] == "pi/64"
 
 
-def test_steady_matches_api(paper_rotor):
+def test_runup_delta_route_equals_factors_route():
+    """--delta computes stiffness factors on the nominal rotor: the same answer as the interval path's sample."""
+    from msds.presets.paper_rotor import paper_model, paper_stiffness
+    from msds.fe.assembly import sleeve_stiffness
+    from msds.uncertainty import RotorProblem
+
+    d = [1.2e-5, 1.5e-5, 1.9e-5]
+    a = json.loads(run("runup", "--delta", ",".join(map(str, d)), "--speed-end", "700", "--json").stdout)
+    prob = RotorProblem(response="runup", target="peak", speed_end=700.0)
+    x = np.array([[di / 1.5e-5 - 1 for di in d]]) / prob.degree
+    b = prob.run(x)
+    assert a["peak_amplitude"] == pytest.approx(float(b.peak_amplitude[0]), rel=1e-9)
+    assert a["peak_speed"] == pytest.approx(float(b.peak_speed[0]), rel=1e-12)
+
+
+def test_steady_matches_api(preset_rotor):
     from msds.solvers.harmonic import steady_state, unbalance_set
 
     d = json.loads(run("steady", "--speed", "580", "--json").stdout)
-    ss = steady_state(paper_rotor, 580.0, unbalance_set(paper_rotor, ("disc2", "disc3"), 2e-5))
+    ss = steady_state(preset_rotor, 580.0, unbalance_set(preset_rotor, ("disc2", "disc3"), 2e-5))
     assert d["amplitude"] == pytest.approx(float(ss.amplitude), rel=1e-12)
     assert len(d["orbit"]["x"]) == len(d["orbit"]["y"])
 

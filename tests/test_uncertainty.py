@@ -107,14 +107,21 @@ def test_chebyshev_matches_scanning_full_model_steady(steady_problem):
 
 
 def test_chebyshev_matches_scanning_full_model_runup():
-    """The Fig. 5 case (shortened to 0-800 rad/s): bounds within 1 % of the nominal peak of the scan."""
-    p = RotorProblem(response="runup", variables="fits", degree=0.6, stiffness_model="literal", speed_end=800.0,
-                     n_points=160)
+    """The Fig. 5 case (shortened to 0-800 rad/s): the envelope's bounds within 1 % of the nominal peak of a
+    5^3 full-model scan, and the peak's bounds within 5 % of the band's width there."""
+    p = RotorProblem(response="runup", variables="fits", degree=0.6, speed_end=800.0)
     cheb = interval_analysis(p, p.r)
     scan = scan_model(p, p.r, per_dim=5)  # 125 points + vertices
     peak = scan.nominal.max()
     assert np.abs(cheb.upper - scan.upper).max() < 0.01 * peak
     assert np.abs(cheb.lower - scan.lower).max() < 0.01 * peak
+    import dataclasses
+
+    q = dataclasses.replace(p, target="peak")
+    cp, sp = interval_analysis(q, q.r), scan_model(q, q.r, per_dim=5)
+    width = float(sp.upper - sp.lower)
+    assert width > 0
+    assert abs(float(cp.upper - sp.upper)) < 0.05 * width and abs(float(cp.lower - sp.lower)) < 0.05 * width
 
 
 def test_lambda_independent_of_eccentricity(steady_problem):

@@ -23,7 +23,7 @@ def test_interference_explorer_follows_its_controls():
 
 def test_campbell_explorer_matches_the_solver():
     from msds.fe import assemble
-    from msds.presets.paper_rotor import paper_model
+    from msds.presets.paper_rotor import paper_model, paper_stiffness
     from msds.solvers import campbell, critical_speeds
 
     e = w.campbell_explorer()
@@ -32,7 +32,8 @@ def test_campbell_explorer_matches_the_solver():
     v = e.values()
     model = paper_model({"amb_kp": 2.0, "amb_kd": v["kd_ms"] * 1e-3, "intershaft_k": 10 ** v["log_kisb"],
                          "speed_ratio": 1.5})
-    crit = critical_speeds(campbell(assemble(model), np.linspace(0, 1500, 31), n_modes=8), forward_only=True)
+    crit = critical_speeds(campbell(assemble(model, **paper_stiffness()), np.linspace(0, 1500, 31), n_modes=8),
+                           forward_only=True)
     assert [c["speed"] for c in e.data["criticals"]] == pytest.approx([c.speed for c in crit])
     assert e.data["k_eq"] == pytest.approx(model.bearings[0].k_eq)
 

@@ -178,6 +178,9 @@ def time_grid(red: ReducedRotor, *, speed_start, alpha, t_end, factors=None, met
     explicit = dt is not None
     dt = 2 * np.pi / (w_max * spp) if dt is None else dt
     v.positive("dt", dt)
+    if dt > 2 * np.pi / (4 * w_max):  # fewer than 4 steps per period cannot resolve the forcing
+        raise v.ParameterError(f"dt must be <= {2 * np.pi / (4 * w_max):.4g} s (4 steps per period of the largest "
+                               f"excitation frequency, {w_max:.4g} rad/s), got {dt!r}")
     n_steps = int(np.ceil(t_end / dt - 1e-9))
     for _ in range(40):
         if etd_growth(red, t_end / n_steps, corners, (speed_start, w_top)) <= 1 + 1e-9:

@@ -118,7 +118,7 @@ class IntervalResult:
 
 def interval_analysis(f, r, *, order=4, points=None, grid="tensor", level=None, bounds="scan", executor=None,
                       scan_max_points=5000, progress=None, signed=False):
-    """Chebyshev interval analysis of ``f`` over [-1, 1]^r.
+    r"""Chebyshev interval analysis of ``f`` over [-1, 1]^r.
 
     Parameters
     ----------
