@@ -654,9 +654,20 @@ def _run_interval(ns):
         v.positive("--speed", ns.speed)
         kw.update(speed=ns.speed)
     prob = RotorProblem(**kw)
-    signed = ns.kind == "runup" and ns.target == "trace"
-    res = interval_analysis(prob, prob.r, order=ns.order, points=points, grid=ns.grid, level=ns.level,
-                            bounds=ns.bounds, signed=signed)
+    by_target = {}
+    if ns.kind == "runup" and ns.grid == "tensor" and points == ns.order + 1:
+        # One batch of run-ups gives every reading of Eq. (17): the envelope, x(t) and the peak itself.
+        from .uncertainty import runup_bands
+
+        bands = runup_bands(prob, order=ns.order)
+        res = bands[ns.target]
+        by_target = {k: bands[k].alternatives[ns.bounds]["lambda_peak"] for k in ("peak", "envelope", "trace")}
+        if ns.bounds != "scan":
+            res = _with_bounds(res, ns.bounds)
+    else:
+        signed = ns.kind == "runup" and ns.target == "trace"
+        res = interval_analysis(prob, prob.r, order=ns.order, points=points, grid=ns.grid, level=ns.level,
+                                bounds=ns.bounds, signed=signed)
     by = {k: a["lambda_peak"] for k, a in res.alternatives.items()}
     st = {"stiffness_model": prob.stiffness_model, **dict(prob.stiffness_options)}
     base = {"variables": ns.variables, "uncertainty": ns.uncertainty, **st, "delta": prob.delta,
@@ -673,12 +684,24 @@ def _run_interval(ns):
                    "lambda_peak": res.lambda_peak, "target": ns.target, **base}
         human = f"run-up peak: lambda_peak = {res.lambda_peak:.4%} (bounds: {others}; {res.evaluations} solves)"
     else:
+        lam = by_target.get("peak", res.lambda_peak)
         payload = {"speed": prob.axis(), "nominal": res.nominal, "lower": res.lower, "upper": res.upper,
-                   "lambda_peak": res.lambda_peak, "lambda_max": res.lambda_max, "target": ns.target,
-                   "revolutions": ns.revolutions, **base}
-        human = (f"run-up ({ns.target}): lambda_peak = {res.lambda_peak:.4%}, lambda_max = {res.lambda_max:.4%} "
-                 f"(bounds: {others}; {res.evaluations} solves)")
+                   "lambda_peak": lam, "lambda_of_bands": res.lambda_peak, "lambda_max": res.lambda_max,
+                   "lambda_by_target": by_target, "target": ns.target, "revolutions": ns.revolutions, **base}
+        human = (f"run-up: lambda of the peak amplitude = {lam:.4%}; {ns.target} bands: peak of the bounds "
+                 f"{res.lambda_peak:.4%}, largest pointwise {res.lambda_max:.4%} (bounds: {others}; "
+                 f"{res.evaluations} solves)")
     _emit(payload, ns.json, human)
+
+
+def _with_bounds(res, bounds):
+    """The same interval result with the bounds of another method (from ``res.alternatives``)."""
+    import dataclasses
+
+    a = res.alternatives[bounds]
+    return dataclasses.replace(res, lower=a["lower"], upper=a["upper"], lambda_pointwise=a["lambda_pointwise"],
+                               lambda_peak=a["lambda_peak"], lambda_max=a["lambda_max"],
+                               method=res.method.replace("bounds=scan", f"bounds={bounds}"))
 
 
 # ---------------------------------------------------------------- reproduce

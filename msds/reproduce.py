@@ -69,38 +69,47 @@ def _register_value(name):
     return load_preset("paper")["assumptions"][name]["value"]
 
 
-def runup_bands(prob, *, order=4):
-    """Interval bounds of a run-up problem for three expansion targets from ONE batch of run-ups.
+def _cache_key(quick):
+    """A digest of everything the results depend on: the package's source, its presets, and ``quick``."""
+    import hashlib
 
-    Returns
-    -------
-    dict
-        ``{"envelope", "trace", "peak"}`` -> :class:`~msds.uncertainty.IntervalResult`, plus
-        ``"speed"`` (window centres, rad/s) and ``"trace_speed"`` (time steps' speeds, rad/s) and
-        ``"nominal_run"`` (the nominal :class:`~msds.solvers.runup.RunUp`).
-    """
-    from .solvers.runup import envelope
-    from .uncertainty import interval_analysis
-    from .uncertainty.chebyshev import collocation_points
-
-    X = np.vstack([collocation_points(prob.r, order + 1), np.zeros((1, prob.r))])
-    res = prob.run(X)
-    env = envelope(res, revolutions=prob.revolutions)
-    values = {"envelope": env.amplitude, "trace": res.x, "peak": res.peak_amplitude}
-    out = {}
-    for name, y in values.items():
-        def f(x, y=y):  # the batch is already computed: look the rows up (X is the grid plus the nominal)
-            return y if len(x) == len(X) else y[:-1]
-        out[name] = interval_analysis(f, prob.r, order=order, signed=(name == "trace"))
-    last = dataclasses.replace(res, x=res.x[-1], y=res.y[-1], state=None)
-    return {**out, "speed": env.speed, "trace_speed": res.speed, "nominal_run": last}
+    root = Path(__file__).resolve().parent
+    h = hashlib.sha256(f"quick={bool(quick)}".encode())
+    for f in sorted(root.rglob("*")):
+        if f.suffix in (".py", ".toml") and "__pycache__" not in f.parts:
+            h.update(str(f.relative_to(root)).encode())
+            h.update(f.read_bytes())
+    return h.hexdigest()[:20]
 
 
-def compute(quick=False, progress=None):
+def compute(quick=False, progress=None, cache=None):
     """Run every study of the paper on the calibrated preset; returns a dict of results (SI units).
 
-    ``quick`` shortens the run-ups to 0-800 rad/s and the degree sweep to 10/60/90 %.
+    ``quick`` shortens the run-ups to 0-800 rad/s and the degree sweep to 10/60/90 %.  ``cache`` (a
+    folder; default the environment variable ``MSDS_CACHE_DIR``, unset: no cache) keeps the results
+    of one computation keyed by a digest of the package's source and presets, so the book's pages
+    that show them (the reproduction table, notebooks 03-06) compute them once per build.
     """
+    import os
+    import pickle
+
+    cache = os.environ.get("MSDS_CACHE_DIR") if cache is None else cache
+    if cache:
+        path = Path(cache) / f"reproduce-{_cache_key(quick)}.pkl"
+        if path.is_file():
+            with path.open("rb") as fh:
+                return pickle.load(fh)
+        d = _compute(quick, progress)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_suffix(f".{os.getpid()}.tmp")
+        with tmp.open("wb") as fh:
+            pickle.dump(d, fh)
+        tmp.replace(path)  # atomic: a concurrent reader sees all or nothing
+        return d
+    return _compute(quick, progress)
+
+
+def _compute(quick, progress):
     from .calibration import FIG4
     from .fe import assemble
     from .fit import InterferenceFit, bending_stiffness, fit_state
@@ -109,7 +118,7 @@ def compute(quick=False, progress=None):
     from .solvers.harmonic import orbit_window, steady_state, unbalance_set
     from .solvers.participation import mode_behind
     from .solvers.runup import N_MODES, runup
-    from .uncertainty import RotorProblem, interval_analysis
+    from .uncertainty import RotorProblem, interval_analysis, runup_bands
 
     say = progress or (lambda msg: None)
     d = {"quick": bool(quick)}
@@ -248,12 +257,15 @@ def rows(d):
     share = float(np.trapezoid(np.where(sp < 1000, width, 0.0), sp) / np.trapezoid(width, sp))
     out.append(_row("fig6_below", f"{share:.0%} of the 60 % band's area below 1000 rad/s",
                     "agrees" if share > 0.5 else "differs", reading))
-    lam = np.array([sweep[b]["envelope"].lambda_peak for b in degs])
+    lam = np.array([sweep[b]["peak"].lambda_peak for b in degs])
     l90 = float(lam[-1])
     miss = l90 / TARGET_LAMBDA - 1
+    last = sweep[degs[-1]]
     out.append(_row("fig7_lambda", l90, f"calibrated: target {'met' if abs(miss) <= 0.1 else 'MISSED'} ({miss:+.0%}, "
-                    "tolerance ±10 %)", reading, "lambda on the peak of the envelope (the peak target gives "
-                    f"{sweep[degs[-1]]['peak'].lambda_peak:.2%}, x(t) {sweep[degs[-1]]['trace'].lambda_peak:.2%})"))
+                    "tolerance ±10 %)", reading, "Eq. (22) on the peak amplitude (scanned bounds); the other readings "
+                    f"of the same run-ups: peak of the envelope's bounds {last['envelope'].lambda_peak:.2%}, of "
+                    f"x(t)'s {last['trace'].lambda_peak:.2%}; inclusion bounds on the peak "
+                    f"{last['peak'].alternatives['inclusion']['lambda_peak']:.2%}"))
     p, a = np.polyfit(np.log(degs), np.log(lam), 1)
     resid = float(np.max(np.abs(np.log(lam) - (a + p * np.log(degs)))))
     out.append(_row("fig7_power", f"lambda = {np.exp(a):.3f} beta^{p:.2f} (largest log residual {resid:.2f})",
@@ -327,8 +339,9 @@ def _plots(d, out):
     save(fig, "fig6")
     degs = np.array(sorted(s))
     fig, ax = plt.subplots(figsize=(5.5, 3.5))
-    ax.plot(degs * 100, [s[b]["envelope"].lambda_peak * 100 for b in degs], "o-", label="on the envelope's peak")
-    ax.plot(degs * 100, [s[b]["trace"].lambda_peak * 100 for b in degs], "s--", label="on x(t)")
+    ax.plot(degs * 100, [s[b]["peak"].lambda_peak * 100 for b in degs], "o-", label="the peak amplitude")
+    ax.plot(degs * 100, [s[b]["envelope"].lambda_peak * 100 for b in degs], "s--", label="peak of the envelope's bounds")
+    ax.plot(degs * 100, [s[b]["trace"].lambda_peak * 100 for b in degs], "^:", label="peak of x(t)'s bounds")
     ax.axhline(5, color="tab:red", ls=":", label="paper: close to 5 %")
     ax.set_xlabel("uncertain degree (%)"); ax.set_ylabel("λ (%)"); ax.legend(fontsize=8); save(fig, "fig7")  # noqa: E702
     for key, cases in (("fig8", d["fig8"]), ("fig9", d["fig9"])):

@@ -3,9 +3,10 @@
 from .analysis import IntervalResult, evaluate, interval_analysis, lambda_metrics, monte_carlo, narrower, scan_model
 from .chebyshev import ChebyshevSurrogate, collocation_points, fit, scan_points
 from .intervals import Interval, to_physical, to_unit, uncertain, vertices
-from .problems import VARIABLES, RotorProblem
+from .problems import TARGETS, VARIABLES, RotorProblem, runup_bands
 from .sparse import SparseSurrogate, fit_sparse, sparse_points
 
 __all__ = ["Interval", "uncertain", "to_physical", "to_unit", "vertices", "ChebyshevSurrogate", "collocation_points",
            "fit", "scan_points", "SparseSurrogate", "sparse_points", "fit_sparse", "IntervalResult", "evaluate",
-           "interval_analysis", "lambda_metrics", "monte_carlo", "narrower", "scan_model", "VARIABLES", "RotorProblem"]
+           "interval_analysis", "lambda_metrics", "monte_carlo", "narrower", "scan_model", "VARIABLES", "TARGETS",
+           "RotorProblem", "runup_bands"]

@@ -25,7 +25,7 @@ sample's response is the same whichever batch (or executor chunk) computes it, a
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -38,7 +38,7 @@ from ..solvers.harmonic import steady_state, unbalance_set
 from ..solvers.runup import N_MODES, envelope, reduce, runup, time_grid, window_centres
 from .intervals import uncertain, vertices
 
-__all__ = ["VARIABLES", "TARGETS", "RotorProblem"]
+__all__ = ["VARIABLES", "TARGETS", "RotorProblem", "runup_bands"]
 
 VARIABLES = ("fits", "shared", "stiffness")
 TARGETS = ("envelope", "trace", "peak")
@@ -205,3 +205,33 @@ class RotorProblem:
         if self.target == "trace":
             return res.x
         return envelope(res, revolutions=self.revolutions).amplitude
+
+
+def runup_bands(prob, *, order=4):
+    """Interval bounds of a run-up problem for the three expansion targets from ONE batch of run-ups.
+
+    ``prob.target`` is ignored: the envelope, the trace x(t) and the peak are all expanded (Chebyshev,
+    tensor grid of order ``order``) from the same deterministic solves.
+
+    Returns
+    -------
+    dict
+        ``{"envelope", "trace", "peak"}`` -> :class:`~msds.uncertainty.IntervalResult`, plus
+        ``"speed"`` (window centres, rad/s) and ``"trace_speed"`` (time steps' speeds, rad/s) and
+        ``"nominal_run"`` (the nominal :class:`~msds.solvers.runup.RunUp`).
+    """
+    from .analysis import interval_analysis
+    from .chebyshev import collocation_points
+
+
+    X = np.vstack([collocation_points(prob.r, order + 1), np.zeros((1, prob.r))])
+    res = prob.run(X)
+    env = envelope(res, revolutions=prob.revolutions)
+    values = {"envelope": env.amplitude, "trace": res.x, "peak": res.peak_amplitude}
+    out = {}
+    for name, y in values.items():
+        def f(x, y=y):  # the batch is already computed: look the rows up (X is the grid plus the nominal)
+            return y if len(x) == len(X) else y[:-1]
+        out[name] = interval_analysis(f, prob.r, order=order, signed=(name == "trace"))
+    last = replace(res, x=res.x[-1], y=res.y[-1], state=None)
+    return {**out, "speed": env.speed, "trace_speed": res.speed, "nominal_run": last}
