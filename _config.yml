@@ -33,6 +33,7 @@ sphinx:
   extra_extensions: [sphinx.ext.autodoc, sphinx.ext.napoleon, sphinx.ext.mathjax]
   local_extensions:
     offline_assets: book/_ext
+    layout: book/_ext
   config:
     nb_execution_raise_on_error: true
     # The static book shows each explorer's PNG snapshot; the live widget needs a kernel (see notebook 07).
@@ -41,6 +42,8 @@ sphinx:
     # Markdown outputs (the register and reproduction tables) need MyST, which has tables.
     nb_render_markdown_format: myst
     nb_execution_show_tb: true
+    # One output block per stream of a cell, not one grey box per printed line.
+    nb_merge_streams: true
     napoleon_numpy_docstring: true
     autodoc_member_order: bysource
     suppress_warnings: ["mystnb.unknown_mime_type"]

@@ -1,13 +1,27 @@
-"""The built book in a real browser: every page loads offline, every figure loads, the math is typeset,
-and no output cell shows an error.
+"""The built book in a real browser, at a laptop's and a phone's width: every page loads offline, every
+figure loads, the math is typeset, no output cell shows an error, and nothing leaves the text column.
 
-Builds the book once (about 3 minutes) unless MSDS_BOOK_HTML names an existing build to check.
+The book is built once per test session (the ``book_html`` fixture in conftest.py, about 3 minutes)
+unless MSDS_BOOK_HTML names an existing build to check.
+
+Layout checks, on every page at 1280 px and at 390 px wide (``TOL`` px of rounding allowed):
+
+* the page itself never scrolls sideways (document scrollWidth <= viewport width);
+* every table, code block, output block, display equation and figure lies inside the text column
+  (``article.bd-article``): its left and right edges, or those of the scrolling box it sits in;
+* no such block scrolls sideways inside its own box (scrollWidth <= clientWidth): code and printed
+  lines wrap, tables fit (on a phone as stacked cards).  The one exception is a figure at a width
+  below ``FIGURE_SCROLL_BELOW``: when the column is narrower than the figure's legible width, the
+  figure keeps that width and its own box scrolls; the test lists those figures;
+* every figure image is legible: text of 10 pt (matplotlib's default, the smallest size it draws
+  unless a notebook asks for less) at the dpi recorded in the PNG, scaled by displayed width /
+  natural width, is at least ``LEGIBLE_PX`` CSS px tall;
+* consecutive printed lines of one cell are one output block, not one box per line.
 """
 
 import os
-import subprocess
-import sys
 from pathlib import Path
+from urllib.parse import unquote, urlparse
 
 import pytest
 
@@ -17,18 +31,66 @@ ROOT = Path(__file__).resolve().parent.parent
 pytest.importorskip("playwright")
 pytestmark = pytest.mark.skipif(CHROMIUM is None, reason="Debian's chromium is not installed (scripts/browser.sh)")
 
+#: Viewports: a laptop and a phone (CSS px).
+VIEWPORTS = {"laptop": (1280, 800), "phone": (390, 844)}
+#: Rounding allowed in layout comparisons (px).
+TOL = 1.0
+#: Smallest figure text wanted (CSS px) and the text size assumed in figures (pt).
+LEGIBLE_PX = 9.0
+FIGURE_TEXT_PT = 10.0
+#: Below this viewport width a figure may scroll inside its own box (the column is too narrow for it).
+FIGURE_SCROLL_BELOW = 992
 
-@pytest.fixture(scope="session")
-def book_html():
-    given = os.environ.get("MSDS_BOOK_HTML")
-    if given:
-        return Path(given)
-    jb = Path(sys.executable).parent / "jupyter-book"
-    env = {k: v for k, v in os.environ.items() if k != "MPLBACKEND"}
-    r = subprocess.run([str(jb), "build", ".", "--all", "--toc", "book/_toc.yml", "--config", "_config.yml", "-W",
-                        "--keep-going", "--quiet"], cwd=ROOT, capture_output=True, text=True, env=env)
-    assert r.returncode == 0, (r.stdout + r.stderr)[-4000:]
-    return ROOT / "_build" / "html"
+LAYOUT_JS = """(tol) => {
+  const col = document.querySelector('article.bd-article');
+  if (!col) return {problems: ['no article.bd-article on the page'], images: [], scrolling: []};
+  const c = col.getBoundingClientRect();
+  const problems = [], images = [], scrolling = [];
+  const describe = (el) => {
+    const cls = (typeof el.className === 'string' && el.className) ? '.' + el.className.trim().split(/\\s+/).join('.') : '';
+    const text = (el.innerText || el.getAttribute('alt') || el.getAttribute('src') || '').trim().replace(/\\s+/g, ' ');
+    return el.tagName.toLowerCase() + cls + ' "' + text.slice(0, 60) + '"';
+  };
+  const page = document.documentElement.scrollWidth;
+  if (page > window.innerWidth + tol) problems.push(`the page scrolls sideways: ${page} px wide in a ${window.innerWidth} px window`);
+  const scrollsX = (el) => el.scrollWidth > el.clientWidth + tol;
+  const scrollBox = (el) => {  // the nearest ancestor inside the column that scrolls sideways
+    for (let p = el.parentElement; p && p !== col; p = p.parentElement) if (scrollsX(p)) return p;
+    return null;
+  };
+  const blocks = col.querySelectorAll(
+    'table, pre, div.highlight, div.cell_output, div.output, div.math, .MathJax_Display, figure, img, .pst-scrollable-table-container');
+  for (const el of blocks) {
+    if (!el.getClientRects().length || el.closest('details:not([open])')) continue;  // not displayed
+    const box = scrollBox(el) || el;
+    const r = box.getBoundingClientRect();
+    if (r.left < c.left - tol || r.right > c.right + tol)
+      problems.push(`${describe(el)} leaves the column: [${Math.round(r.left)}, ${Math.round(r.right)}] px vs [${Math.round(c.left)}, ${Math.round(c.right)}]`);
+    if (scrollsX(el)) {
+      const figs = [...el.querySelectorAll('img.msds-figure')];
+      const widest = Math.max(0, ...figs.map(i => i.getBoundingClientRect().width));
+      const legible = figs.some(i => Math.abs(i.getBoundingClientRect().width - parseFloat(getComputedStyle(i).minWidth)) <= tol
+                                      && i.getBoundingClientRect().width >= el.scrollWidth - 4 * 16);
+      const name = figs.map(i => i.src.split('/').pop().slice(0, 12) + ` (${i.naturalWidth} px)`).join(', ');
+      if (legible && window.innerWidth < %(FIGURE_SCROLL_BELOW)d) scrolling.push(`${name} shown ${Math.round(widest)} px wide in ${el.clientWidth} px`);
+      else problems.push(`${describe(el)} scrolls sideways: ${el.scrollWidth} px of content in ${el.clientWidth} px`);
+    }
+  }
+  for (const img of col.querySelectorAll('img')) {
+    if (!img.getClientRects().length || img.naturalWidth < 50) continue;
+    images.push([img.src, img.getBoundingClientRect().width, img.naturalWidth]);
+  }
+  for (const out of col.querySelectorAll('.cell_output')) {
+    const kids = [...out.children];
+    for (let i = 1; i < kids.length; i++)
+      if (kids[i].matches('.output.stream') && kids[i - 1].matches('.output.stream'))
+        problems.push(`${describe(out)}: printed lines split into several output boxes`);
+  }
+  return {problems, images, scrolling};
+}""" % {"FIGURE_SCROLL_BELOW": FIGURE_SCROLL_BELOW}
+
+MATHJAX_DONE = ("() => window.MathJax && MathJax.Hub && MathJax.Hub.queue && MathJax.Hub.queue.pending === 0 "
+                "&& document.querySelectorAll('.MathJax, .MathJax_Display').length > 0")
 
 
 def pages(html):
@@ -37,13 +99,46 @@ def pages(html):
                   and "_sources" not in p.parts and not any(part.startswith(".") for part in p.parts))
 
 
-def test_every_page_in_a_real_browser(book_html):
+def image_file(html, src):
+    """The file behind an <img> URL of the served book."""
+    return html / unquote(urlparse(src).path).lstrip("/")
+
+
+def figure_text_px(path, displayed, natural):
+    """Height in CSS px of FIGURE_TEXT_PT text of the image at ``path`` shown ``displayed`` px wide."""
+    from PIL import Image
+
+    with Image.open(path) as im:
+        dpi = float((im.info.get("dpi") or (100.0,))[0])
+    return FIGURE_TEXT_PT * dpi / 72.0 * displayed / natural
+
+
+def check_layout(page, html):
+    """Problems of the loaded page's layout (a list of sentences) and the figures that scroll in their box."""
+    result = page.evaluate(LAYOUT_JS, TOL)
+    problems = list(result["problems"])
+    for src, displayed, natural in result["images"]:
+        path = image_file(html, src)
+        if path.suffix.lower() not in (".png", ".jpg", ".jpeg") or not path.is_file():
+            continue
+        px = figure_text_px(path, displayed, natural)
+        if px < LEGIBLE_PX - 0.05:
+            problems.append(f"figure {path.name} shown {displayed:.0f} of {natural} px wide: its {FIGURE_TEXT_PT:g} pt "
+                            f"text is {px:.1f} px (wanted >= {LEGIBLE_PX:g})")
+    return problems, result["scrolling"]
+
+
+@pytest.mark.parametrize("device", list(VIEWPORTS))
+def test_every_page_in_a_real_browser(book_html, device):
     all_pages = pages(book_html)
-    assert len(all_pages) >= 12  # intro, 6 notebooks, 5 reference pages
+    assert len(all_pages) >= 12  # intro, 7 notebooks, reference pages
+    width, height = VIEWPORTS[device]
+    layout, scrolling = {}, {}
     with serve(book_html) as base, browser() as b:
+        context = b.new_context(viewport={"width": width, "height": height})
         for path in all_pages:
             rel = path.relative_to(book_html).as_posix()
-            page = b.new_page()
+            page = context.new_page()
             outside, failed, js_errors = [], [], []
             local = (base, "data:", "about:", "blob:")  # anything else would need the network
             page.on("request", lambda req: None if req.url.startswith(local) else outside.append(req.url))
@@ -55,9 +150,7 @@ def test_every_page_in_a_real_browser(book_html):
                 "img", "els => els.filter(e => !(e.complete && e.naturalWidth > 0)).map(e => e.src)")
             assert broken == [], (rel, broken)
             if page.query_selector(".math"):
-                page.wait_for_function(
-                    "() => window.MathJax && MathJax.Hub && MathJax.Hub.queue && MathJax.Hub.queue.pending === 0 "
-                    "&& document.querySelectorAll('.MathJax, .MathJax_Display').length > 0", timeout=60000)
+                page.wait_for_function(MATHJAX_DONE, timeout=60000)
                 assert page.query_selector_all(".merror, .MathJax_Error") == [], rel
             text = page.inner_text("body")
             assert "Traceback (most recent call last)" not in text, rel
@@ -65,7 +158,33 @@ def test_every_page_in_a_real_browser(book_html):
             assert outside == [], (rel, outside[:5])
             assert failed == [], (rel, failed[:5])
             assert js_errors == [], (rel, js_errors[:3])
+            problems, scrolls = check_layout(page, book_html)
+            if problems:
+                layout[rel] = problems
+            if scrolls:
+                scrolling[rel] = scrolls
             page.close()
+        context.close()
+    if scrolling:
+        print(f"\n{device} ({width} px): figures wider than the column at a legible size scroll in their own box:")
+        for rel, items in scrolling.items():
+            print(f"  {rel}: " + "; ".join(items))
+    assert layout == {}, f"{device} ({width} px): " + "\n".join(f"{rel}: {p}" for rel, ps in layout.items() for p in ps)
+
+
+def test_the_table_of_contents_drawer_opens_on_a_laptop(book_html):
+    """Between 1200 and 1440 px the page's contents live in a drawer (msds.css): its button opens it."""
+    with serve(book_html) as base, browser() as b:
+        page = b.new_page(viewport={"width": 1280, "height": 800})
+        page.goto(f"{base}/notebooks/05_steady_unbalance.html", wait_until="load")
+        assert not page.is_visible("div.bd-sidebar-secondary")
+        toggle = [t for t in page.query_selector_all("button.secondary-toggle") if t.is_visible()]
+        assert toggle, "no visible button for the page's contents"
+        toggle[0].click()
+        drawer = page.wait_for_selector("#pst-secondary-sidebar-modal[open]", timeout=5000)
+        box = drawer.bounding_box()
+        assert box["width"] > 200 and box["height"] > 300
+        assert "Contents" in drawer.inner_text()
 
 
 def test_index_redirects_to_the_introduction(book_html):
@@ -81,3 +200,19 @@ def test_figures_are_present(book_html):
     for nb in sorted((ROOT / "notebooks").glob("0[1-6]_*.ipynb")):
         html = (book_html / "notebooks" / f"{nb.stem}.html").read_text()
         assert html.count("<img") >= 1, nb.stem
+
+
+def test_no_launch_button_while_the_repository_is_unknown(book_html):
+    """_config.yml leaves repository.url empty: no page may offer a launch (or repository) link, and
+    nothing may point at Jupyter Book's own repository (its default)."""
+    import yaml
+
+    url = (yaml.safe_load((ROOT / "_config.yml").read_text()).get("repository") or {}).get("url")
+    if url:
+        pytest.skip(f"repository.url is set ({url}): tests/test_book_config.py checks the buttons")
+    wrong = ("mybinder.org", "colab.research.google.com", "executablebooks/jupyter-book", "hub/user-redirect")
+    for path in pages(book_html):
+        text = path.read_text()
+        assert "launch-buttons" not in text, path
+        for w in wrong:
+            assert w not in text, (path, w)
