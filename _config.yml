@@ -34,6 +34,7 @@ sphinx:
   local_extensions:
     offline_assets: book/_ext
     layout: book/_ext
+    execution: book/_ext
   config:
     nb_execution_raise_on_error: true
     # The static book shows each explorer's PNG snapshot; the live widget needs a kernel (see notebook 07).

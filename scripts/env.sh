@@ -30,6 +30,14 @@ if [ ! -f "$STAMP" ] || [ "$(cat "$STAMP")" != "$WANT" ]; then
   "$VENV/bin/python" -m pip install -q --disable-pip-version-check --no-deps --no-build-isolation -e "$ROOT"
   echo "$WANT" > "$STAMP"
 fi
+# Kernels started from .venv (book build, tests, JupyterLab, the dashboard) would each print "Kernel is
+# running over TCP without encryption": the kernel and its client talk over 127.0.0.1 on this machine,
+# and the messages are signed with a per-kernel key.  Keep the kernel application's own log to errors.
+KCONF="$VENV/etc/ipython/ipython_kernel_config.json"
+if [ ! -f "$KCONF" ]; then
+  mkdir -p "$(dirname "$KCONF")"
+  echo '{"IPKernelApp": {"log_level": "ERROR"}}' > "$KCONF"
+fi
 # One BLAS thread: small dense eigen-solves are far slower with two here.
 export OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 MKL_NUM_THREADS=1
 # No MPLBACKEND here: notebook kernels must use the inline backend to display figures.
