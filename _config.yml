@@ -20,14 +20,19 @@ html:
   use_issues_button: false
   home_page_in_navbar: true
 
-# Launch buttons for an online Jupyter service (Binder).  They need the project's public repository:
-# set `repository: {url: <its URL>, branch: main}` and `binderhub_url: "https://mybinder.org"` below.
-# Until then the URL is left empty on purpose: with it set, Jupyter Book's default repository
-# (its own) would make every button launch the wrong project.  Offline, use
-# `bash scripts/dashboard.sh` (notebook 07) or open the notebooks in Jupyter.
+# Launch buttons (Binder and Colab on every notebook page) need ONE setting: the project's public
+# GitHub repository, `url` below.  While it is empty (as now) book/_ext/launch.py removes every
+# launch service, so no button can open the wrong project (Jupyter Book's default repository is its
+# own).  Offline, `bash scripts/lab.sh` opens the notebooks in JupyterLab and `bash scripts/dashboard.sh`
+# serves the explorers.  A JupyterHub of your own: also set `jupyterhub_url`.
+repository:
+  url: ""                                  # e.g. https://github.com/<owner>/msds
+  branch: main
 launch_buttons:
   notebook_interface: jupyterlab
-  binderhub_url: ""
+  binderhub_url: "https://mybinder.org"
+  colab_url: "https://colab.research.google.com"
+  jupyterhub_url: ""
 
 sphinx:
   extra_extensions: [sphinx.ext.autodoc, sphinx.ext.napoleon, sphinx.ext.mathjax]
@@ -35,6 +40,7 @@ sphinx:
     offline_assets: book/_ext
     layout: book/_ext
     execution: book/_ext
+    launch: book/_ext
   config:
     nb_execution_raise_on_error: true
     # The static book shows each explorer's PNG snapshot; the live widget needs a kernel (see notebook 07).
