@@ -35,7 +35,7 @@ launch_buttons:
   jupyterhub_url: ""
 
 sphinx:
-  extra_extensions: [sphinx.ext.autodoc, sphinx.ext.napoleon, sphinx.ext.mathjax]
+  extra_extensions: [sphinx.ext.autodoc, sphinx.ext.napoleon, sphinx.ext.mathjax, sphinx_exercise]
   local_extensions:
     offline_assets: book/_ext
     layout: book/_ext
@@ -55,3 +55,6 @@ sphinx:
     autodoc_member_order: bysource
     suppress_warnings: ["mystnb.unknown_mime_type"]
     nitpicky: false
+    # Exercises (sphinx-exercise): every solution is a dropdown, closed until the reader opens it,
+    # whether or not its author wrote `:class: dropdown`.
+    togglebutton_selector: ".toggle, .admonition.dropdown, .solution"

@@ -13,9 +13,12 @@ parts:
   - caption: Reference
     chapters:
       - file: book/reproduction
+      - file: book/paper_audit
       - file: book/assumptions
       - file: book/model_files
       - file: book/errata
       - file: book/architecture
       - file: book/api
+      - file: book/notation
+      - file: book/glossary
       - file: book/references

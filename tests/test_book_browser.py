@@ -187,6 +187,23 @@ def test_the_table_of_contents_drawer_opens_on_a_laptop(book_html):
         assert "Contents" in drawer.inner_text()
 
 
+def test_solutions_are_hidden_until_opened(book_html):
+    """Every exercise solution (sphinx-exercise) starts closed and opens on its button."""
+    with_solutions = [p for p in pages(book_html) if 'class="solution' in p.read_text()]
+    assert any(p.name == "notation.html" for p in with_solutions)  # the demonstration exercise
+    with serve(book_html) as base, browser() as b:
+        page = b.new_page(viewport={"width": 1280, "height": 800})
+        for path in with_solutions:
+            page.goto(f"{base}/{path.relative_to(book_html).as_posix()}", wait_until="load")
+            solutions = page.query_selector_all("div.solution")
+            for sol in solutions:
+                body = sol.query_selector(":scope > :not(.admonition-title)")
+                assert body is not None and not body.is_visible(), (path.name, sol.get_attribute("id"))
+            solutions[0].query_selector("button.toggle-button").click()
+            body = solutions[0].query_selector(":scope > :not(.admonition-title)")
+            body.wait_for_element_state("visible", timeout=5000)
+
+
 def test_index_redirects_to_the_introduction(book_html):
     with serve(book_html) as base, browser() as b:
         page = b.new_page()

@@ -16,7 +16,7 @@ interface, :math:`u_{hub}(b) - u_{shaft}(b) = \delta`, gives the contact
 pressure, which is the paper's Eq. (5) read with radii and a radial
 interference (Shigley's form).
 
-Errata handled here (see NOTES.md and the book's errata page):
+Errata handled here (see the book's "Auditing the paper" and errata pages):
 
 * Eq. (6)-(7) drop the signs: the shaft is under external pressure, so
   :math:`\sigma_r(b) = -P` and :math:`u < 0`.  We keep signed values.

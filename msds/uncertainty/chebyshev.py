@@ -12,7 +12,7 @@ For ``r`` interval variables normalised to :math:`x_i = \cos\theta_i \in [-1, 1]
 
 with :math:`\theta_j = \frac{2j-1}{m}\frac{\pi}{2}` (Gauss-Chebyshev points, ``numpy.polynomial.chebyshev.chebpts1``),
 :math:`m \ge n+1` and :math:`l(k)` the number of zero indices.  Corrections to the
-paper's transcription (NOTES.md): the polynomials' argument is the normalised
+paper's transcription (the book's "Auditing the paper" page): the polynomials' argument is the normalised
 :math:`x`, not :math:`K`; the right side of Eq. (20) is the deterministic
 solution at the collocation points; the exponent :math:`l` is not the element
 length.  With ``m = n + 1`` the expansion interpolates the collocation values.
