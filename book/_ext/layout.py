@@ -64,8 +64,8 @@ def _rewrite(app, pagename, templatename, context, doctree):
         if not src or not re.search(r"\.(png|jpe?g)$", src, re.I) or not os.path.exists(src):
             continue
         width, _, dpi = png_size_and_dpi(src)
-        style = img.get("style", "")
-        img["style"] = f"{style}{';' if style else ''}--msds-legible-width: {legible_width(width, dpi)}px"
+        style = img.get("style", "").strip().rstrip(";")
+        img["style"] = f"{style}{'; ' if style else ''}--msds-legible-width: {legible_width(width, dpi)}px"
         img["class"] = img.get("class", []) + ["msds-figure"]
     for table in soup.find_all("table"):
         head = table.find("thead")
