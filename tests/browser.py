@@ -4,12 +4,20 @@ import contextlib
 import functools
 import http.server
 import shutil
+import socket
 import threading
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 #: Flags for a root, offline, headless Chromium (no background traffic to the outside).
 FLAGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
          "--disable-component-update", "--disable-sync", "--disable-default-apps", "--disable-extensions"]
+
+
+def free_port():
+    """A TCP port on 127.0.0.1 that is free now (for a server the test starts)."""
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
 
 
 @contextlib.contextmanager

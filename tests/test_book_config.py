@@ -1,12 +1,14 @@
 """The book's configuration without building the whole book: the launch buttons follow the one setting
 (repository.url in _config.yml), and the book's local extensions behave.
 
-The launch test builds a one-page book (a notebook that is not executed) with the project's own
-_config.yml launch settings and book/_ext/launch.py, once with the repository URL unset and once set.
+These tests build a one-notebook book with the project's own _config.yml settings and book/_ext:
+for the launch buttons once with the repository URL unset and once set (the notebook not executed),
+and for the progress lines with the notebook executed.
 """
 
 import json
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -24,29 +26,31 @@ NOTEBOOK = {"cells": [{"cell_type": "markdown", "metadata": {}, "source": ["# A 
             "nbformat": 4, "nbformat_minor": 5}
 
 
-def _mini_book(tmp_path, url):
-    """Build a one-notebook book with the project's launch settings and ``repository.url = url``."""
+def _mini_book(tmp_path, url, execute="off", env=None):
+    """Build a one-notebook book with the project's launch settings and ``repository.url = url``;
+    return the notebook page's HTML and the build's stderr."""
     project = yaml.safe_load((ROOT / "_config.yml").read_text())
+    ext = str(ROOT / "book" / "_ext")
     config = {
         "title": "mini", "author": "test", "only_build_toc_files": True,
-        "execute": {"execute_notebooks": "off"},
+        "execute": {"execute_notebooks": execute},
         "html": {"use_repository_button": False},
         "repository": dict(project["repository"], url=url),
         "launch_buttons": project["launch_buttons"],
-        "sphinx": {"local_extensions": {"launch": str(ROOT / "book" / "_ext"),
-                                        "offline_assets": str(ROOT / "book" / "_ext")}},
+        "sphinx": {"local_extensions": {"launch": ext, "offline_assets": ext, "execution": ext}},
     }
     src = tmp_path / "src"
-    (src / "notebooks").mkdir(parents=True)
+    (src / "notebooks").mkdir(parents=True, exist_ok=True)
     (src / "_config.yml").write_text(yaml.safe_dump(config))
     (src / "_toc.yml").write_text("format: jb-book\nroot: intro\nchapters:\n  - file: notebooks/page\n")
     (src / "intro.md").write_text("# Intro\n")
     (src / "notebooks" / "page.ipynb").write_text(json.dumps(NOTEBOOK))
     jb = Path(sys.executable).parent / "jupyter-book"
+    base = {k: v for k, v in os.environ.items() if k not in ("MPLBACKEND", "MSDS_BOOK_EXECUTE")}
     r = subprocess.run([str(jb), "build", str(src), "-W", "--quiet"], capture_output=True, text=True,
-                       env={k: v for k, v in os.environ.items() if k != "MPLBACKEND"})
+                       env=dict(base, **(env or {})))
     assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
-    return (src / "_build" / "html" / "notebooks" / "page.html").read_text()
+    return (src / "_build" / "html" / "notebooks" / "page.html").read_text(), r.stderr
 
 
 def test_the_config_has_one_setting_for_launch_buttons():
@@ -56,15 +60,29 @@ def test_the_config_has_one_setting_for_launch_buttons():
 
 
 def test_launch_buttons_follow_the_repository_url(tmp_path):
-    unset = _mini_book(tmp_path / "unset", "")
+    unset, _ = _mini_book(tmp_path / "unset", "")
     for wrong in ("mybinder.org", "colab.research.google.com", "executablebooks", "launch-buttons"):
         assert wrong not in unset, wrong
     url = "https://github.com/example-owner/msds-example"
-    page = _mini_book(tmp_path / "set", url)
+    page, _ = _mini_book(tmp_path / "set", url)
     assert "launch-buttons" in page
     assert "https://mybinder.org/v2/gh/example-owner/msds-example/main?urlpath=lab/tree/notebooks/page.ipynb" in page
     assert "https://colab.research.google.com/github/example-owner/msds-example/blob/main/notebooks/page.ipynb" in page
     assert "executablebooks" not in page
+
+
+def test_the_build_reports_each_notebook_and_no_kernel_warning(tmp_path):
+    """book/_ext/execution.py prints a line per executed notebook on stderr, even with --quiet; the
+    kernel configuration that scripts/env.sh writes into .venv keeps the kernel's TCP warning away."""
+    _, err = _mini_book(tmp_path / "force", "", execute="force")
+    assert "msds: 1 notebook pages to read (execution mode: force)" in err
+    assert re.search(r"msds: \[1/1\] notebooks/page executed in \d+\.\d s", err), err
+    assert "without encryption" not in err
+    # MSDS_BOOK_EXECUTE=cache (bash scripts/book.sh --cache): executed once, then reused.
+    _, err = _mini_book(tmp_path / "cache", "", execute="force", env={"MSDS_BOOK_EXECUTE": "cache"})
+    assert "execution mode: cache" in err and "notebooks/page executed in" in err
+    _, err = _mini_book(tmp_path / "cache", "", execute="force", env={"MSDS_BOOK_EXECUTE": "cache"})
+    assert "notebooks/page reused from the cache" in err, err
 
 
 def test_the_default_repository_of_jupyter_book_counts_as_unset():

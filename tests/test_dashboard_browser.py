@@ -2,7 +2,6 @@
 changes and no error shows."""
 
 import os
-import socket
 import subprocess
 import sys
 import time
@@ -11,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from browser import CHROMIUM, browser
+from browser import CHROMIUM, browser, free_port
 
 ROOT = Path(__file__).resolve().parent.parent
 pytest.importorskip("playwright")
@@ -19,15 +18,9 @@ pytest.importorskip("voila")
 pytestmark = pytest.mark.skipif(CHROMIUM is None, reason="Debian's chromium is not installed (scripts/browser.sh)")
 
 
-def _free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
 @pytest.fixture(scope="module")
 def dashboard():
-    port = _free_port()
+    port = free_port()
     env = {k: v for k, v in os.environ.items() if k != "MPLBACKEND"}
     voila = Path(sys.executable).parent / "voila"
     proc = subprocess.Popen([str(voila), "notebooks/07_explorers.ipynb", "--no-browser", f"--port={port}",

@@ -5,7 +5,6 @@ machine."""
 import json
 import os
 import re
-import socket
 import subprocess
 import time
 import urllib.request
@@ -13,22 +12,16 @@ from pathlib import Path
 
 import pytest
 
-from browser import CHROMIUM, browser
+from browser import CHROMIUM, browser, free_port
 
 ROOT = Path(__file__).resolve().parent.parent
 pytest.importorskip("jupyterlab")
 
 
-def _free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
 @pytest.fixture(scope="module")
 def lab():
     env = {k: v for k, v in os.environ.items() if k != "MPLBACKEND"}
-    env["MSDS_LAB_PORT"] = str(_free_port())
+    env["MSDS_LAB_PORT"] = str(free_port())
     proc = subprocess.Popen(["bash", str(ROOT / "scripts" / "lab.sh")], cwd=ROOT, env=env, stdout=subprocess.PIPE,
                             stderr=subprocess.STDOUT, text=True)
     url, log = None, []
