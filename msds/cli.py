@@ -722,6 +722,38 @@ def _run_reproduce(ns):
     _emit(rows, ns.json, f"wrote {len(rows)} rows to {ns.out}/reproduction.json and the figures to {ns.out}/")
 
 
+# ---------------------------------------------------------------- calibrate
+def _add_calibrate(sub):
+    p = sub.add_parser("calibrate", help="calibrate the preset to the paper's run-up peak and lambda (or check it)",
+                       description="Calibrate the unknown layout, AMB physics and inter-shaft bearing so that disc 1's "
+                       "run-up peak sits at 580 rad/s and lambda of that peak at a 90 %% uncertain degree is 5 %% "
+                       "(msds.calibration).  --check evaluates both targets at the register's values (about 10 s); "
+                       "the full run (Sobol screen, run-ups, lambda ranking, Nelder-Mead) takes about 30-60 min.")
+    p.add_argument("--check", action="store_true", help="only evaluate the targets at the register's values")
+    p.add_argument("--n-screen", type=int, default=4096, help="Sobol points of the screen (default 4096)")
+    p.add_argument("--seed", type=int, default=2, help="Sobol seed (default 2: the register's values)")
+    p.add_argument("--write-preset", action="store_true", help="write the result into msds/presets/paper.toml")
+    p.add_argument("--json", action="store_true", help="print JSON on stdout")
+    p.set_defaults(run=_run_calibrate)
+
+
+def _run_calibrate(ns):
+    from . import _validate as v
+    from .calibration import calibrate, check, write_register
+
+    if ns.check:
+        out = check()
+        _emit(out, ns.json, f"peak {out['peak_speed']:.2f} rad/s, lambda(90 %) {out['lambda_peak']:.3%}: "
+              + ("both targets met" if out["success"] else "a target is MISSED"))
+        return
+    v.in_range("--n-screen", ns.n_screen, 16, 2**16)
+    res = calibrate(n_screen=ns.n_screen, seed=ns.seed, progress=lambda msg: print(msg, file=sys.stderr, flush=True))
+    if ns.write_preset:
+        write_register(res.values)
+    _emit(res.to_dict(), ns.json, f"calibrated: peak {res.peak_speed:.2f} rad/s, lambda(90 %) {res.lambda_peak:.3%}, "
+          f"success {res.success}" + ("; written to the preset" if ns.write_preset else ""))
+
+
 # ---------------------------------------------------------------- main
 def build_parser():
     parser = _Parser(prog="python -m msds", description="msds: the magnetically suspended dual-rotor companion")
@@ -733,6 +765,7 @@ def build_parser():
     _add_steady(sub)
     _add_interval(sub)
     _add_reproduce(sub)
+    _add_calibrate(sub)
     return parser
 
 
