@@ -754,6 +754,36 @@ def _run_calibrate(ns):
           f"success {res.success}" + ("; written to the preset" if ns.write_preset else ""))
 
 
+# ---------------------------------------------------------------- identifiability
+def _add_identifiability(sub):
+    p = sub.add_parser("identifiability", help="how far the paper's numbers pin the model down",
+                       description="Evaluate every calibration candidate whose converged run-up peak lies within "
+                       "--window of 580 rad/s: lambda of the peak at 90 %%, the Fig. 8-9 lambdas, the mode behind "
+                       "the peak (msds.identifiability); write the table to --out.")
+    p.add_argument("--candidates", metavar="FILE.json", default=None,
+                   help="a calibration record (python -m msds calibrate --json); default: the preset's")
+    p.add_argument("--window", type=float, default=0.03, help="relative window around 580 rad/s (default 0.03)")
+    p.add_argument("--out", required=True, metavar="FILE.json", help="where to write the table")
+    p.add_argument("--json", action="store_true", help="also print the table as JSON on stdout")
+    p.set_defaults(run=_run_identifiability)
+
+
+def _run_identifiability(ns):
+    from pathlib import Path
+
+    from . import _validate as v
+    from .identifiability import sensitivity, study
+    from .presets import calibration_record
+
+    v.in_range("--window", ns.window, 0.0, 1.0, low_open=True)
+    record = calibration_record() if ns.candidates is None else json.loads(Path(ns.candidates).read_text())
+    rows = study(record["candidates"], peak_window=ns.window,
+                 progress=lambda msg: print(msg, file=sys.stderr, flush=True))
+    table = {"window": ns.window, "rows": rows, "sensitivity": sensitivity(rows) if len(rows) >= 3 else {}}
+    Path(ns.out).write_text(json.dumps(_jsonable(table), indent=1) + "\n")
+    _emit(table, ns.json, f"{len(rows)} models within {ns.window:.0%} of 580 rad/s; table written to {ns.out}")
+
+
 # ---------------------------------------------------------------- main
 def build_parser():
     parser = _Parser(prog="python -m msds", description="msds: the magnetically suspended dual-rotor companion")
@@ -766,6 +796,7 @@ def build_parser():
     _add_interval(sub)
     _add_reproduce(sub)
     _add_calibrate(sub)
+    _add_identifiability(sub)
     return parser
 
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 import tomllib
 from importlib import resources
 
-__all__ = ["load_preset", "assumptions_register", "paper_fit_defaults", "PRESETS"]
+__all__ = ["load_preset", "assumptions_register", "paper_fit_defaults", "calibration_record", "PRESETS"]
 
 #: Names accepted by :func:`load_preset`.
 PRESETS = ("paper",)
@@ -45,3 +45,12 @@ def paper_fit_defaults():
         "E_sleeve": a["sleeve_E"]["value"],
         "nu_sleeve": a["sleeve_nu"]["value"],
     }
+
+
+def calibration_record(name="paper"):
+    """The record of the run that produced the preset's calibrated values (``<name>_calibration.json``):
+    the output of ``python -m msds calibrate --json``, with its settings and ranked candidates."""
+    import json
+
+    with resources.files(__package__).joinpath(f"{name}_calibration.json").open("r") as fh:
+        return json.load(fh)
