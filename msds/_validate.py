@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-__all__ = ["ParameterError", "positive", "nonnegative", "in_range", "choice", "finite"]
+__all__ = ["ParameterError", "positive", "nonnegative", "in_range", "choice", "finite", "integer", "text"]
 
 
 class ParameterError(ValueError):
@@ -21,20 +21,82 @@ class ParameterError(ValueError):
 def _fmt(arr, ok):
     """The offending value (scalar) or the first offending element (array)."""
     arr = np.asarray(arr)
-    if arr.ndim == 0:
-        return repr(arr.item())
+    if arr.size == 1:
+        return repr(arr.ravel()[0].item())
     first = arr[~np.asarray(ok)].ravel()[0].item()
     return f"{first!r} (first offending element of an array of shape {arr.shape})"
 
 
+def _not_a_number(value):
+    """Why ``value`` is not a real number (or an array of them), or None if it is one.
+
+    ``numpy.asarray(..., dtype=float)`` would turn ``"1.5"`` into 1.5 and ``True`` into 1.0; a model
+    given either is a typo or a wrong type, never a number, so both are refused here.
+    """
+    if value is None:
+        return "None"
+    if isinstance(value, (str, bytes)):
+        return f"a string ({value!r})"
+    if isinstance(value, (bool, np.bool_)):
+        return f"a boolean ({value!r})"
+    if isinstance(value, np.ndarray):
+        if value.dtype.kind in "biuf":
+            return None if value.dtype.kind != "b" else "an array of booleans"
+        if value.dtype.kind == "c":
+            return "complex"
+        if value.dtype.kind != "O":
+            return f"an array of {value.dtype.name}"
+        items = value.ravel().tolist()
+    elif isinstance(value, (list, tuple)):
+        items = value
+    else:
+        if isinstance(value, (complex, np.complexfloating)):
+            return f"complex ({value!r})"
+        return None
+    # Iterative walk (no recursion: a hostile nesting depth cannot raise RecursionError here).
+    stack = list(items)
+    while stack:
+        x = stack.pop()
+        if isinstance(x, (list, tuple)):
+            stack.extend(x)
+        elif isinstance(x, np.ndarray):
+            why = _not_a_number(x)
+            if why:
+                return why
+        elif isinstance(x, (str, bytes, bool, np.bool_, complex, np.complexfloating)) or x is None:
+            return f"a sequence holding {x!r}"
+    return None
+
+
 def finite(name, value):
-    """Reject NaN and infinity (never let a silent NaN through)."""
+    """Reject non-numbers (strings, booleans, None, complex), NaN and infinity (never let a silent NaN through)."""
+    why = _not_a_number(value)
+    if why is not None:
+        raise ParameterError(f"{name} must be a number, got {why}")
     try:
         arr = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         raise ParameterError(f"{name} must be a number, got {value!r}") from None
     if not np.all(np.isfinite(arr)):
         raise ParameterError(f"{name} must be finite, got {_fmt(arr, np.isfinite(arr))}")
+    return value
+
+
+def integer(name, value, low=None, high=None):
+    """An integer (Python or NumPy, not a boolean) in ``[low, high]``; returns it as ``int``."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
+        raise ParameterError(f"{name} must be an integer, got {value!r} ({type(value).__name__})")
+    if (low is not None and value < low) or (high is not None and value > high):
+        lo = "-inf" if low is None else repr(low)
+        hi = "inf" if high is None else repr(high)
+        raise ParameterError(f"{name} must be an integer in [{lo}, {hi}], got {int(value)!r}")
+    return int(value)
+
+
+def text(name, value):
+    """A non-empty string (names of shafts, discs, bearings)."""
+    if not isinstance(value, str) or not value:
+        raise ParameterError(f"{name} must be a non-empty string, got {value!r}")
     return value
 
 

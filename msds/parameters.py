@@ -36,6 +36,13 @@ __all__ = [
 MU0 = 4e-7 * math.pi
 
 
+def _names(kind, comp, *shaft_fields):
+    """The component's own name and the shaft names it refers to are non-empty strings."""
+    v.text(f"{kind} name", comp.name)
+    for f in shaft_fields:
+        v.text(f"{kind} {comp.name!r} {f}", getattr(comp, f))
+
+
 @dataclass(frozen=True)
 class Material:
     """Isotropic linear-elastic material.
@@ -61,6 +68,7 @@ class Material:
 
 
 def _per_element(name, value, n):
+    v.finite(name, value)
     arr = np.broadcast_to(np.asarray(value, dtype=float), (n,)) if np.ndim(value) == 0 else np.asarray(value, float)
     if arr.shape != (n,):
         raise v.ParameterError(f"{name} must be a scalar or have one value per element ({n}), got {arr.shape[0]}")
@@ -93,6 +101,13 @@ class Shaft:
     speed_ratio: float = 1.0
 
     def __post_init__(self):
+        v.text("shaft name", self.name)
+        if not isinstance(self.nodes, (tuple, list, np.ndarray)) or np.ndim(self.nodes) != 1:
+            raise v.ParameterError(f"shaft {self.name!r} nodes must be a sequence of axial positions (m), got "
+                                   f"{self.nodes!r}")
+        v.finite(f"shaft {self.name!r} nodes", self.nodes)
+        if not isinstance(self.material, Material):
+            raise v.ParameterError(f"shaft {self.name!r} material must be a Material, got {self.material!r}")
         nodes = tuple(float(z) for z in self.nodes)
         if len(nodes) < 2:
             raise v.ParameterError(f"shaft {self.name!r}: nodes must hold at least 2 positions, got {len(nodes)}")
@@ -163,6 +178,8 @@ class Disc:
     Ip: float
 
     def __post_init__(self):
+        _names("disc", self, "shaft")
+        v.integer(f"disc {self.name!r} node", self.node, 0)
         v.positive(f"disc {self.name!r} mass", self.mass)
         v.nonnegative(f"disc {self.name!r} Id", self.Id)
         v.nonnegative(f"disc {self.name!r} Ip", self.Ip)
@@ -216,9 +233,17 @@ class Sleeve:
     span: tuple = (0.0, 0.0)
 
     def __post_init__(self):
+        _names("sleeve", self, "shaft")
+        v.integer(f"sleeve {self.name!r} node", self.node, 0)
         v.positive(f"sleeve {self.name!r} length", self.length)
         v.positive(f"sleeve {self.name!r} outer_radius", self.outer_radius)
         v.positive(f"sleeve {self.name!r} interference", self.interference)
+        if not isinstance(self.material, Material):
+            raise v.ParameterError(f"sleeve {self.name!r} material must be a Material, got {self.material!r}")
+        if not isinstance(self.span, (tuple, list, np.ndarray)) or np.shape(self.span) != (2,):
+            raise v.ParameterError(f"sleeve {self.name!r} span must be two axial positions (z0, z1) in m, got "
+                                   f"{self.span!r}")
+        v.finite(f"sleeve {self.name!r} span", self.span)
         z0, z1 = (float(x) for x in self.span)
         if not z1 > z0:
             raise v.ParameterError(f"sleeve {self.name!r}: span must be (z0, z1) with z1 > z0, got {self.span}")
@@ -256,6 +281,8 @@ class LinearBearing:
     cyx: float = 0.0
 
     def __post_init__(self):
+        _names("bearing", self, "shaft")
+        v.integer(f"bearing {self.name!r} node", self.node, 0)
         for n in ("kxx", "kyy", "cxx", "cyy"):
             v.nonnegative(f"bearing {self.name!r} {n}", getattr(self, n))
         for n in ("kxy", "kyx", "cxy", "cyx"):
@@ -287,6 +314,8 @@ class MagneticBearing:
     physics: tuple = ()  #: ((name, value), ...) when built by from_physics
 
     def __post_init__(self):
+        _names("AMB", self, "shaft")
+        v.integer(f"AMB {self.name!r} node", self.node, 0)
         v.positive(f"AMB {self.name!r} k_eq", self.k_eq)
         v.nonnegative(f"AMB {self.name!r} c_eq", self.c_eq)
 
@@ -370,6 +399,9 @@ class ShaftBearing:
     c: float = 0.0
 
     def __post_init__(self):
+        _names("shaft bearing", self, "shaft_a", "shaft_b")
+        v.integer(f"shaft bearing {self.name!r} node_a", self.node_a, 0)
+        v.integer(f"shaft bearing {self.name!r} node_b", self.node_b, 0)
         v.positive(f"shaft bearing {self.name!r} k", self.k)
         v.nonnegative(f"shaft bearing {self.name!r} c", self.c)
 
@@ -397,6 +429,13 @@ class RotorModel:
             object.__setattr__(self, attr, tuple(getattr(self, attr)))
         if not self.shafts:
             raise v.ParameterError("shafts must hold at least one Shaft")
+        v.text("model name", self.name)
+        for attr, kinds in (("shafts", (Shaft,)), ("discs", (Disc,)), ("sleeves", (Sleeve,)),
+                            ("bearings", (LinearBearing, MagneticBearing, ShaftBearing))):
+            for i, c in enumerate(getattr(self, attr)):
+                if not isinstance(c, kinds):
+                    raise v.ParameterError(f"{attr}[{i}] must be a {' or '.join(k.__name__ for k in kinds)}, got "
+                                           f"{type(c).__name__}")
         names = [s.name for s in self.shafts]
         if len(set(names)) != len(names):
             raise v.ParameterError(f"shaft names must be unique, got {names}")
@@ -406,7 +445,7 @@ class RotorModel:
             if shaft not in by:
                 raise v.ParameterError(f"{kind} {comp.name!r}: unknown shaft {shaft!r} (shafts: {', '.join(names)})")
             n = len(by[shaft].nodes)
-            if not (isinstance(node, (int, np.integer)) and 0 <= node < n):
+            if not (isinstance(node, (int, np.integer)) and not isinstance(node, bool) and 0 <= node < n):
                 raise v.ParameterError(
                     f"{kind} {comp.name!r}: node {node!r} is outside shaft {shaft!r} (valid 0..{n - 1})")
 
@@ -448,9 +487,27 @@ class RotorModel:
         mid = 0.5 * (z[1:] + z[:-1])
         return tuple(int(i) for i in np.nonzero((mid > sleeve.span[0]) & (mid < sleeve.span[1]))[0])
 
-    def with_speed_ratio(self, ratio, shaft="outer"):
-        """A copy with the speed ratio of ``shaft`` set to ``ratio``."""
+    def with_speed_ratio(self, ratio, shaft=None):
+        """A copy with the speed ratio of one shaft set to ``ratio``.
+
+        Parameters
+        ----------
+        ratio : float
+            The shaft's spin speed over the reference speed (> 0).
+        shaft : str, optional
+            The shaft's name.  By default, the only shaft of a single-shaft model, else the one shaft
+            whose speed ratio is not 1 (the paper's outer rotor); a model with no such shaft or with
+            several needs ``shaft``: the choice is never made by position or by name.
+        """
         v.positive("speed_ratio", ratio)
+        if shaft is None:
+            others = [s.name for s in self.shafts if s.speed_ratio != 1.0 or len(self.shafts) == 1]
+            if len(others) != 1:
+                ratios = ", ".join(f"{s.name}={s.speed_ratio:g}" for s in self.shafts)
+                raise v.ParameterError(
+                    f"shaft must be given: with_speed_ratio sets the one shaft whose speed ratio is not 1, and this "
+                    f"model has {len(others)} ({ratios})")
+            shaft = others[0]
         self.shaft(shaft)
         return replace(self, shafts=tuple(replace(s, speed_ratio=ratio) if s.name == shaft else s
                                           for s in self.shafts))
