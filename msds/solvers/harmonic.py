@@ -36,7 +36,8 @@ import numpy as np
 from .. import _validate as v
 from ..fe.assembly import AssembledRotor
 
-__all__ = ["Unbalance", "unbalance_set", "unbalance_loads", "harmonic_response", "SteadyState", "steady_state", "orbit_window"]
+__all__ = ["Unbalance", "unbalance_set", "unbalance_loads", "harmonic_response", "SteadyState", "steady_state",
+           "orbit_window", "common_period", "excitation_ratios", "orbit_maximum"]
 
 
 @dataclass(frozen=True)
@@ -138,19 +139,63 @@ def harmonic_response(rotor: AssembledRotor, speeds, unbalances, factors=None):
     return out
 
 
-def orbit_window(speed_ratio, *, max_denominator=20, n_periods_irrational=40):
-    """Time window (in inner-rotor revolutions) covering the common period of the two frequencies.
-
-    For ``r_u = p/q`` in lowest terms (q <= ``max_denominator``) the motion
-    repeats after ``q`` inner revolutions; otherwise a window of
-    ``n_periods_irrational`` revolutions is used.
-    """
+def _period(ratios, max_denominator, max_revolutions, n_periods_irrational):
+    """``(revolutions, periodic)``: the common period of the ratios, or the fallback window and False."""
     from fractions import Fraction
+    from math import gcd, lcm
 
-    fr = Fraction(float(speed_ratio)).limit_denominator(max_denominator)
-    if abs(float(fr) - speed_ratio) < 1e-9:
-        return fr.denominator
-    return n_periods_irrational
+    rs = sorted({float(r) for r in ratios})
+    for r in rs:
+        v.positive("speed ratio", r)
+    if not rs:
+        return 1.0, True
+    fracs = [Fraction(r).limit_denominator(max_denominator) for r in rs]
+    if any(abs(float(f) - r) > 1e-9 * r for f, r in zip(fracs, rs)):
+        return float(n_periods_irrational), False
+    n = Fraction(lcm(*(f.denominator for f in fracs)), gcd(*(f.numerator for f in fracs)))
+    if n > max_revolutions:
+        return float(n_periods_irrational), False
+    return float(n), True
+
+
+def common_period(ratios, *, max_denominator=20, max_revolutions=400, n_periods_irrational=40):
+    r"""Common period of the excitation frequencies :math:`r_k\,\omega`, in revolutions of the reference speed.
+
+    Each ratio is read as a fraction :math:`p_k/q_k` in lowest terms (:math:`q_k \le` ``max_denominator``,
+    to 1e-9 relative); every :math:`r_k N` is an integer for :math:`N = \mathrm{lcm}(q_k)/\gcd(p_k)`, the
+    smallest such :math:`N`, so the motion repeats after :math:`2\pi N/\omega`.  Examples: ``{1, 1.2}``
+    gives 5 (the paper's outer rotor alone, ``{1.2}``, gives 5/6), ``{2}`` gives 1/2, ``{1, 2}`` gives 1.
+    Ratios that are not such fractions, or a period above ``max_revolutions``, give the fallback
+    window of ``n_periods_irrational`` revolutions (then the motion is quasi-periodic and the window
+    only samples it).  The order of the ratios, and which shaft they belong to, do not matter.
+
+    Parameters
+    ----------
+    ratios : iterable of float
+        Speed ratios of the excited shafts (> 0); an empty set gives 1.
+
+    Returns
+    -------
+    float
+        Revolutions of the reference speed (may be fractional).
+    """
+    return _period(ratios, max_denominator, max_revolutions, n_periods_irrational)[0]
+
+
+def orbit_window(speed_ratio, *, max_denominator=20, n_periods_irrational=40):
+    """Time window (in inner-rotor revolutions) covering the common period of the frequencies 1 and ``speed_ratio``.
+
+    The two-shaft special case of :func:`common_period` (ratios ``{1, speed_ratio}``): for
+    ``r_u = p/q`` in lowest terms (q <= ``max_denominator``) the motion repeats after ``q`` inner
+    revolutions; otherwise a window of ``n_periods_irrational`` revolutions is used.
+    """
+    return common_period((1.0, speed_ratio), max_denominator=max_denominator, max_revolutions=max_denominator,
+                         n_periods_irrational=n_periods_irrational)
+
+
+def excitation_ratios(rotor: AssembledRotor, unbalances):
+    """The distinct speed ratios of the shafts that carry an unbalance (sorted), whatever their order or names."""
+    return tuple(sorted({float(rotor.speed_ratios[s]) for s in unbalance_loads(rotor, unbalances)}))
 
 
 @dataclass(frozen=True)
@@ -166,7 +211,12 @@ class SteadyState:
     x, y : ndarray (..., n_t)
         Disc displacement, m.
     amplitude : ndarray (...)
-        Z: the largest radial displacement over the window, m.
+        Z: the largest radial displacement over the window, m (the orbit's exact maximum, see
+        :func:`orbit_maximum`, not the largest of the samples ``x, y``).
+    disc : str
+        The output disc.
+    revolutions : float
+        The window, in revolutions of the reference speed.
     """
 
     speed: float
@@ -174,30 +224,147 @@ class SteadyState:
     x: np.ndarray
     y: np.ndarray
     amplitude: np.ndarray
+    disc: str = ""
+    revolutions: float = 1.0
 
 
-def steady_state(rotor: AssembledRotor, speed, unbalances, *, disc="disc1", factors=None, points_per_rev=64,
+def _harmonics(X, Y, Om, t):
+    """x, y and their first two time derivatives at times ``t`` for ``x = Re(sum_k X_k exp(i Om_k t))``.
+
+    ``X, Y`` (..., n_freq) complex; ``t`` broadcasts against the leading axes with a trailing time axis.
+    """
+    e = np.exp(1j * Om * t[..., None])  # (..., n_t, n_freq)
+    out = []
+    for A in (X, Y):
+        a = A[..., None, :] * e
+        out.append((np.real(a.sum(-1)), np.real((1j * Om * a).sum(-1)), np.real((-(Om**2) * a).sum(-1))))
+    return out
+
+
+def orbit_maximum(X, Y, frequencies, window, *, periodic=True, samples_per_period=16, max_iterations=60):
+    r"""Exact largest radius of the orbit :math:`x = \mathrm{Re}\sum_k X_k e^{i\Omega_k t}`, :math:`y` alike,
+    over :math:`t \in [0, T]`.
+
+    :math:`r^2(t)` is a trigonometric polynomial whose highest frequency is :math:`2\max_k\Omega_k`.  It is
+    sampled with ``samples_per_period`` points per period of that frequency (so every local maximum is
+    isolated in one sampling interval), and each interval where :math:`\tfrac12 (r^2)' = x x' + y y'` falls
+    through zero is refined by a safeguarded Newton iteration (bisection whenever a Newton step leaves the
+    bracket), to the last bit.  The result is the largest of the refined maxima and the samples (the
+    samples include both ends of the window, which is all a non-periodic window needs).
+
+    Parameters
+    ----------
+    X, Y : array_like, complex (..., n_freq)
+        Complex amplitudes of x and y at each frequency (leading axes: a batch), m.
+    frequencies : array_like (n_freq,)
+        Angular frequencies :math:`\Omega_k`, rad/s (>= 0).
+    window : float
+        :math:`T`, s (> 0).
+    periodic : bool
+        Informational: whether ``window`` is a common period (the search is the same either way).
+
+    Returns
+    -------
+    ndarray (...)
+        The largest radius, m.
+    """
+    X, Y = np.asarray(X, complex), np.asarray(Y, complex)
+    Om = np.asarray(frequencies, dtype=float)
+    v.nonnegative("frequencies", Om)
+    v.positive("window", window)
+    if X.shape[-1:] != Om.shape or Y.shape != X.shape:
+        raise v.ParameterError(f"X and Y must have shape (..., {Om.size}), got {X.shape} and {Y.shape}")
+    batch = X.shape[:-1]
+    if Om.size == 0:
+        return np.zeros(batch)
+    X, Y = X.reshape(-1, Om.size), Y.reshape(-1, Om.size)  # (B, n_freq): one flat batch axis
+    w_top = 2.0 * Om.max()
+    n_s = max(8, int(np.ceil(window * w_top / (2 * np.pi) * samples_per_period)))
+    ts = np.linspace(0.0, window, n_s + 1)
+    (x, x1, _), (y, y1, _) = _harmonics(X, Y, Om, ts)
+    r2 = x * x + y * y  # (B, n_s + 1)
+    best = r2.max(axis=-1)
+    f = x * x1 + y * y1  # (r^2)'/2
+    # Interior maxima: f goes from + to - over a sampling interval (flattened over the batch).
+    bi, ji = np.nonzero((f[:, :-1] > 0) & (f[:, 1:] <= 0))
+    if bi.size:
+        lo, hi = ts[ji], ts[ji + 1]
+        Xc, Yc = X[bi], Y[bi]  # (n_c, n_freq)
+        t = 0.5 * (lo + hi)
+        active = np.ones(t.shape, bool)  # each candidate stops on its own, so a result never depends on its batch
+        for _ in range(int(max_iterations)):
+            (x, x1, x2), (y, y1, y2) = (tuple(a[:, 0] for a in c) for c in _harmonics(Xc, Yc, Om, t[:, None]))
+            fc = x * x1 + y * y1
+            fp = x1 * x1 + x * x2 + y1 * y1 + y * y2
+            up = fc > 0
+            lo, hi = np.where(up, t, lo), np.where(up, hi, t)
+            step = np.divide(fc, fp, out=np.zeros_like(fc), where=fp < 0)  # Newton only where r^2 is concave
+            tn = t - step
+            tn = np.where((fp < 0) & (tn > lo) & (tn < hi), tn, 0.5 * (lo + hi))
+            moved = np.abs(tn - t) > 4 * np.finfo(float).eps * window
+            t = np.where(active, tn, t)
+            active &= moved
+            if not active.any():
+                break
+        (x, _, _), (y, _, _) = _harmonics(Xc, Yc, Om, t[:, None])
+        np.maximum.at(best, bi, (x * x + y * y)[:, 0])
+    best = best.reshape(batch)
+    return np.sqrt(best)
+
+
+def _first_disc(rotor):
+    if not rotor.disc_names:
+        raise v.ParameterError("disc: the model has no discs, so there is no output disc")
+    return rotor.disc_names[0]
+
+
+def steady_state(rotor: AssembledRotor, speed, unbalances, *, disc=None, factors=None, points_per_rev=64,
                  revolutions=None):
-    """Orbit and amplitude Z of ``disc`` at inner speed ``speed`` (rad/s) under ``unbalances``.
+    """Orbit and amplitude Z of ``disc`` at reference speed ``speed`` (rad/s) under ``unbalances``.
 
-    The window spans the common period of the inner and outer unbalance
-    frequencies (see :func:`orbit_window`) or ``revolutions`` inner revolutions.
+    Parameters
+    ----------
+    rotor : AssembledRotor
+    speed : float
+        Reference (inner-rotor) speed, rad/s (> 0).
+    unbalances : sequence of Unbalance
+    disc : str, optional
+        The output disc (default: the model's first disc).
+    factors : array_like (..., n_sleeves), optional
+        Sleeve stiffness factors (a batch).
+    points_per_rev : int
+        Orbit samples per revolution of the reference speed (the amplitude does not depend on it).
+    revolutions : float, optional
+        Window in reference revolutions; default the common period of the excited shafts' frequencies
+        (:func:`common_period` of :func:`excitation_ratios`), e.g. 5 for the paper's ``{1, 1.2}``.
+
+    Returns
+    -------
+    SteadyState
+        ``amplitude`` is the exact maximum radius of the orbit over the window (:func:`orbit_maximum`).
     """
     v.positive("speed", speed)
     v.positive("points_per_rev", points_per_rev)
+    disc = _first_disc(rotor) if disc is None else disc
     i = rotor.disc_index(disc)
     ix, iy = rotor.disc_dofs[i]
     resp = harmonic_response(rotor, [speed], unbalances, factors)
     if revolutions is None:
-        revolutions = orbit_window(rotor.speed_ratios[1]) if (len(resp) > 1 and rotor.speed_ratios.size > 1) else 1
-    n_t = int(points_per_rev * revolutions) + 1
-    t = np.linspace(0.0, 2 * np.pi * revolutions / speed, n_t)
-    x = 0.0
-    y = 0.0
-    for Om, Q in resp.values():
-        e = np.exp(1j * Om[0] * t)
-        x = x + np.real(Q[..., 0, ix, None] * e)
-        y = y + np.real(Q[..., 0, iy, None] * e)
-    x = np.asarray(x) + np.zeros_like(t)
-    y = np.asarray(y) + np.zeros_like(t)
-    return SteadyState(float(speed), t, x, y, np.max(np.hypot(x, y), axis=-1))
+        revolutions, periodic = _period((rotor.speed_ratios[s] for s in resp), 20, 400, 40)
+    else:
+        v.positive("revolutions", revolutions)
+        periodic = False
+    n_t = max(int(round(points_per_rev * revolutions)), 2) + 1
+    T = 2 * np.pi * revolutions / speed
+    t = np.linspace(0.0, T, n_t)
+    batch = np.shape(rotor.stiffness(factors))[:-2]
+    if resp:
+        Om = np.array([o[0] for o, _ in resp.values()])
+        X = np.stack([Q[..., 0, ix] for _, Q in resp.values()], axis=-1)
+        Y = np.stack([Q[..., 0, iy] for _, Q in resp.values()], axis=-1)
+        (x, _, _), (y, _, _) = _harmonics(X, Y, Om, t)
+        amp = orbit_maximum(X, Y, Om, T, periodic=periodic)
+    else:
+        x = y = np.zeros(batch + t.shape)
+        amp = np.zeros(batch)
+    return SteadyState(float(speed), t, x, y, amp, disc, float(revolutions))
