@@ -2,56 +2,73 @@
 
 Format (SI units; every table is an array of tables)::
 
-    name = "my rotor"
+    name = "my rotor"                # optional, default "rotor"
 
     [[shaft]]
     name = "inner"
-    nodes = [0.0, 0.1, 0.3]          # axial positions, m, increasing
+    nodes = [0.0, 0.1, 0.3]          # axial positions, m, strictly increasing (at least 2)
     outer_radius = 0.0125            # m, scalar or one per element
-    inner_radius = 0.0075            # m, scalar or one per element (default 0)
-    speed_ratio = 1.0                # spin / reference speed (default 1)
-    material = { E = 2.1e11, nu = 0.3, rho = 7850.0 }
+    inner_radius = 0.0075            # m, scalar or one per element (optional, default 0: solid)
+    speed_ratio = 1.0                # spin / reference speed (optional, default 1)
+    material = { E = 2.1e11, nu = 0.3, rho = 7850.0 }   # required: Pa, -, kg/m^3
 
     [[disc]]                         # either mass + Id + Ip ...
     name = "disc1"
     shaft = "inner"
     node = 1                         # node index on the shaft, 0-based
-    mass = 10.5
-    Id = 0.042
-    Ip = 0.083
-    # ... or geometry: density, thickness, outer_radius, inner_radius
+    mass = 10.5                      # kg
+    Id = 0.042                       # kg m^2, diametral
+    Ip = 0.083                       # kg m^2, polar
+    # ... or geometry: density (kg/m^3), thickness (m), outer_radius (m),
+    #     inner_radius (m, the bore; optional, default 0 = no bore)
 
     [[sleeve]]
     name = "amb1"
     shaft = "inner"
-    node = 0
-    length = 0.04
-    outer_radius = 0.03
-    interference = 1.5e-5            # radial, m
-    span = [0.0, 0.07]               # z-interval whose elements take the fitted stiffness
-    material = { E = 2.1e11, nu = 0.3, rho = 7850.0 }
+    node = 0                         # node carrying the sleeve's mass
+    length = 0.04                    # m
+    outer_radius = 0.03              # m
+    interference = 1.5e-5            # radial, m (required)
+    span = [0.0, 0.07]               # z-interval (m) whose elements take the fitted stiffness
+    material = { E = 2.1e11, nu = 0.3, rho = 7850.0 }   # required
 
     [[bearing]]
     kind = "amb"                     # "amb" | "linear" | "intershaft"
     name = "AMB1"
     shaft = "inner"
     node = 0
-    k_eq = 1.6e6                     # or the physics: air_gap, pole_area, turns, bias_current,
-    c_eq = 1.7e3                     #   sensor_gain, amplifier_gain, kp, kd (pole_half_angle)
+    k_eq = 1.6e6                     # N/m; or the physics: air_gap, pole_area, turns, bias_current,
+    c_eq = 1.7e3                     #   N s/m (default 0); sensor_gain, amplifier_gain, kp, kd (pole_half_angle)
 
     [[bearing]]
-    kind = "linear"                  # kxx, kyy, cxx, cyy (kxy, kyx, cxy, cyx optional)
-    ...
+    kind = "linear"
+    name = "B1"
+    shaft = "inner"
+    node = 2
+    kxx = 1e6                        # N/m (required)
+    kyy = 1e6                        # N/m (required)
+    cxx = 100.0                      # N s/m; cxx, cyy, kxy, kyx, cxy, cyx default 0
+    cyy = 100.0
 
     [[bearing]]
-    kind = "intershaft"              # shaft_a, node_a, shaft_b, node_b, k, c
-    ...
+    kind = "intershaft"
+    name = "IS"
+    shaft_a = "inner"
+    node_a = 2
+    shaft_b = "outer"
+    node_b = 0
+    k = 5e7                          # N/m (required)
+    c = 200.0                        # N s/m (optional, default 0)
 
-Unknown keys are errors, so a typo never passes silently.
+Unknown keys are errors, so a typo never passes silently: the message names the file, the TOML path
+(``rotor.toml: disc[2].mas``) and the closest known key.  Numbers must be TOML numbers (not strings
+or booleans), node indices integers, and every value finite.  A file is at most
+:data:`MAX_FILE_BYTES` long and nests at most :data:`MAX_DEPTH` levels.
 """
 
 from __future__ import annotations
 
+import difflib
 import math
 import tomllib
 from pathlib import Path
@@ -59,101 +76,256 @@ from pathlib import Path
 from . import _validate as v
 from .parameters import Disc, LinearBearing, MagneticBearing, Material, RotorModel, Shaft, ShaftBearing, Sleeve
 
-__all__ = ["load_model", "loads_model", "dump_model"]
+__all__ = ["load_model", "loads_model", "dump_model", "MAX_FILE_BYTES", "MAX_DEPTH"]
+
+#: Largest model file read, bytes (1 MiB: about 50,000 elements, far beyond what the dense solvers handle).
+MAX_FILE_BYTES = 1 << 20
+#: Deepest nesting of tables and arrays accepted (the format itself needs 4: [[shaft]] array -> table ->
+#: material table -> value).
+MAX_DEPTH = 6
 
 _AMB_PHYSICS = ("air_gap", "pole_area", "turns", "bias_current", "sensor_gain", "amplifier_gain", "kp", "kd",
                 "pole_half_angle")
+_MATERIAL = ("E", "nu", "rho")
+_TOP = ("name", "shaft", "disc", "sleeve", "bearing")
+
+# Key sets per table: (required, optional).  The loader reads every value through a typed getter below.
+_SHAFT = (("name", "nodes", "outer_radius", "material"), ("inner_radius", "speed_ratio"))
+_DISC_MASS = (("name", "shaft", "node", "mass", "Id", "Ip"), ())
+_DISC_GEOMETRY = (("name", "shaft", "node", "density", "thickness", "outer_radius"), ("inner_radius",))
+_SLEEVE = (("name", "shaft", "node", "length", "outer_radius", "interference", "span", "material"), ())
+_AMB_EQ = (("kind", "name", "shaft", "node", "k_eq"), ("c_eq",))
+_AMB_PHYS = (("kind", "name", "shaft", "node") + _AMB_PHYSICS[:-1], ("pole_half_angle",))
+_LINEAR = (("kind", "name", "shaft", "node", "kxx", "kyy"), ("cxx", "cyy", "kxy", "kyx", "cxy", "cyx"))
+_INTERSHAFT = (("kind", "name", "shaft_a", "node_a", "shaft_b", "node_b", "k"), ("c",))
 
 
-def _take(table, where, required, optional=()):
-    missing = [k for k in required if k not in table]
-    if missing:
-        raise v.ParameterError(f"{where}: missing key(s) {', '.join(missing)}")
-    extra = [k for k in table if k not in required and k not in optional]
-    if extra:
-        raise v.ParameterError(f"{where}: unknown key(s) {', '.join(extra)}")
-    return table
+def _type_name(x):
+    return {bool: "a boolean", str: "a string", list: "an array", dict: "a table", int: "an integer",
+            float: "a number"}.get(type(x), type(x).__name__)
 
 
-def _material(t, where):
-    if t is None:
-        return Material()
-    if not isinstance(t, dict):
-        raise v.ParameterError(f"{where}: material must be a table {{E, nu, rho}}")
-    _take(t, f"{where} material", (), ("E", "nu", "rho"))
-    return Material(**{k: float(x) for k, x in t.items()})
+class _Reader:
+    """Typed access to one TOML table, every message prefixed with ``source: path``."""
+
+    def __init__(self, source, path, table):
+        self.source, self.path, self.t = source, path, table
+
+    def error(self, key, msg):
+        where = ".".join(p for p in (self.path, key) if p)
+        return v.ParameterError(f"{self.source}: {where}: {msg}" if where else f"{self.source}: {msg}")
+
+    def keys(self, required, optional=()):
+        """Unknown keys first (with the closest known one), then missing keys."""
+        known = tuple(required) + tuple(optional)
+        for k in self.t:
+            if k not in known:
+                near = difflib.get_close_matches(k, known, n=1, cutoff=0.6)
+                hint = f" (did you mean {near[0]!r}?)" if near else f" (known keys: {', '.join(known)})"
+                raise self.error(k, f"unknown key{hint}")
+        missing = [k for k in required if k not in self.t]
+        if missing:
+            raise self.error("", f"missing key{'s' if len(missing) > 1 else ''} {', '.join(missing)}")
+
+    def number(self, key, default=None):
+        x = self.t.get(key, default)
+        if isinstance(x, bool) or not isinstance(x, (int, float)):
+            raise self.error(key, f"must be a number, got {_type_name(x)} ({x!r})")
+        if not math.isfinite(x):
+            raise self.error(key, f"must be finite, got {x!r}")
+        return float(x)
+
+    def numbers(self, key, default=None, *, scalar=False, length=None):
+        x = self.t.get(key, default)
+        if scalar and not isinstance(x, list):
+            return self.number(key, default)
+        if not isinstance(x, list):
+            raise self.error(key, f"must be an array of numbers{' or a number' if scalar else ''}, got "
+                                  f"{_type_name(x)} ({x!r})")
+        if length is not None and len(x) != length:
+            raise self.error(key, f"must hold {length} numbers, got {len(x)}")
+        for i, y in enumerate(x):
+            if isinstance(y, bool) or not isinstance(y, (int, float)):
+                raise self.error(f"{key}[{i}]", f"must be a number, got {_type_name(y)} ({y!r})")
+            if not math.isfinite(y):
+                raise self.error(f"{key}[{i}]", f"must be finite, got {y!r}")
+        return tuple(float(y) for y in x)
+
+    def string(self, key, default=None):
+        x = self.t.get(key, default)
+        if not isinstance(x, str) or not x:
+            raise self.error(key, f"must be a non-empty string, got {_type_name(x)} ({x!r})")
+        return x
+
+    def node(self, key, shafts, shaft):
+        x = self.t[key]
+        if isinstance(x, bool) or not isinstance(x, int):
+            raise self.error(key, f"must be an integer node index (0-based), got {_type_name(x)} ({x!r})")
+        n = shafts[shaft]
+        if not 0 <= x < n:
+            raise self.error(key, f"node {x} is outside shaft {shaft!r} (valid 0..{n - 1})")
+        return x
+
+    def shaft_ref(self, key, shafts):
+        name = self.string(key)
+        if name not in shafts:
+            near = difflib.get_close_matches(name, list(shafts), n=1, cutoff=0.6)
+            hint = f"; did you mean {near[0]!r}?" if near else ""
+            raise self.error(key, f"unknown shaft {name!r} (shafts: {', '.join(shafts)}){hint}")
+        return name
+
+    def material(self, key="material"):
+        t = self.t[key]
+        if not isinstance(t, dict):
+            raise self.error(key, f"must be a table {{ E = Pa, nu = -, rho = kg/m^3 }}, got {_type_name(t)}")
+        m = _Reader(self.source, f"{self.path}.{key}", t)
+        m.keys(_MATERIAL)
+        return m.build(Material, "", E=m.number("E"), nu=m.number("nu"), rho=m.number("rho"))
+
+    def build(self, cls, key, *args, **kw):
+        """``cls(*args, **kw)`` with its ParameterError prefixed by this table's path."""
+        try:
+            return cls(*args, **kw)
+        except v.ParameterError as exc:
+            raise self.error(key, str(exc)) from None
+
+
+def _depth(obj):
+    """Nesting depth of parsed TOML (iterative, so no input can exhaust the Python stack here)."""
+    deepest, stack = 0, [(obj, 0)]
+    while stack:
+        x, d = stack.pop()
+        deepest = max(deepest, d)
+        if deepest > MAX_DEPTH:
+            break
+        if isinstance(x, dict):
+            stack.extend((y, d + 1) for y in x.values())
+        elif isinstance(x, list):
+            stack.extend((y, d + 1) for y in x)
+    return deepest
+
+
+def _tables(source, d, key):
+    x = d.get(key, [])
+    if not isinstance(x, list) or not all(isinstance(t, dict) for t in x):
+        raise v.ParameterError(f"{source}: {key}: must be an array of tables ([[{key}]] sections), got "
+                               f"{_type_name(x)}")
+    return [_Reader(source, f"{key}[{i}]", t) for i, t in enumerate(x)]
 
 
 def loads_model(text, source="<string>"):
-    """Parse a model from TOML text (see the module docstring for the format)."""
+    """Parse a model from TOML text (see the module docstring for the format).
+
+    Every error is a :class:`~msds.ParameterError` whose message starts with ``source`` and the TOML
+    path of the offending key.
+    """
+    if not isinstance(text, str):
+        raise v.ParameterError(f"{source}: model text must be a string, got {type(text).__name__}")
+    if len(text.encode("utf-8", "surrogatepass")) > MAX_FILE_BYTES:
+        raise v.ParameterError(f"{source}: larger than {MAX_FILE_BYTES} bytes (MAX_FILE_BYTES); a model file "
+                               "that size is beyond what the dense solvers handle")
     try:
         d = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise v.ParameterError(f"{source}: not valid TOML ({exc})") from None
-    _take(d, source, ("shaft",), ("name", "disc", "sleeve", "bearing"))
+    except RecursionError:
+        raise v.ParameterError(f"{source}: nested too deeply to parse (the format nests at most {MAX_DEPTH} "
+                               "levels)") from None
+    if _depth(d) > MAX_DEPTH:
+        raise v.ParameterError(f"{source}: nested deeper than {MAX_DEPTH} levels (MAX_DEPTH); the format needs 4")
+    top = _Reader(source, "", d)
+    top.keys(("shaft",), ("name", "disc", "sleeve", "bearing"))
+    if not d["shaft"]:
+        raise v.ParameterError(f"{source}: shaft: at least one [[shaft]] is needed")
+
+    shafts, n_nodes = [], {}
+    for t in _tables(source, d, "shaft"):
+        t.keys(*_SHAFT)
+        name = t.string("name")
+        if name in n_nodes:
+            raise t.error("name", f"shaft name {name!r} is used twice")
+        nodes = t.numbers("nodes")
+        shafts.append(t.build(Shaft, "", name, nodes, t.numbers("outer_radius", scalar=True),
+                              t.numbers("inner_radius", 0.0, scalar=True), t.material(),
+                              t.number("speed_ratio", 1.0)))
+        n_nodes[name] = len(nodes)
+
+    def at(t, key="shaft", node="node"):
+        s = t.shaft_ref(key, n_nodes)
+        return s, t.node(node, n_nodes, s)
+
+    discs = []
+    for t in _tables(source, d, "disc"):
+        if "mass" in t.t or "Id" in t.t or "Ip" in t.t:
+            t.keys(*_DISC_MASS)
+            discs.append(t.build(Disc, "", t.string("name"), *at(t), t.number("mass"), t.number("Id"),
+                                 t.number("Ip")))
+        else:
+            t.keys(*_DISC_GEOMETRY)
+            discs.append(t.build(Disc.from_geometry, "", t.string("name"), *at(t), density=t.number("density"),
+                                 thickness=t.number("thickness"), outer_radius=t.number("outer_radius"),
+                                 inner_radius=t.number("inner_radius", 0.0)))
+    sleeves = []
+    for t in _tables(source, d, "sleeve"):
+        t.keys(*_SLEEVE)
+        sleeves.append(t.build(Sleeve, "", t.string("name"), *at(t), t.number("length"), t.number("outer_radius"),
+                               t.material(), t.number("interference"), t.numbers("span", length=2)))
+    bearings = []
+    for t in _tables(source, d, "bearing"):
+        kind = t.t.get("kind")
+        if kind == "amb":
+            if "k_eq" in t.t or "c_eq" in t.t:
+                t.keys(*_AMB_EQ)
+                bearings.append(t.build(MagneticBearing, "", t.string("name"), *at(t), t.number("k_eq"),
+                                        t.number("c_eq", 0.0)))
+            else:
+                t.keys(*_AMB_PHYS)
+                phys = {k: t.number(k) for k in _AMB_PHYSICS if k in t.t}
+                bearings.append(t.build(MagneticBearing.from_physics, "", t.string("name"), *at(t), **phys))
+        elif kind == "linear":
+            t.keys(*_LINEAR)
+            coef = {k: t.number(k, 0.0) for k in _LINEAR[0][4:] + _LINEAR[1]}
+            bearings.append(t.build(LinearBearing, "", t.string("name"), *at(t), **coef))
+        elif kind == "intershaft":
+            t.keys(*_INTERSHAFT)
+            bearings.append(t.build(ShaftBearing, "", t.string("name"), *at(t, "shaft_a", "node_a"),
+                                    *at(t, "shaft_b", "node_b"), t.number("k"), t.number("c", 0.0)))
+        else:
+            near = difflib.get_close_matches(str(kind), ("amb", "linear", "intershaft"), n=1, cutoff=0.5)
+            hint = f" (did you mean {near[0]!r}?)" if near and isinstance(kind, str) else ""
+            raise t.error("kind", f"must be 'amb', 'linear' or 'intershaft', got {kind!r}{hint}")
+    name = top.string("name", "rotor")
     try:
-        shafts = []
-        for i, t in enumerate(d["shaft"]):
-            w = f"{source}: shaft[{i}]"
-            _take(t, w, ("name", "nodes", "outer_radius"), ("inner_radius", "speed_ratio", "material"))
-            shafts.append(Shaft(t["name"], tuple(t["nodes"]), t["outer_radius"], t.get("inner_radius", 0.0),
-                                _material(t.get("material"), w), float(t.get("speed_ratio", 1.0))))
-        discs = []
-        for i, t in enumerate(d.get("disc", [])):
-            w = f"{source}: disc[{i}]"
-            if "mass" in t:
-                _take(t, w, ("name", "shaft", "node", "mass", "Id", "Ip"))
-                discs.append(Disc(t["name"], t["shaft"], t["node"], float(t["mass"]), float(t["Id"]), float(t["Ip"])))
-            else:
-                _take(t, w, ("name", "shaft", "node", "density", "thickness", "outer_radius"), ("inner_radius",))
-                discs.append(Disc.from_geometry(t["name"], t["shaft"], t["node"], density=t["density"],
-                                                thickness=t["thickness"], outer_radius=t["outer_radius"],
-                                                inner_radius=t.get("inner_radius", 0.0)))
-        sleeves = []
-        for i, t in enumerate(d.get("sleeve", [])):
-            w = f"{source}: sleeve[{i}]"
-            _take(t, w, ("name", "shaft", "node", "length", "outer_radius", "span"), ("interference", "material"))
-            sleeves.append(Sleeve(t["name"], t["shaft"], t["node"], float(t["length"]), float(t["outer_radius"]),
-                                  _material(t.get("material"), w), float(t.get("interference", 1.5e-5)),
-                                  tuple(t["span"])))
-        bearings = []
-        for i, t in enumerate(d.get("bearing", [])):
-            w = f"{source}: bearing[{i}]"
-            kind = t.get("kind")
-            body = {k: x for k, x in t.items() if k != "kind"}
-            if kind == "amb":
-                if "k_eq" in body:
-                    _take(body, w, ("name", "shaft", "node", "k_eq"), ("c_eq",))
-                    bearings.append(MagneticBearing(body["name"], body["shaft"], body["node"], float(body["k_eq"]),
-                                                    float(body.get("c_eq", 0.0))))
-                else:
-                    _take(body, w, ("name", "shaft", "node") + _AMB_PHYSICS[:-1], ("pole_half_angle",))
-                    phys = {k: float(body[k]) for k in _AMB_PHYSICS if k in body}
-                    bearings.append(MagneticBearing.from_physics(body["name"], body["shaft"], body["node"], **phys))
-            elif kind == "linear":
-                _take(body, w, ("name", "shaft", "node", "kxx", "kyy"), ("cxx", "cyy", "kxy", "kyx", "cxy", "cyx"))
-                bearings.append(LinearBearing(**{k: (x if k in ("name", "shaft", "node") else float(x))
-                                                 for k, x in body.items()}))
-            elif kind == "intershaft":
-                _take(body, w, ("name", "shaft_a", "node_a", "shaft_b", "node_b", "k"), ("c",))
-                bearings.append(ShaftBearing(body["name"], body["shaft_a"], body["node_a"], body["shaft_b"],
-                                             body["node_b"], float(body["k"]), float(body.get("c", 0.0))))
-            else:
-                raise v.ParameterError(f"{w}: kind must be 'amb', 'linear' or 'intershaft', got {kind!r}")
-        return RotorModel(tuple(shafts), tuple(discs), tuple(sleeves), tuple(bearings), name=d.get("name", "rotor"))
-    except (TypeError, KeyError) as exc:
-        raise v.ParameterError(f"{source}: malformed model ({exc})") from None
+        return RotorModel(tuple(shafts), tuple(discs), tuple(sleeves), tuple(bearings), name=name)
     except v.ParameterError as exc:
-        msg = str(exc)
-        raise v.ParameterError(msg if msg.startswith(source) else f"{source}: {msg}") from None
+        raise v.ParameterError(f"{source}: {exc}") from None
 
 
 def load_model(path):
-    """Read a model file (TOML) into a :class:`~msds.parameters.RotorModel`."""
+    """Read a model file (TOML, UTF-8, at most :data:`MAX_FILE_BYTES`) into a :class:`~msds.parameters.RotorModel`.
+
+    Every error (a missing, unreadable, oversized, non-UTF-8 or malformed file) is a
+    :class:`~msds.ParameterError` naming the file.
+    """
     p = Path(path)
-    if not p.is_file():
-        raise v.ParameterError(f"model file {str(path)!r} does not exist")
-    return loads_model(p.read_text(), source=str(path))
+    try:
+        if not p.exists():
+            raise v.ParameterError(f"model file {str(path)!r} does not exist")
+        if not p.is_file():
+            raise v.ParameterError(f"model file {str(path)!r} is not a file")
+        size = p.stat().st_size
+        if size > MAX_FILE_BYTES:
+            raise v.ParameterError(f"model file {str(path)!r}: {size} bytes, more than the {MAX_FILE_BYTES} "
+                                   "(MAX_FILE_BYTES) a model file may have")
+        data = p.read_bytes()
+    except OSError as exc:
+        raise v.ParameterError(f"model file {str(path)!r}: cannot read it ({exc.strerror or exc})") from None
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise v.ParameterError(f"model file {str(path)!r}: not UTF-8 text (byte {data[exc.start]:#04x} at offset "
+                               f"{exc.start})") from None
+    return loads_model(text, source=str(path))
 
 
 def _val(x):
@@ -179,6 +351,8 @@ def _mat(m):
 
 def dump_model(model: RotorModel) -> str:
     """Write ``model`` as TOML text that :func:`loads_model` reads back to an equal model."""
+    if not isinstance(model, RotorModel):
+        raise v.ParameterError(f"model must be a RotorModel, got {type(model).__name__}")
     lines = [f"name = {_val(model.name)}", ""]
 
     def table(kind, d):

@@ -23,18 +23,54 @@ def test_model_file_round_trip(paper_model, tmp_path):
     np.testing.assert_array_equal(a.M, b.M)
 
 
+SHAFT = "[[shaft]]\nname='s'\nnodes=[0,1]\nouter_radius=0.01\nmaterial={E=2e11,nu=0.3,rho=7800}\n"
+
+
 @pytest.mark.parametrize("text,needle", [
-    ("shaft = 3", "malformed"),
-    ("[[shaft]]\nname='s'\nnodes=[0,1]\nouter_radius=0.01\ncolour='red'", "unknown key"),
-    ("[[shaft]]\nname='s'\nnodes=[0,1]", "missing key"),
-    ("[[shaft]]\nname='s'\nnodes=[0,1]\nouter_radius=0.01\n[[bearing]]\nkind='magic'\nname='b'", "kind"),
-    ("[[shaft]]\nname='s'\nnodes=[0,1]\nouter_radius=0.01\n[[disc]]\nname='d'\nshaft='s'\nnode=7\nmass=1\nId=0\nIp=0",
-     "node 7"),
-    ("[[shaft]\n", "not valid TOML"),
+    ("shaft = 3", "m.toml: shaft: must be an array of tables"),
+    (SHAFT + "colour='red'", "m.toml: shaft[0].colour: unknown key"),
+    ("[[shaft]]\nname='s'\nnodes=[0,1]\nmaterial={E=2e11,nu=0.3,rho=7800}", "m.toml: shaft[0]: missing key outer_radius"),
+    ("[[shaft]]\nname='s'\nnodes=[0,1]\nouter_radius=0.01", "m.toml: shaft[0]: missing key material"),
+    (SHAFT + "[[bearing]]\nkind='magic'\nname='b'", "m.toml: bearing[0].kind: must be 'amb', 'linear' or 'intershaft'"),
+    (SHAFT + "[[disc]]\nname='d'\nshaft='s'\nnode=7\nmass=1\nId=0\nIp=0", "m.toml: disc[0].node: node 7 is outside"),
+    ("[[shaft]\n", "m.toml: not valid TOML"),
+    (SHAFT.replace("outer_radius", "outer_radus"), "m.toml: shaft[0].outer_radus: unknown key (did you mean 'outer_radius'?)"),
+    (SHAFT + "[[disc]]\nname='d'\nshaft='s'\nnode=1\nmas=1\nId=0\nIp=0", "m.toml: disc[0].mas: unknown key (did you mean 'mass'?)"),
+    (SHAFT + "[[discs]]\nname='d'", "m.toml: discs: unknown key (did you mean 'disc'?)"),
+    (SHAFT + "[[disc]]\nname='d'\nshaft='s'\nnode=true\nmass=1\nId=0\nIp=0", "m.toml: disc[0].node: must be an integer"),
+    (SHAFT + "[[disc]]\nname='d'\nshaft='s'\nnode=1\nmass='a'\nId=0\nIp=0", "m.toml: disc[0].mass: must be a number, got a string"),
+    (SHAFT + "[[disc]]\nname='d'\nshaft='s'\nnode=1\nmass=true\nId=0\nIp=0", "m.toml: disc[0].mass: must be a number, got a boolean"),
+    (SHAFT + "[[disc]]\nname='d'\nshaft='t'\nnode=1\nmass=1\nId=0\nIp=0", "m.toml: disc[0].shaft: unknown shaft 't'"),
+    (SHAFT.replace("nodes=[0,1]", "nodes=[0,'a']"), "m.toml: shaft[0].nodes[1]: must be a number, got a string"),
+    (SHAFT.replace("nodes=[0,1]", "nodes=[0,inf]"), "m.toml: shaft[0].nodes[1]: must be finite"),
+    (SHAFT.replace("rho=7800", "rho=7800, density=1"), "m.toml: shaft[0].material.density: unknown key"),
+    (SHAFT.replace("material={E=2e11,nu=0.3,rho=7800}", "material='steel'"), "m.toml: shaft[0].material: must be a table"),
+    (SHAFT + "[[sleeve]]\nname='a'\nshaft='s'\nnode=0\nlength=0.04\nouter_radius=0.03\ninterference=1e-5\n"
+     "span=[0, 0.5, 1]\nmaterial={E=2e11,nu=0.3,rho=7800}", "m.toml: sleeve[0].span: must hold 2 numbers, got 3"),
+    (SHAFT + "[[disc]]\nname='d'\nshaft='s'\nnode=1\nmass=-1\nId=0\nIp=0", "m.toml: disc[0]: disc 'd' mass must be > 0"),
+    ("x = " + "[" * 3000 + "]" * 3000 + "\n" + SHAFT, "m.toml: nested too deeply"),
+    ("a.b.c.d.e.f.g = 1\n" + SHAFT, "m.toml: nested deeper than 6 levels"),
 ])
 def test_malformed_model_files(text, needle):
-    with pytest.raises(ParameterError, match=needle):
-        loads_model(text)
+    """Every message starts with the file and the TOML path of the offending key."""
+    with pytest.raises(ParameterError) as info:
+        loads_model(text, source="m.toml")
+    assert str(info.value).startswith(needle), str(info.value)
+
+
+def test_oversized_and_undecodable_model_files(tmp_path):
+    from msds.model_file import MAX_FILE_BYTES
+
+    big = tmp_path / "big.toml"
+    big.write_text("#" * (MAX_FILE_BYTES + 1))
+    with pytest.raises(ParameterError, match=r"big\.toml.*bytes.*MAX_FILE_BYTES"):
+        load_model(big)
+    latin = tmp_path / "latin.toml"
+    latin.write_bytes(SHAFT.encode() + "name2 = 'caf\xe9'".encode("latin-1"))
+    with pytest.raises(ParameterError, match=r"latin\.toml.*not UTF-8.*0xe9"):
+        load_model(latin)
+    with pytest.raises(ParameterError, match="is not a file"):
+        load_model(tmp_path)
 
 
 def test_model_json_is_complete():
@@ -128,10 +164,7 @@ def test_model_cli_bad_input(args, needle):
 
 def test_malformed_and_out_of_range_model_files(tmp_path):
     bad = tmp_path / "bad.toml"
-    bad.write_text("[[shaft]]\nname = 's'\nnodes = [0, 1]\nouter_radius = 0.01\n[[disc]]\nname='d'\nshaft='s'\n"
-                   "node=3\nmass=1\nId=0\nIp=0\n")
-    r = run("model", "--model", str(bad))
-    assert r.returncode == 2 and "node 3" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+    bad.write_text(SHAFT + "[[disc]]\nname='d'\nshaft='s'\nnode=3\nmass=1\nId=0\nIp=0\n")
+    assert_usage_error(run("model", "--model", str(bad)), f"{bad}: disc[0].node: node 3 is outside shaft 's'")
     bad.write_text("this is = = not toml")
-    r = run("model", "--model", str(bad))
-    assert r.returncode == 2 and "TOML" in r.stderr
+    assert_usage_error(run("model", "--model", str(bad)), f"{bad}: not valid TOML")
