@@ -26,7 +26,23 @@ from .intervals import vertices
 from .sparse import fit_sparse, sparse_points
 
 __all__ = ["IntervalResult", "evaluate", "interval_analysis", "scan_model", "monte_carlo", "lambda_metrics",
-           "surrogate_bounds", "narrower"]
+           "surrogate_bounds", "narrower", "n_evaluations", "MAX_EVALUATIONS"]
+
+#: Default ceiling on the deterministic solves of one interval study (order 11 in three variables is 1729).
+MAX_EVALUATIONS = 2000
+
+
+def n_evaluations(r, *, order=4, points=None, grid="tensor", level=None):
+    """Deterministic solves an :func:`interval_analysis` makes: ``m**r`` tensor points (or the sparse grid's
+    points) plus the nominal.  Computed without building the grid, so it is safe to ask for any order."""
+    v.integer("r", r, 1, 20)
+    v.choice("grid", grid, ("tensor", "sparse"))
+    if grid == "tensor":
+        v.integer("order", order, 0)
+        points = order + 1 if points is None else v.integer("points", points, 1)
+        return int(points) ** int(r) + 1
+    level = 2 if level is None else v.integer("level", level, 0, 8)
+    return len(sparse_points(r, level)) + 1
 
 
 def evaluate(f, x, executor=None, chunks=None, progress=None):
@@ -100,7 +116,7 @@ class IntervalResult:
 
 
 def interval_analysis(f, r, *, order=4, points=None, grid="tensor", level=None, bounds="scan", executor=None,
-                      scan_max_points=5000, progress=None):
+                      scan_max_points=5000, progress=None, max_evaluations=MAX_EVALUATIONS):
     """Chebyshev interval analysis of ``f`` over [-1, 1]^r.
 
     Parameters
@@ -119,10 +135,17 @@ def interval_analysis(f, r, *, order=4, points=None, grid="tensor", level=None, 
     executor : concurrent.futures.Executor, optional
     progress : callable, optional
         Passed on to ``f`` (see :func:`evaluate`), e.g. to drive a progress bar.
+    max_evaluations : int
+        Refuse a study that needs more deterministic solves than this (:func:`n_evaluations`; default
+        :data:`MAX_EVALUATIONS`), before any is made: ``order=20`` in three variables is 9262 solves.
     """
     v.in_range("r", r, 1, 20)
     v.choice("grid", grid, ("tensor", "sparse"))
     v.choice("bounds", bounds, ("scan", "inclusion"))
+    n = n_evaluations(r, order=order, points=points, grid=grid, level=level)
+    if n > max_evaluations:
+        raise v.ParameterError(f"the study needs {n} deterministic solves, more than max_evaluations="
+                               f"{max_evaluations}; lower the order (or level), or raise max_evaluations")
     if grid == "tensor":
         points = order + 1 if points is None else points
         if points < order + 1:

@@ -57,6 +57,8 @@ class RotorProblem:
         Steady-state inner speed, rad/s.
     overrides : tuple of (name, value)
         Assumption-register overrides for the preset.
+    disc : str, optional
+        The output disc (default: the preset's first disc).
     """
 
     response: str = "runup"
@@ -74,6 +76,7 @@ class RotorProblem:
     n_points: int = 300
     speed: float = 580.0
     overrides: tuple = field(default=())
+    disc: str = None
 
     def __post_init__(self):
         v.choice("response", self.response, ("runup", "steady"))
@@ -138,7 +141,7 @@ class RotorProblem:
         f = self.factors(x)
         ub = unbalance_set(rotor, self.unbalance, self.eccentricity)
         if self.response == "steady":
-            return steady_state(rotor, self.speed, ub, factors=f).amplitude
+            return steady_state(rotor, self.speed, ub, factors=f, disc=self.disc).amplitude
         res = runup(rotor, ub, speed_start=self.speed_start, speed_end=self.speed_end, alpha=self.alpha, factors=f,
-                    progress=progress)
+                    progress=progress, disc=self.disc or rotor.disc_names[0])
         return envelope(res, n_points=self.n_points, speed_ratio=self.speed_ratio)[1]
