@@ -2,19 +2,53 @@
 
 JSON goes to stdout, human-readable text to stderr.  Exit status 0 on
 success, 2 on bad input with exactly one line on stderr (no traceback).
+
+One error boundary (:func:`main`) turns every input-caused failure into that one line: a
+:class:`~msds.ParameterError`, an unreadable or undecodable file, an overflow, a NaN (NumPy's
+floating-point warnings are errors inside a command), memory or recursion exhaustion.  The JSON
+holds finite numbers only: a NaN or an infinity anywhere in a result is an error naming the
+quantity, never ``NaN`` in the output (which is not JSON) nor a silent ``null``.
+
+Every number on the command line is checked against a physical range (the constants below) before
+any work, and the expensive commands estimate their work first and refuse past a limit that the
+message names with the option that raises it.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
+import warnings
 
 import numpy as np
 
 from ._validate import ParameterError
 
-__all__ = ["main"]
+__all__ = ["main", "MAX_DOFS", "MAX_STEPS", "MAX_MEMORY_GIB", "MAX_SAMPLES"]
+
+#: Largest model (degrees of freedom) the commands accept.  The dense eigen-solves are cubic in the
+#: DOFs: at 800 DOFs one state-space solve takes about 2 s here, a default 151-speed Campbell run 5 min.
+MAX_DOFS = 800
+#: Default ceiling on the time steps of one run-up (``--max-steps``); the paper's run-up takes 17,189.
+MAX_STEPS = 1_000_000
+#: Default ceiling on the memory of one run-up, steady batch or interval study, GiB (``--max-memory``).
+MAX_MEMORY_GIB = 2.0
+#: Most rows a ``--samples`` file may hold (each is one deterministic solve in one batch).
+MAX_SAMPLES = 10_000
+_MAX_SAMPLE_FILE_BYTES = 16 << 20
+
+# Physical ranges of the command-line numbers (SI).  Beyond them the model is meaningless and the
+# arithmetic overflows; the bounds are generous, not tight.
+_SPEED_MAX = 1e5          # rad/s (about 955,000 rpm)
+_ALPHA_MAX = 1e6          # rad/s^2
+_LENGTH_MAX = 10.0        # m: radii
+_ECCENTRICITY_MAX = 1.0   # m
+_INTERFERENCE_MAX = 1e-2  # m
+_MODULUS_MAX = 1e13       # Pa (diamond: 1.2e12)
+_RATIO_MAX = 100.0        # speed ratio
+_FACTOR_MAX = 1e6         # sleeve stiffness factor
 
 
 class _UsageError(Exception):
@@ -40,11 +74,102 @@ def _jsonable(obj):
     return obj
 
 
+def _nonfinite(obj):
+    """``(path, value)`` of the first NaN or infinity in a payload, or None (iterative walk)."""
+    stack = [("", obj)]
+    while stack:
+        path, x = stack.pop()
+        if isinstance(x, dict):
+            stack.extend((f"{path}.{k}" if path else str(k), y) for k, y in reversed(list(x.items())))
+        elif isinstance(x, (list, tuple)):
+            stack.extend((f"{path}[{i}]", y) for i, y in reversed(list(enumerate(x))))
+        elif isinstance(x, np.ndarray):
+            if x.dtype.kind in "fc":
+                bad = ~np.isfinite(x)
+                if bad.any():
+                    i = np.unravel_index(np.argmax(bad), x.shape)
+                    return f"{path}[{', '.join(map(str, i))}]", x[i].item()
+            elif x.dtype.kind == "O":
+                stack.append((path, x.tolist()))
+        elif isinstance(x, (float, complex, np.floating, np.complexfloating)) and not np.isfinite(x):
+            return path, x
+    return None
+
+
 def _emit(payload, as_json, human):
+    """Print ``payload`` as JSON (stdout, with ``--json``) and ``human`` (stderr); a non-finite number is an error."""
+    bad = _nonfinite(payload)
+    if bad is not None:
+        raise ParameterError(f"the result {bad[0]} is {bad[1]!r}, not a finite number: an input is outside the "
+                             "range the model represents")
     if as_json:
-        json.dump(_jsonable(payload), sys.stdout, indent=2, sort_keys=False)
+        json.dump(_jsonable(payload), sys.stdout, indent=2, sort_keys=False, allow_nan=False)
         sys.stdout.write("\n")
     print(human, file=sys.stderr)
+
+
+def _range(flag, value, low, high, *, low_open=False, unit=""):
+    """``low <= value <= high`` with a message naming the flag and the physical range."""
+    from . import _validate as v
+
+    return v.in_range(flag + (f" ({unit})" if unit else ""), value, low, high, low_open=low_open)
+
+
+def _work_options(p, *, steps=False, solves=False):
+    """The options that raise the work guards (see :func:`_guard_memory`)."""
+    if steps:
+        p.add_argument("--max-steps", type=int, default=MAX_STEPS,
+                       help=f"refuse a run-up of more time steps than this (default {MAX_STEPS:,})")
+    if solves:
+        from .uncertainty.analysis import MAX_EVALUATIONS
+
+        p.add_argument("--max-solves", type=int, default=MAX_EVALUATIONS,
+                       help=f"refuse an interval study of more deterministic solves (default {MAX_EVALUATIONS})")
+    p.add_argument("--max-memory", type=float, default=MAX_MEMORY_GIB, metavar="GIB",
+                   help=f"refuse a computation estimated to need more memory, GiB (default {MAX_MEMORY_GIB:g})")
+
+
+def _guard_memory(ns, nbytes, what):
+    from . import _validate as v
+
+    v.positive("--max-memory", ns.max_memory)
+    if nbytes > ns.max_memory * 2**30:
+        raise v.ParameterError(f"{what} needs about {nbytes / 2**30:.3g} GiB, more than --max-memory "
+                               f"{ns.max_memory:g} GiB; make it smaller or raise --max-memory")
+
+
+def _runup_work(rotor, speed_start, speed_end, alpha, batch):
+    """``(steps, bytes, t_end, w_max)``: a lower bound on the run-up's RK4 steps and its memory.
+
+    The solver takes at least 20 steps per period of the fastest excitation (more when a retained mode
+    needs a shorter stable step), and keeps per step the modal forcing on the half-step grid, the load
+    history and the output disc's history of every sample.
+    """
+    t_end = (speed_end - speed_start) / alpha
+    w_max = max(speed_end * max(float(rotor.speed_ratios.max()), 1.0), 1.0)
+    steps = math.ceil(t_end * w_max * 20 / (2 * math.pi))
+    n_patterns = 4 * rotor.speed_ratios.size
+    return steps, 8.0 * steps * (2 * (1 + n_patterns + rotor.n_dof) + 7 * batch), t_end, w_max
+
+
+def _steady_bytes(rotor, batch, revolutions, points_per_rev, ratios):
+    """Memory of a batch of steady states: the batched stiffness and complex dynamic matrices (with the
+    solver's copy), and the orbit and search grids (complex, per excitation frequency)."""
+    n_t = points_per_rev * revolutions + 1
+    n_s = revolutions * 2 * max(ratios, default=1.0) * 16 + 1
+    return float(batch) * (40.0 * rotor.n_dof**2 + 64.0 * max(len(ratios), 1) * (n_t + n_s) + 16.0 * n_t)
+
+
+def _guard_runup(ns, rotor, batch, what="runup"):
+    from . import _validate as v
+
+    v.in_range("--max-steps", ns.max_steps, 1, 10**12)
+    steps, nbytes, t_end, w_max = _runup_work(rotor, ns.speed_start, ns.speed_end, ns.alpha, batch)
+    if steps > ns.max_steps:
+        raise v.ParameterError(
+            f"{what}: {t_end:.4g} s of run-up up to {w_max:.4g} rad/s needs at least {steps:,} time steps, more "
+            f"than --max-steps {ns.max_steps:,}; raise --alpha, lower --speed-end, or raise --max-steps")
+    _guard_memory(ns, nbytes, f"{what}: {steps:,} time steps" + (f" for {batch} samples" if batch > 1 else ""))
 
 
 # ---------------------------------------------------------------- stiffness
@@ -76,11 +201,17 @@ def _run_stiffness(ns):
     from . import _validate as v
     from .fit import InterferenceFit, Material, fit_state, stiffness_table
 
-    # Check the materials here so that the message names the flag the user typed.
+    # Check the inputs here so that the message names the flag the user typed.
     for flag, val in (("--E-shaft", ns.E_shaft), ("--E-sleeve", ns.E_sleeve)):
-        v.positive(flag, val)
+        _range(flag, val, 0.0, _MODULUS_MAX, low_open=True, unit="Pa")
     for flag, val in (("--nu-shaft", ns.nu_shaft), ("--nu-sleeve", ns.nu_sleeve)):
         v.in_range(flag, val, -1.0, 0.5, low_open=True, high_open=True)
+    _range("--delta", ns.delta, 0.0, _INTERFERENCE_MAX, low_open=True, unit="m")
+    for flag, val in (("--sleeve-outer-radius", ns.sleeve_outer_radius), ("--shaft-outer-radius",
+                      ns.shaft_outer_radius)):
+        _range(flag, val, 0.0, _LENGTH_MAX, low_open=True, unit="m")
+    _range("--shaft-inner-radius", ns.shaft_inner_radius, 0.0, _LENGTH_MAX, unit="m")
+    v.in_range("--eta", ns.eta, 0.0, 1.0)
 
     fit = InterferenceFit(
         delta=ns.delta,
@@ -132,8 +263,13 @@ def _add_model_source(p):
     p.add_argument("--stiffness-model", default="contracted",
                    choices=("shaft", "bonded", "partial", "contracted", "literal"),
                    help="how the fitted AMB sleeves stiffen the shaft (default: contracted)")
-    p.add_argument("--subdivide", type=int, default=1, help="split every element into N (mesh studies)")
-    p.add_argument("--speed-ratio", type=float, default=None, help="outer/inner speed ratio r_u (> 0)")
+    p.add_argument("--subdivide", type=int, default=1,
+                   help=f"split every element into N (mesh studies; the model may have at most {MAX_DOFS} DOFs)")
+    p.add_argument("--speed-ratio", type=float, default=None,
+                   help="set a shaft's speed ratio (its spin over the reference speed, in (0, 100]): the shaft "
+                   "named by --shaft, by default the one shaft whose ratio is not 1 (the paper's outer rotor) or "
+                   "the only shaft")
+    p.add_argument("--shaft", default=None, metavar="NAME", help="the shaft --speed-ratio sets")
 
 
 def _load(ns):
@@ -151,15 +287,40 @@ def _load(ns):
         from .presets.paper_rotor import paper_model
 
         model = paper_model()
+    names = [s.name for s in model.shafts]
+    if ns.shaft is not None and ns.speed_ratio is None:
+        raise v.ParameterError("--shaft names the shaft --speed-ratio sets; give --speed-ratio too")
     if ns.speed_ratio is not None:
-        v.positive("--speed-ratio", ns.speed_ratio)
-        if len(model.shafts) < 2:
-            raise v.ParameterError("--speed-ratio needs a model with at least two shafts")
-        model = model.with_speed_ratio(ns.speed_ratio, shaft=model.shafts[1].name)
+        _range("--speed-ratio", ns.speed_ratio, 0.0, _RATIO_MAX, low_open=True)
+        if ns.shaft is not None and ns.shaft not in names:
+            raise v.ParameterError(f"--shaft: unknown shaft {ns.shaft!r} (shafts: {', '.join(names)})")
+        if ns.shaft is None and len([s for s in model.shafts if s.speed_ratio != 1.0 or len(names) == 1]) != 1:
+            ratios = ", ".join(f"{s.name}={s.speed_ratio:g}" for s in model.shafts)
+            raise v.ParameterError(f"--speed-ratio is ambiguous for this model (speed ratios {ratios}): name the "
+                                   "shaft with --shaft NAME")
+        model = model.with_speed_ratio(ns.speed_ratio, shaft=ns.shaft)
+    v.in_range("--subdivide", ns.subdivide, 1, 64)
+    n_dof = 4 * sum(ns.subdivide * (len(s.nodes) - 1) + 1 for s in model.shafts)
+    if n_dof > MAX_DOFS:
+        src = f"--subdivide {ns.subdivide}" if ns.subdivide != 1 else (f"--model {ns.model}" if ns.model else "model")
+        raise v.ParameterError(f"{src}: the model would have {n_dof} DOFs, more than the {MAX_DOFS} the command "
+                               "line handles (the dense eigen-solves grow with the cube of the DOFs)")
     if ns.subdivide != 1:
-        v.in_range("--subdivide", ns.subdivide, 1, 64)
         model = model.subdivided(ns.subdivide)
     return model, assemble(model, ns.stiffness_model)
+
+
+def _disc(ns, rotor):
+    """The output disc: ``--disc`` or the model's first disc."""
+    from . import _validate as v
+
+    if not rotor.disc_names:
+        raise v.ParameterError("--disc: the model has no discs, so there is no output disc")
+    if ns.disc is None:
+        return rotor.disc_names[0]
+    if ns.disc not in rotor.disc_names:
+        raise v.ParameterError(f"--disc: unknown disc {ns.disc!r} (discs: {', '.join(rotor.disc_names)})")
+    return ns.disc
 
 
 def model_summary(rotor):
@@ -216,12 +377,34 @@ def model_summary(rotor):
             "bearings": bearings, "speed_ratios": {s.name: s.speed_ratio for s in m.shafts}}
 
 
+def matrices(rotor):
+    """The arrays ``model --matrices`` writes, with a ``README`` (array of lines) stating their conventions."""
+    names = rotor.dofs.shaft_names
+    readme = [
+        "msds assembled rotor matrices (SI units).",
+        "DOFs: per node [x, y, theta_x, theta_y]; nodes shaft by shaft in shaft_names order, each shaft's nodes "
+        "in increasing z.",
+        "M (kg, kg m^2), K (N/m, N m/rad), C (N s/m): the nominal matrices, sleeve stiffness factors 1.",
+        "G_<shaft>: that shaft's gyroscopic matrix per unit of its OWN spin speed (rad/s).",
+        "speed_ratios[s]: spin speed of shaft_names[s] over the reference speed omega; at reference speed omega "
+        "the equation of motion is M q'' + (C + omega * sum_s speed_ratios[s] * G_<shaft_names[s]>) q' + K q = f.",
+        "disc_dofs[d] = global (x, y) DOF of disc_names[d]; disc_mass in kg.",
+    ]
+    arrays = {"M": rotor.M, "K": rotor.K, "C": rotor.C, "disc_dofs": rotor.disc_dofs, "disc_mass": rotor.disc_mass,
+              "disc_names": np.array(rotor.disc_names, dtype=str), "shaft_names": np.array(names, dtype=str),
+              "speed_ratios": np.asarray(rotor.speed_ratios, dtype=float), "README": np.array(readme, dtype=str)}
+    for i, s in enumerate(names):
+        arrays[f"G_{s}"] = rotor.G[i]
+    return arrays
+
+
 def _add_model(sub):
     p = sub.add_parser("model", help="the assembled rotor model (nodes, elements, discs, bearings) or its matrices",
                        description="Print the assembled model as JSON, or write its matrices to an .npz file.")
     _add_model_source(p)
     p.add_argument("--matrices", metavar="FILE.npz", default=None,
-                   help="write M, K, C, G_<shaft>, disc_dofs, disc_mass to FILE.npz")
+                   help="write M, K, C, G_<shaft> (per unit of that shaft's own spin speed), speed_ratios, "
+                   "shaft_names, disc_dofs, disc_mass, disc_names and a README to FILE.npz")
     p.add_argument("--json", action="store_true", help="print JSON on stdout")
     p.set_defaults(run=_run_model)
 
@@ -236,13 +419,16 @@ def _run_model(ns):
         out = Path(ns.matrices)
         if out.suffix != ".npz":
             raise v.ParameterError(f"--matrices must name an .npz file, got {ns.matrices!r}")
-        if not out.parent.exists():
+        if not out.parent.is_dir():
             raise v.ParameterError(f"--matrices: folder {str(out.parent)!r} does not exist")
-        arrays = {"M": rotor.M, "K": rotor.K, "C": rotor.C, "disc_dofs": rotor.disc_dofs,
-                  "disc_mass": rotor.disc_mass}
-        for i, s in enumerate(model.shafts):
-            arrays[f"G_{s.name}"] = rotor.G[i]
-        np.savez(out, **arrays)
+        if out.is_dir():
+            raise v.ParameterError(f"--matrices: {ns.matrices!r} is a folder, not a file")
+        arrays = matrices(rotor)
+        try:
+            with open(out, "wb") as fh:
+                np.savez(fh, **arrays)
+        except OSError as exc:
+            raise v.ParameterError(f"--matrices: cannot write {ns.matrices!r} ({exc.strerror or exc})") from None
     summary = model_summary(rotor)
     human = (f"{model.name}: {len(summary['nodes'])} nodes, {len(summary['elements'])} elements, {rotor.n_dof} DOFs, "
              f"{len(model.discs)} discs, {len(model.sleeves)} sleeves, {len(model.bearings)} bearings"
@@ -258,7 +444,8 @@ def _speeds(text):
         a, b, n = float(a), float(b), int(n)
     except ValueError:
         raise v.ParameterError(f"--speeds must be START:STOP:N (rad/s, rad/s, count), got {text!r}") from None
-    v.nonnegative("--speeds START", a)
+    _range("--speeds START", a, 0.0, _SPEED_MAX, unit="rad/s")
+    _range("--speeds STOP", b, 0.0, _SPEED_MAX, unit="rad/s")
     if not b > a:
         raise v.ParameterError(f"--speeds STOP must be > START={a!r}, got {b!r}")
     v.in_range("--speeds N", n, 2, 100000)
@@ -326,9 +513,11 @@ def _floats(text, flag, n=None):
 
 def _add_response_options(p, *, samples=False):
     _add_model_source(p)
-    p.add_argument("--unbalance", default="disc2,disc3", help="comma-separated discs carrying unbalance "
-                   "(default disc2,disc3: the Fig. 4 case)")
-    p.add_argument("--eccentricity", type=float, default=2e-5, help="e, m (default 2e-5); each disc's own mass")
+    p.add_argument("--disc", default=None, metavar="NAME", help="output disc (default: the model's first disc)")
+    p.add_argument("--unbalance", default=None, help="comma-separated discs carrying unbalance (default: disc2,disc3 "
+                   "for the preset, the Fig. 4 case; every disc of a --model file)")
+    p.add_argument("--eccentricity", type=float, default=2e-5,
+                   help="e, m in [0, 1] (default 2e-5); each disc's own mass")
     g = p.add_mutually_exclusive_group()
     g.add_argument("--delta", default=None, help="interference of the AMB sleeves, m: one value or d1,d2,d3 "
                    "(default: the preset's 1.5e-5 for all)")
@@ -345,19 +534,25 @@ def _response_setup(ns):
     from .fe import assemble
     from .solvers.harmonic import unbalance_set
 
-    v.nonnegative("--eccentricity", ns.eccentricity)
+    _range("--eccentricity", ns.eccentricity, 0.0, _ECCENTRICITY_MAX, unit="m")
     model, rotor = _load(ns)
     n_sl = len(model.sleeves)
     factors = None
     if ns.delta is not None:
+        if not n_sl:
+            raise v.ParameterError("--delta: the model has no AMB sleeves")
         d = _floats(ns.delta, "--delta", n_sl)
         d = d * n_sl if len(d) == 1 else d
-        v.positive("--delta", d)
+        _range("--delta", d, 0.0, _INTERFERENCE_MAX, low_open=True, unit="m")
         rotor = assemble(model, ns.stiffness_model, interference=d)
     elif ns.stiffness_factor is not None:
+        if not n_sl:
+            raise v.ParameterError("--stiffness-factor: the model has no AMB sleeves")
         f = _floats(ns.stiffness_factor, "--stiffness-factor", n_sl)
         factors = (f * n_sl if len(f) == 1 else f)
-        v.positive("--stiffness-factor", factors)
+        _range("--stiffness-factor", factors, 0.0, _FACTOR_MAX, low_open=True)
+    if ns.unbalance is None:
+        ns.unbalance = ",".join(rotor.disc_names) if ns.model is not None else "disc2,disc3"
     discs = [x.strip() for x in ns.unbalance.split(",") if x.strip()]
     if not discs:
         raise v.ParameterError("--unbalance must name at least one disc")
@@ -369,48 +564,64 @@ def _response_setup(ns):
 
 
 def _add_runup(sub):
-    p = sub.add_parser("runup", help="run-up transient of disc 1: envelope against inner speed",
+    p = sub.add_parser("runup", help="run-up transient of one disc (default disc 1): envelope against inner speed",
                        description="Run-up from --speed-start to --speed-end at --alpha (Sec. 4.1, Fig. 4). "
                        "Defaults: the Fig. 4 case (unbalance on discs 2 and 3, e = 2e-5 m, r_u = 1.2, "
-                       "alpha = 500 rad/s^2, delta = 0.015 mm) with the consistent 'contracted' stiffness model.")
-    p.add_argument("--alpha", type=float, default=500.0, help="angular acceleration, rad/s^2 (> 0)")
-    p.add_argument("--speed-start", type=float, default=0.0, help="rad/s (>= 0)")
-    p.add_argument("--speed-end", type=float, default=1500.0, help="rad/s (> start)")
+                       "alpha = 500 rad/s^2, delta = 0.015 mm) with the consistent 'contracted' stiffness model. "
+                       "The envelope's window is the common period of the excited shafts' frequencies.")
+    p.add_argument("--alpha", type=float, default=500.0, help="angular acceleration, rad/s^2, in (0, 1e6]")
+    p.add_argument("--speed-start", type=float, default=0.0, help="rad/s, in [0, 1e5]")
+    p.add_argument("--speed-end", type=float, default=1500.0, help="rad/s (> start, <= 1e5)")
     p.add_argument("--forcing", choices=("exact", "paper"), default="exact",
                    help="exact run-up force (default) or Eq. (3) as printed")
     p.add_argument("--points", type=int, default=300, help="envelope points (default 300)")
     _add_response_options(p)
+    _work_options(p, steps=True)
     p.set_defaults(run=_run_runup)
+
+
+def _check_runup_speeds(ns):
+    from . import _validate as v
+
+    _range("--alpha", ns.alpha, 0.0, _ALPHA_MAX, low_open=True, unit="rad/s^2")
+    _range("--speed-start", ns.speed_start, 0.0, _SPEED_MAX, unit="rad/s")
+    _range("--speed-end", ns.speed_end, 0.0, _SPEED_MAX, unit="rad/s")
+    if not ns.speed_end > ns.speed_start:
+        raise v.ParameterError(f"--speed-end must be > --speed-start={ns.speed_start!r}, got {ns.speed_end!r}")
 
 
 def _run_runup(ns):
     from . import _validate as v
+    from .solvers.harmonic import common_period, excitation_ratios
     from .solvers.runup import envelope, runup
 
-    v.positive("--alpha", ns.alpha)
-    v.nonnegative("--speed-start", ns.speed_start)
-    if not ns.speed_end > ns.speed_start:
-        raise v.ParameterError(f"--speed-end must be > --speed-start={ns.speed_start!r}, got {ns.speed_end!r}")
+    _check_runup_speeds(ns)
     v.in_range("--points", ns.points, 2, 100000)
     model, rotor, ub, factors = _response_setup(ns)
+    disc = _disc(ns, rotor)
+    _guard_runup(ns, rotor, 1)
     res = runup(rotor, ub, speed_start=ns.speed_start, speed_end=ns.speed_end, alpha=ns.alpha, factors=factors,
-                forcing=ns.forcing)
-    ratio = float(rotor.speed_ratios[1]) if rotor.speed_ratios.size > 1 else 1.0
-    c, a = envelope(res, n_points=ns.points, speed_ratio=ratio)
+                forcing=ns.forcing, disc=disc)
+    ratios = excitation_ratios(rotor, ub)
+    c, a = envelope(res, n_points=ns.points, revolutions=common_period(ratios))
     k = int(np.argmax(a))
     payload = {"speed": c, "amplitude": a, "peak_speed": float(c[k]), "peak_amplitude": float(a[k]),
-               "disc": "disc1", "stiffness_model": ns.stiffness_model, "forcing": ns.forcing,
-               "dt": res.dt, "ritz_modes": res.n_modes}
+               "disc": disc, "excitation_ratios": list(ratios), "stiffness_model": ns.stiffness_model,
+               "forcing": ns.forcing, "dt": res.dt, "ritz_modes": res.n_modes}
     _emit(payload, ns.json, f"run-up {ns.speed_start:g}-{ns.speed_end:g} rad/s at {ns.alpha:g} rad/s^2: peak "
           f"{a[k] * 1e6:.3f} um at {c[k]:.1f} rad/s ({res.t.size - 1} steps of {res.dt:.3g} s)")
 
 
 def _add_steady(sub):
-    p = sub.add_parser("steady", help="steady-state orbit and amplitude of disc 1 at constant speed",
-                       description="Steady-state response at --speed (both unbalance frequencies superposed).")
-    p.add_argument("--speed", type=float, required=True, help="inner-rotor speed, rad/s (> 0)")
-    p.add_argument("--points-per-rev", type=int, default=64)
+    p = sub.add_parser("steady", help="steady-state orbit and amplitude of one disc (default disc 1) at constant speed",
+                       description="Steady-state response at --speed (every unbalance frequency superposed) over "
+                       "the common period of the excited shafts' frequencies; the amplitude is the orbit's exact "
+                       "largest radius.")
+    p.add_argument("--speed", type=float, required=True, help="inner-rotor (reference) speed, rad/s, in (0, 1e5]")
+    p.add_argument("--points-per-rev", type=int, default=64, help="orbit samples per reference revolution "
+                   "(4-10000; the amplitude does not depend on it)")
     _add_response_options(p, samples=True)
+    _work_options(p)
     p.set_defaults(run=_run_steady)
 
 
@@ -421,9 +632,18 @@ def _read_samples(path, n_cols):
 
     pth = Path(path)
     if not pth.is_file():
-        raise v.ParameterError(f"--samples file {path!r} does not exist")
+        raise v.ParameterError(f"--samples file {path!r} does not exist" if not pth.exists() else
+                               f"--samples {path!r} is not a file")
+    try:
+        if pth.stat().st_size > _MAX_SAMPLE_FILE_BYTES:
+            raise v.ParameterError(f"--samples {path}: larger than {_MAX_SAMPLE_FILE_BYTES >> 20} MiB")
+        text = pth.read_bytes().decode("utf-8")
+    except OSError as exc:
+        raise v.ParameterError(f"--samples {path}: cannot read it ({exc.strerror or exc})") from None
+    except UnicodeDecodeError as exc:
+        raise v.ParameterError(f"--samples {path}: not UTF-8 text (offset {exc.start})") from None
     rows = []
-    for i, line in enumerate(pth.read_text().splitlines(), 1):
+    for i, line in enumerate(text.splitlines(), 1):
         line = line.strip()
         if not line or line.startswith("#"):
             continue
@@ -436,39 +656,47 @@ def _read_samples(path, n_cols):
         if len(vals) != n_cols:
             raise v.ParameterError(f"--samples {path}: line {i} has {len(vals)} values, expected 1 or {n_cols}")
         rows.append(vals)
+        if len(rows) > MAX_SAMPLES:
+            raise v.ParameterError(f"--samples {path}: more than {MAX_SAMPLES} rows (MAX_SAMPLES)")
     if not rows:
         raise v.ParameterError(f"--samples {path}: no rows")
-    arr = np.array(rows)
-    v.positive("--samples values", arr)
-    return arr
+    return np.array(rows)
 
 
 def _run_steady(ns):
     from . import _validate as v
     from .fe.assembly import sleeve_stiffness
-    from .solvers.harmonic import steady_state
+    from .solvers.harmonic import common_period, excitation_ratios, steady_state
 
-    v.positive("--speed", ns.speed)
-    v.in_range("--points-per-rev", ns.points_per_rev, 4, 100000)
+    _range("--speed", ns.speed, 0.0, _SPEED_MAX, low_open=True, unit="rad/s")
+    v.in_range("--points-per-rev", ns.points_per_rev, 4, 10000)
     if getattr(ns, "factors_file", False) and ns.samples is None:
         raise v.ParameterError("--factors-file needs --samples")
     model, rotor, ub, factors = _response_setup(ns)
+    disc = _disc(ns, rotor)
+    revs = common_period(excitation_ratios(rotor, ub))
     if ns.samples is not None:
+        if not model.sleeves:
+            raise v.ParameterError("--samples: the model has no AMB sleeves")
         rows = _read_samples(ns.samples, len(model.sleeves))
+        _guard_memory(ns, _steady_bytes(rotor, rows.shape[0], revs, ns.points_per_rev, excitation_ratios(rotor, ub)),
+                      f"steady: {rows.shape[0]} samples")
         if ns.factors_file:
+            _range("--samples values (stiffness factors)", rows, 0.0, _FACTOR_MAX, low_open=True)
             f = rows
         else:  # interference rows: each sleeve's K_i(delta) over the nominal K_i
+            _range("--samples values (interference)", rows, 0.0, _INTERFERENCE_MAX, low_open=True, unit="m")
             ki = np.array([sleeve_stiffness(model, ns.stiffness_model, interference=row) for row in rows])
             f = ki / rotor.sleeve_K_i
-        ss = steady_state(rotor, ns.speed, ub, factors=f, points_per_rev=ns.points_per_rev)
-        payload = {"speed": ns.speed, "amplitudes": ss.amplitude, "n_samples": int(f.shape[0]),
+        ss = steady_state(rotor, ns.speed, ub, factors=f, points_per_rev=ns.points_per_rev, disc=disc)
+        payload = {"speed": ns.speed, "amplitudes": ss.amplitude, "n_samples": int(f.shape[0]), "disc": disc,
                    "stiffness_model": ns.stiffness_model}
         human = f"{f.shape[0]} samples at {ns.speed:g} rad/s: amplitude {ss.amplitude.min() * 1e6:.4f}-" \
                 f"{ss.amplitude.max() * 1e6:.4f} um"
     else:
-        ss = steady_state(rotor, ns.speed, ub, factors=factors, points_per_rev=ns.points_per_rev)
+        ss = steady_state(rotor, ns.speed, ub, factors=factors, points_per_rev=ns.points_per_rev, disc=disc)
         payload = {"speed": ns.speed, "amplitude": float(ss.amplitude), "orbit": {"t": ss.t, "x": ss.x, "y": ss.y},
-                   "stiffness_model": ns.stiffness_model}
+                   "disc": disc, "revolutions": ss.revolutions, "stiffness_model": ns.stiffness_model}
         human = f"steady state at {ns.speed:g} rad/s: amplitude Z = {float(ss.amplitude) * 1e6:.4f} um"
     _emit(payload, ns.json, human)
 
@@ -477,8 +705,8 @@ def _run_steady(ns):
 # ---------------------------------------------------------------- interval
 def _add_interval(sub):
     p = sub.add_parser("interval", help="Chebyshev interval analysis of a run-up or a steady state",
-                       description="Bounds of disc 1's response when the interference fits are intervals "
-                       "(Sec. 3.2, 4.2, 4.3).")
+                       description="Bounds of one disc's response (default disc 1) when the interference fits "
+                       "are intervals (Sec. 3.2, 4.2, 4.3), on the paper's rotor.")
     kinds = p.add_subparsers(dest="kind", required=True, parser_class=_Parser)
     for kind in ("runup", "steady"):
         q = kinds.add_parser(kind, help=f"interval {kind}")
@@ -486,7 +714,8 @@ def _add_interval(sub):
         q.add_argument("--variables", choices=("fits", "shared", "stiffness"), default="fits",
                        help="three independent fits (default), one shared fit, or Eq. (15) on the stiffness")
         q.add_argument("--order", type=int, default=4, help="expansion order n (default 4)")
-        q.add_argument("--points", type=int, default=None, help="points per variable m >= n + 1 (default n + 1)")
+        q.add_argument("--points", type=int, default=None, help="points per variable m >= n + 1 (default n + 1); "
+                       "a tensor study makes m^r + 1 solves (r = 3 variables, 1 for --variables shared)")
         q.add_argument("--grid", choices=("tensor", "sparse"), default="tensor")
         q.add_argument("--level", type=int, default=2, help="sparse-grid level (default 2)")
         q.add_argument("--bounds", choices=("scan", "inclusion"), default="scan")
@@ -494,62 +723,81 @@ def _add_interval(sub):
         q.add_argument("--stiffness-model", default="contracted",
                        choices=("shaft", "bonded", "partial", "contracted", "literal"))
         q.add_argument("--section", choices=("pi/64", "pi/4"), default="pi/64", help="for --stiffness-model literal")
-        q.add_argument("--speed-ratio", type=float, default=1.2)
-        q.add_argument("--unbalance", default="disc2,disc3")
-        q.add_argument("--eccentricity", type=float, default=2e-5)
+        q.add_argument("--speed-ratio", type=float, default=1.2, help="the outer rotor's speed ratio, in (0, 100]")
+        q.add_argument("--disc", default=None, metavar="NAME", help="output disc (default disc1, the first)")
+        q.add_argument("--unbalance", default="disc2,disc3", help="comma-separated discs (at least one)")
+        q.add_argument("--eccentricity", type=float, default=2e-5, help="e, m, in (0, 1]")
         if kind == "runup":
-            q.add_argument("--alpha", type=float, default=500.0)
-            q.add_argument("--speed-start", type=float, default=0.0)
-            q.add_argument("--speed-end", type=float, default=1500.0)
+            q.add_argument("--alpha", type=float, default=500.0, help="rad/s^2, in (0, 1e6]")
+            q.add_argument("--speed-start", type=float, default=0.0, help="rad/s, in [0, 1e5]")
+            q.add_argument("--speed-end", type=float, default=1500.0, help="rad/s (> start, <= 1e5)")
             q.add_argument("--n-points", type=int, default=300, help="envelope points")
         else:
-            q.add_argument("--speed", type=float, default=580.0)
+            q.add_argument("--speed", type=float, default=580.0, help="rad/s, in (0, 1e5]")
+        _work_options(q, steps=kind == "runup", solves=True)
         q.add_argument("--json", action="store_true")
         q.set_defaults(run=_run_interval)
 
 
 def _run_interval(ns):
     from . import _validate as v
-    from .uncertainty import RotorProblem, interval_analysis
+    from .uncertainty import RotorProblem, interval_analysis, n_evaluations
 
     v.in_range("--uncertainty", ns.uncertainty, 0.0, 1.0, low_open=True, high_open=True)
-    v.in_range("--order", ns.order, 0, 20)
+    v.in_range("--order", ns.order, 0, 63)
     points = ns.order + 1 if ns.points is None else ns.points
     if points < ns.order + 1:
         raise v.ParameterError(f"--points must be >= --order + 1 = {ns.order + 1}, got {points}")
-    v.in_range("--points", points, 1, 30)
+    v.in_range("--points", points, 1, 64)
     v.in_range("--level", ns.level, 0, 6)
-    v.positive("--delta", ns.delta)
-    v.positive("--speed-ratio", ns.speed_ratio)
-    v.nonnegative("--eccentricity", ns.eccentricity)
+    v.in_range("--max-solves", ns.max_solves, 1, 10**9)
+    _range("--delta", ns.delta, 0.0, _INTERFERENCE_MAX, low_open=True, unit="m")
+    _range("--speed-ratio", ns.speed_ratio, 0.0, _RATIO_MAX, low_open=True)
+    # e = 0 makes every response zero, and lambda = 0/0.
+    _range("--eccentricity", ns.eccentricity, 0.0, _ECCENTRICITY_MAX, low_open=True, unit="m")
     discs = tuple(x.strip() for x in ns.unbalance.split(",") if x.strip())
+    if not discs:
+        raise v.ParameterError(f"--unbalance must name at least one disc, got {ns.unbalance!r}")
     from .presets.paper_rotor import paper_model
 
     known = tuple(d.name for d in paper_model().discs)
     for d in discs:
         if d not in known:
             raise v.ParameterError(f"--unbalance: unknown disc {d!r} (discs: {', '.join(known)})")
+    disc = known[0] if ns.disc is None else ns.disc
+    if disc not in known:
+        raise v.ParameterError(f"--disc: unknown disc {disc!r} (discs: {', '.join(known)})")
     if ns.bounds == "inclusion" and ns.grid == "sparse":
         raise v.ParameterError("--bounds inclusion needs --grid tensor")
     opts = (("section", ns.section),) if ns.stiffness_model == "literal" else ()
     kw = dict(response=ns.kind, variables=ns.variables, degree=ns.uncertainty, delta=ns.delta,
               stiffness_model=ns.stiffness_model, stiffness_options=opts, unbalance=discs,
-              eccentricity=ns.eccentricity, speed_ratio=ns.speed_ratio)
+              eccentricity=ns.eccentricity, speed_ratio=ns.speed_ratio, disc=disc)
     if ns.kind == "runup":
-        v.positive("--alpha", ns.alpha)
-        v.nonnegative("--speed-start", ns.speed_start)
-        if not ns.speed_end > ns.speed_start:
-            raise v.ParameterError(f"--speed-end must be > --speed-start={ns.speed_start!r}, got {ns.speed_end!r}")
+        _check_runup_speeds(ns)
         v.in_range("--n-points", ns.n_points, 2, 100000)
         kw.update(alpha=ns.alpha, speed_start=ns.speed_start, speed_end=ns.speed_end, n_points=ns.n_points)
     else:
-        v.positive("--speed", ns.speed)
+        _range("--speed", ns.speed, 0.0, _SPEED_MAX, low_open=True, unit="rad/s")
         kw.update(speed=ns.speed)
     prob = RotorProblem(**kw)
+    n = n_evaluations(prob.r, order=ns.order, points=points, grid=ns.grid, level=ns.level)
+    if n > ns.max_solves:
+        how = f"{points}^{prob.r} + 1" if ns.grid == "tensor" else f"level {ns.level} in {prob.r} variables"
+        raise v.ParameterError(f"interval: the study needs {n:,} deterministic solves ({how}), more than --max-solves "
+                               f"{ns.max_solves}; lower --order/--points/--level or raise --max-solves")
+    rotor = prob.rotor()  # the nominal: its size and speed ratios set the work
+    if ns.kind == "runup":
+        _guard_runup(ns, rotor, n, "interval runup")
+    else:
+        from .solvers.harmonic import common_period
+
+        ratios = sorted({1.0, ns.speed_ratio})
+        _guard_memory(ns, _steady_bytes(rotor, n, common_period(ratios), 64, ratios), f"interval steady: {n} solves")
     res = interval_analysis(prob, prob.r, order=ns.order, points=points, grid=ns.grid, level=ns.level,
-                            bounds=ns.bounds)
+                            bounds=ns.bounds, max_evaluations=ns.max_solves)
     base = {"variables": ns.variables, "uncertainty": ns.uncertainty, "stiffness_model": ns.stiffness_model,
-            "method": res.method, "evaluations": res.evaluations}
+            "disc": disc, "method": res.method, "evaluations": res.evaluations}
     if ns.kind == "steady":
         payload = {"nominal": float(res.nominal), "lower": float(res.lower), "upper": float(res.upper),
                    "lambda": res.lambda_peak, **base}
@@ -570,16 +818,39 @@ def _add_reproduce(sub):
     p = sub.add_parser("reproduce", help="recompute every figure and number of the paper, without Jupyter",
                        description="Write every paper figure (PNG) and DIR/reproduction.json: a list of "
                        "{figure, quantity, paper, ours, unit, model}.")
-    p.add_argument("--out", required=True, metavar="DIR", help="output folder (created)")
+    p.add_argument("--out", required=True, metavar="DIR", help="output folder (created; not empty)")
     p.add_argument("--quick", action="store_true", help="short run-ups and fewer points (about 30 s)")
     p.add_argument("--json", action="store_true", help="also print the rows as JSON on stdout")
     p.set_defaults(run=_run_reproduce)
 
 
+def _check_out_dir(flag, path):
+    """A folder we may create or write into: not empty, not a file, not under a file."""
+    from pathlib import Path
+
+    from . import _validate as v
+
+    if not path.strip():
+        raise v.ParameterError(f"{flag} must name a folder, got {path!r}")
+    p = Path(path)
+    for q in (p, *p.parents):
+        if q.exists():
+            if not q.is_dir():
+                raise v.ParameterError(f"{flag} {path!r}: {str(q)!r} is a file, not a folder" if q == p else
+                                       f"{flag} {path!r}: {str(q)!r} is a file, so no folder can be made under it")
+            break
+    return p
+
+
 def _run_reproduce(ns):
+    from . import _validate as v
     from .reproduce import write
 
-    rows = write(ns.out, quick=ns.quick)
+    _check_out_dir("--out", ns.out)
+    try:
+        rows = write(ns.out, quick=ns.quick)
+    except OSError as exc:
+        raise v.ParameterError(f"--out {ns.out!r}: cannot write {exc.filename or ''} ({exc.strerror or exc})") from None
     _emit(rows, ns.json, f"wrote {len(rows)} rows to {ns.out}/reproduction.json and the figures to {ns.out}/")
 
 
@@ -597,18 +868,52 @@ def build_parser():
     return parser
 
 
+def _given(argv, limit=160):
+    """The command line as typed (for messages that cannot name one parameter)."""
+    text = " ".join(argv)
+    return text if len(text) <= limit else text[:limit - 3] + "..."
+
+
 def main(argv=None):
-    """Run the command line; returns the exit status."""
+    """Run the command line; returns the exit status.
+
+    The one error boundary: whatever an input makes fail ends here as exit status 2 and one line on
+    stderr; NumPy floating-point warnings (overflow, invalid, division by zero) are errors inside it,
+    so none is printed before that line.
+    """
+    argv = sys.argv[1:] if argv is None else [str(a) for a in argv]
+    prog = "python -m msds"
     try:
         ns = build_parser().parse_args(argv)
-        ns.run(ns)
+        with np.errstate(over="raise", invalid="raise", divide="raise", under="ignore"), \
+                warnings.catch_warnings():
+            warnings.simplefilter("error", RuntimeWarning)
+            ns.run(ns)
     except _UsageError as exc:
-        print(str(exc), file=sys.stderr)
-        return 2
-    except (ParameterError, ValueError) as exc:
-        print(f"python -m msds: error: {exc}".replace("\n", " "), file=sys.stderr)
-        return 2
+        msg = str(exc)
     except BrokenPipeError:  # e.g. piped into head: not an error of ours
         sys.stderr.close()
         return 0
-    return 0
+    except ParameterError as exc:
+        msg = f"{prog}: error: {exc}"
+    except UnicodeError as exc:
+        msg = f"{prog}: error: an input is not valid text ({exc}) in: {_given(argv)}"
+    except np.linalg.LinAlgError as exc:
+        msg = (f"{prog}: error: the model's equations are singular ({exc}): is every shaft supported? in: "
+               f"{_given(argv)}")
+    except (FloatingPointError, OverflowError, RuntimeWarning, ZeroDivisionError) as exc:
+        msg = (f"{prog}: error: a computation left the floating-point range ({exc}); bring the inputs into "
+               f"physical ranges: {_given(argv)}")
+    except MemoryError:
+        msg = f"{prog}: error: not enough memory; make the model, the run or the study smaller: {_given(argv)}"
+    except RecursionError:
+        msg = f"{prog}: error: an input is nested too deeply: {_given(argv)}"
+    except OSError as exc:
+        what = f"{exc.filename!s}: " if exc.filename else ""
+        msg = f"{prog}: error: {what}{exc.strerror or exc}"
+    except ValueError as exc:
+        msg = f"{prog}: error: {exc}"
+    else:
+        return 0
+    print(msg.replace("\r", " ").replace("\n", " "), file=sys.stderr)
+    return 2

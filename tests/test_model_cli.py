@@ -120,12 +120,28 @@ def test_model_matrices_npz(tmp_path, paper_rotor):
     out = tmp_path / "m.npz"
     r = run("model", "--matrices", str(out))
     assert r.returncode == 0, r.stderr
-    z = np.load(out)
-    assert set(z.files) == {"M", "K", "C", "G_inner", "G_outer", "disc_dofs", "disc_mass"}
+    z = np.load(out)  # no pickles: every array, the names and the README included, is plain
+    assert set(z.files) == {"M", "K", "C", "G_inner", "G_outer", "disc_dofs", "disc_mass", "disc_names",
+                            "shaft_names", "speed_ratios", "README"}
     np.testing.assert_array_equal(z["K"], paper_rotor.K)
     assert z["disc_dofs"].shape == (4, 2) and z["disc_dofs"].dtype.kind == "i"
     np.testing.assert_array_equal(z["disc_dofs"][0], [4, 5])  # disc 1 at inner node 1: x, y
     np.testing.assert_allclose(z["G_inner"] + z["G_inner"].T, 0, atol=0)
+    assert list(z["shaft_names"]) == ["inner", "outer"] and list(z["speed_ratios"]) == [1.0, 1.2]
+    assert list(z["disc_names"]) == ["disc1", "disc2", "disc3", "disc4"]
+    readme = " ".join(z["README"])
+    assert "per unit of its OWN spin speed" in readme and "speed_ratios[s]" in readme
+    # The stated convention rebuilds the solver's gyroscopic matrix at 580 rad/s exactly.
+    G = sum(ratio * z[f"G_{name}"] for name, ratio in zip(z["shaft_names"], z["speed_ratios"]))
+    np.testing.assert_allclose(580.0 * G, paper_rotor.gyroscopic(580.0), rtol=0, atol=0)
+
+
+def test_model_matrices_npz_write_errors(tmp_path):
+    folder = tmp_path / "d.npz"
+    folder.mkdir()
+    assert_usage_error(run("model", "--matrices", str(folder)), "is a folder")
+    # /proc refuses new files even to root (a read-only folder would not stop root).
+    assert_usage_error(run("model", "--matrices", "/proc/msds-m.npz"), "--matrices: cannot write '/proc/msds-m.npz'")
 
 
 def test_modes_json():
