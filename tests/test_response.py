@@ -192,3 +192,65 @@ def test_unknown_disc_and_negative_eccentricity(paper_rotor):
         unbalance_set(paper_rotor, ("disc9",), 1e-5)
     with pytest.raises(ParameterError, match="eccentricity"):
         unbalance_set(paper_rotor, ("disc1",), -1e-5)
+
+
+# ---- the steady amplitude is the orbit's exact maximum
+
+
+def _dense_maximum(rotor, speed, ub, disc="disc1", revolutions=5, n=200_001):
+    """Independent reference: the orbit summed on a dense grid, the best sample polished by bounded Brent."""
+    from scipy.optimize import minimize_scalar
+
+    resp = harmonic_response(rotor, [speed], ub)
+    ix, iy = rotor.disc_dofs[rotor.disc_index(disc)]
+
+    def r2(t):
+        x = sum(np.real(Q[0, ix] * np.exp(1j * Om[0] * t)) for Om, Q in resp.values())
+        y = sum(np.real(Q[0, iy] * np.exp(1j * Om[0] * t)) for Om, Q in resp.values())
+        return x * x + y * y
+
+    t = np.linspace(0.0, 2 * np.pi * revolutions / speed, n)
+    k = int(np.argmax(r2(t)))
+    lo, hi = t[max(k - 1, 0)], t[min(k + 1, n - 1)]
+    best = minimize_scalar(lambda s: -r2(s), bounds=(lo, hi), method="bounded", options={"xatol": 1e-14})
+    return np.sqrt(max(-best.fun, r2(t[k])))
+
+
+@pytest.mark.parametrize("speed", [200.0, 430.0, 580.0, 1000.0])
+def test_steady_amplitude_is_the_exact_orbit_maximum(paper_rotor, ub, speed):
+    ss = steady_state(paper_rotor, speed, ub)
+    assert ss.revolutions == 5.0
+    assert float(ss.amplitude) == pytest.approx(_dense_maximum(paper_rotor, speed, ub), rel=1e-9)
+    # The largest of the orbit's own samples is never above it, and does not set it.
+    assert np.hypot(ss.x, ss.y).max() <= ss.amplitude * (1 + 1e-15)
+
+
+def test_sampled_maximum_reads_low_where_the_exact_one_does_not(paper_rotor, ub):
+    """At 200 rad/s 64 samples per revolution miss the peak by 7e-7 (relative); the amplitude does not depend
+    on the sampling at all."""
+    coarse = steady_state(paper_rotor, 200.0, ub, points_per_rev=64)
+    fine = steady_state(paper_rotor, 200.0, ub, points_per_rev=4)
+    assert float(coarse.amplitude) == pytest.approx(float(fine.amplitude), rel=1e-13)
+    assert np.hypot(coarse.x, coarse.y).max() < coarse.amplitude * (1 - 1e-7)
+
+
+def test_orbit_maximum_of_two_co_rotating_circles():
+    """|r1 e^{i t} + r2 e^{i (1.2 t + phi)}| peaks at exactly r1 + r2 within the common period (phases align)."""
+    from msds.solvers.harmonic import orbit_maximum
+
+    r1, r2 = np.array([1.0, 0.3, 2.0]), np.array([0.5, 0.3, 1e-3])
+    phi = np.array([0.3, 2.0, -1.0])
+    X = np.stack([r1, r2 * np.exp(1j * phi)], axis=-1)
+    got = orbit_maximum(X, -1j * X, [1.0, 1.2], 2 * np.pi * 5)
+    np.testing.assert_allclose(got, r1 + r2, rtol=1e-13)
+    # An ellipse (x = a cos t, y = b sin t) peaks at max(a, b), at a point no sample need hit.
+    a, b, e = 2.0, 0.7, np.exp(0.123j)  # x = a cos(t + 0.123), y = b sin(t + 0.123): largest at t = pi - 0.123
+    assert orbit_maximum([[a * e]], [[-1j * b * e]], [1.0], 2 * np.pi)[0] == pytest.approx(a, rel=1e-14)
+    assert orbit_maximum([[b * e]], [[-1j * a * e]], [3.0], 2 * np.pi / 3)[0] == pytest.approx(a, rel=1e-14)
+
+
+def test_exact_amplitude_batched_equals_looped(paper_rotor, ub):
+    f = np.random.default_rng(3).uniform(0.5, 1.5, (9, 3))
+    batch = steady_state(paper_rotor, 430.0, ub, factors=f).amplitude
+    loop = np.array([steady_state(paper_rotor, 430.0, ub, factors=row).amplitude for row in f])
+    np.testing.assert_array_equal(batch, loop)  # bit for bit: no sample's refinement depends on the others
