@@ -139,17 +139,23 @@ def _guard_memory(ns, nbytes, what):
 
 
 def _runup_work(rotor, speed_start, speed_end, alpha, batch):
-    """``(steps, bytes, t_end, w_max)``: a lower bound on the run-up's RK4 steps and its memory.
+    """``(steps, bytes, t_end, dt)``: a lower bound on the run-up's RK4 steps and its memory.
 
-    The solver takes at least 20 steps per period of the fastest excitation (more when a retained mode
-    needs a shorter stable step), and keeps per step the modal forcing on the half-step grid, the load
-    history and the output disc's history of every sample.
+    Mirrors the solver's step rule (:func:`msds.solvers.runup.transient` with its defaults): at least 20
+    steps per period of the fastest excitation, and ``h * w <= 2`` for the highest retained undamped mode
+    (the lowest 20 and every one below 1.5 times the fastest excitation).  Per step the solver keeps the
+    modal forcing on the half-step grid, the load history and every sample's output-disc history.
     """
+    import scipy.linalg as sla
+
     t_end = (speed_end - speed_start) / alpha
     w_max = max(speed_end * max(float(rotor.speed_ratios.max()), 1.0), 1.0)
-    steps = math.ceil(t_end * w_max * 20 / (2 * math.pi))
+    w = np.sqrt(np.clip(sla.eigh(rotor.K, rotor.M, eigvals_only=True), 0.0, None))
+    kept = w[(w <= 1.5 * w_max) | (np.arange(w.size) < 20)]
+    dt = min(2 * math.pi / (w_max * 20), 2.0 / kept.max() if kept.size and kept.max() > 0 else math.inf)
+    steps = math.ceil(t_end / dt) if t_end / dt < 1e18 else 10**18
     n_patterns = 4 * rotor.speed_ratios.size
-    return steps, 8.0 * steps * (2 * (1 + n_patterns + rotor.n_dof) + 7 * batch), t_end, w_max
+    return steps, 8.0 * steps * (2 * (1 + n_patterns + kept.size) + 7 * batch), t_end, dt
 
 
 def _steady_bytes(rotor, batch, revolutions, points_per_rev, ratios):
@@ -164,10 +170,11 @@ def _guard_runup(ns, rotor, batch, what="runup"):
     from . import _validate as v
 
     v.in_range("--max-steps", ns.max_steps, 1, 10**12)
-    steps, nbytes, t_end, w_max = _runup_work(rotor, ns.speed_start, ns.speed_end, ns.alpha, batch)
+    steps, nbytes, t_end, dt = _runup_work(rotor, ns.speed_start, ns.speed_end, ns.alpha, batch)
     if steps > ns.max_steps:
         raise v.ParameterError(
-            f"{what}: {t_end:.4g} s of run-up up to {w_max:.4g} rad/s needs at least {steps:,} time steps, more "
+            f"{what}: {t_end:.4g} s of run-up in steps of {dt:.3g} s needs at least "
+            f"{f'{steps:,}' if steps < 10**12 else f'{t_end / dt:.3g}'} time steps, more "
             f"than --max-steps {ns.max_steps:,}; raise --alpha, lower --speed-end, or raise --max-steps")
     _guard_memory(ns, nbytes, f"{what}: {steps:,} time steps" + (f" for {batch} samples" if batch > 1 else ""))
 
