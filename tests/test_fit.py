@@ -102,21 +102,26 @@ def test_table_flags():
 
 
 @pytest.mark.parametrize("kwargs,name", [
-    (dict(delta=0.0), "delta"),
-    (dict(delta=-1e-5), "delta"),
-    (dict(delta=float("nan")), "delta"),
-    (dict(delta=1e-5, sleeve_outer_radius=0.0125), "sleeve_outer_radius"),
-    (dict(delta=1e-5, shaft_inner_radius=0.02), "shaft_inner_radius"),
-    (dict(delta=1e-5, reading="diameter"), "reading"),
-    (dict(delta=1e-3), "delta"),
+    (dict(delta=0.0), r"^delta must be > 0, got 0.0"),
+    (dict(delta=-1e-5), r"^delta must be > 0, got -1e-05"),
+    (dict(delta=float("nan")), r"^delta must be finite, got nan"),
+    (dict(delta="1e-5"), r"^delta must be a number, got a string"),
+    (dict(delta=1e-5, sleeve_outer_radius=0.0125), r"^sleeve_outer_radius must be > shaft_outer_radius=0.0125"),
+    (dict(delta=1e-5, shaft_inner_radius=0.02), r"^shaft_inner_radius must be < shaft_outer_radius=0.0125, got 0.02"),
+    (dict(delta=1e-5, reading="diameter"), r"^reading must be one of 'radial', 'diametral'; got 'diameter'"),
+    (dict(delta=1e-3), r"^delta must give a radial interference below 1 % of shaft_outer_radius"),
 ])
 def test_bad_fit_input_names_parameter(kwargs, name):
     with pytest.raises(ParameterError, match=name):
         InterferenceFit(**kwargs)
 
 
-@pytest.mark.parametrize("kwargs,name", [(dict(E=0), "E"), (dict(nu=0.5), "nu"), (dict(nu=-1.0), "nu"),
-                                         (dict(rho=-1), "rho")])
+@pytest.mark.parametrize("kwargs,name", [(dict(E=0), r"^E must be > 0, got 0"),
+                                         (dict(nu=0.5), r"^nu must be in \(-1.0, 0.5\), got 0.5"),
+                                         (dict(nu=-1.0), r"^nu must be in \(-1.0, 0.5\), got -1.0"),
+                                         (dict(rho=-1), r"^rho must be > 0, got -1"),
+                                         (dict(E="2e11"), r"^E must be a number, got a string"),
+                                         (dict(rho=True), r"^rho must be a number, got a boolean")])
 def test_bad_material(kwargs, name):
     with pytest.raises(ParameterError, match=name):
         Material(**kwargs)
@@ -124,11 +129,11 @@ def test_bad_material(kwargs, name):
 
 def test_bad_model_options():
     fit = InterferenceFit(delta=1e-5)
-    with pytest.raises(ParameterError, match="model"):
+    with pytest.raises(ParameterError, match=r"^model must be one of 'shaft', .*; got 'diameter'"):
         bending_stiffness(fit, "diameter")
-    with pytest.raises(ParameterError, match="eta"):
+    with pytest.raises(ParameterError, match=r"^eta must be in \[0.0, 1.0\], got 1.5"):
         bending_stiffness(fit, "partial", eta=1.5)
-    with pytest.raises(ParameterError, match="section"):
+    with pytest.raises(ParameterError, match=r"^section must be one of 'pi/64', 'pi/4'; got 'pi/2'"):
         bending_stiffness(fit, "literal", section="pi/2")
-    with pytest.raises(ParameterError, match="units"):
+    with pytest.raises(ParameterError, match=r"^units must be one of 'SI', 'mm-N-MPa'; got 'cgs'"):
         bending_stiffness(fit, "literal", units="cgs")

@@ -31,13 +31,36 @@ def test_interval_runup_json():
     assert d["lambda_max"] >= d["lambda_peak"] >= 0 and d["evaluations"] == 126
 
 
-def test_interval_variants():
-    for extra in (["--variables", "shared"], ["--variables", "stiffness"], ["--grid", "sparse", "--level", "2"],
-                  ["--bounds", "inclusion"]):
-        r = run("interval", "steady", "--uncertainty", "0.2", *extra, "--json")
-        assert r.returncode == 0, (extra, r.stderr)
-    d = json.loads(run("interval", "steady", "--uncertainty", "0.2", "--variables", "shared", "--json").stdout)
-    assert d["evaluations"] == 6  # r = 1: m = 5 points + the nominal
+@pytest.mark.parametrize("extra,kw,evaluations", [
+    (["--variables", "shared"], dict(variables="shared"), 6),  # r = 1: m = 5 points + the nominal
+    (["--variables", "stiffness"], dict(variables="stiffness"), 126),
+    (["--grid", "sparse", "--level", "2"], dict(grid="sparse", level=2), None),
+    (["--bounds", "inclusion"], dict(bounds="inclusion"), 126),
+])
+def test_interval_variants(extra, kw, evaluations):
+    """Each variant reaches the API with its options: same numbers, same solve count, ordered bounds."""
+    from msds.uncertainty import RotorProblem, interval_analysis, sparse_points
+
+    r = run("interval", "steady", "--uncertainty", "0.2", *extra, "--json")
+    assert r.returncode == 0, r.stderr
+    d = json.loads(r.stdout)
+    p = RotorProblem(response="steady", degree=0.2, variables=kw.pop("variables", "fits"))
+    ref = interval_analysis(p, p.r, **kw)
+    if evaluations is None:
+        evaluations = len(sparse_points(3, 2)) + 1
+    assert d["evaluations"] == ref.evaluations == evaluations
+    for key in ("nominal", "lower", "upper"):
+        assert d[key] == pytest.approx(float(getattr(ref, key)), rel=1e-12), key
+    assert d["lambda"] == pytest.approx(ref.lambda_peak, rel=1e-12)
+    assert d["lower"] < d["nominal"] < d["upper"] and d["lambda"] > 0
+    assert d["method"] == ref.method
+
+
+def test_interval_inclusion_is_wider_than_the_scan():
+    scan = json.loads(run("interval", "steady", "--uncertainty", "0.2", "--json").stdout)
+    inc = json.loads(run("interval", "steady", "--uncertainty", "0.2", "--bounds", "inclusion", "--json").stdout)
+    assert inc["nominal"] == scan["nominal"]
+    assert inc["lower"] < scan["lower"] and inc["upper"] > scan["upper"]
 
 
 @pytest.mark.parametrize("args,needle", [

@@ -137,7 +137,7 @@ def test_amb_linearisation_matches_notes():
                                      sensor_gain=1e4, amplifier_gain=0.5, kp=2.0, kd=2e-3)
     assert b.k_eq == pytest.approx(ki * 0.5 * 1e4 * 2.0 - ks, rel=1e-12)
     assert b.c_eq == pytest.approx(1.7e3, rel=0.03)
-    with pytest.raises(ParameterError, match="kp"):
+    with pytest.raises(ParameterError, match=r"AMB 'a': kp=0.9 is too small to overcome the negative stiffness"):
         MagneticBearing.from_physics("a", "s", 0, air_gap=4e-4, pole_area=3e-4, turns=200, bias_current=2.0,
                                      sensor_gain=1e4, amplifier_gain=0.5, kp=0.9, kd=2e-3)
 
@@ -153,6 +153,39 @@ def test_strain_energy_share_limits():
     assert np.all(rigid.shaft_energy_fraction < 0.01) and rigid.mode_type == ("rigid", "rigid")
     bend = modes(assemble(single_shaft(d=0.01, k=1e10, discs=False)), 0.0, n_modes=2)
     assert np.all(bend.shaft_energy_fraction > 0.99) and bend.mode_type == ("bending", "bending")
+
+
+def test_strain_energy_share_uses_the_sleeve_factors(paper_rotor):
+    """With factors, the shafts' strain energy is phi^H (K(f) - K_bearings) phi over phi^H K(f) phi."""
+    f = np.array([4.0, 0.25, 2.0])
+    m = modes(paper_rotor, 300.0, n_modes=8, factors=f)
+    K = paper_rotor.stiffness(f)
+    phi = m.shapes
+    total = np.real(np.einsum("im,ij,jm->m", phi.conj(), K, phi))
+    shaft = np.real(np.einsum("im,ij,jm->m", phi.conj(), K - paper_rotor.K_bearings, phi))
+    np.testing.assert_allclose(m.shaft_energy_fraction, shaft / total, rtol=1e-10)
+    nominal = np.real(np.einsum("im,ij,jm->m", phi.conj(), paper_rotor.K - paper_rotor.K_bearings, phi)) / \
+        np.real(np.einsum("im,ij,jm->m", phi.conj(), paper_rotor.K, phi))
+    assert np.abs(m.shaft_energy_fraction - nominal).max() > 0.01  # the factors matter at this size
+
+
+def test_intershaft_damping_enters_C(paper_model):
+    """The inter-shaft bearing's c joins the two nodes in C exactly as its k does in K (x and y)."""
+    import dataclasses
+
+    b = next(x for x in paper_model.bearings if isinstance(x, ShaftBearing))
+    assert b.c > 0
+    without = dataclasses.replace(paper_model, bearings=tuple(dataclasses.replace(x, c=0.0) if x is b else x
+                                                              for x in paper_model.bearings))
+    r, r0 = assemble(paper_model), assemble(without)
+    dC = r.C - r0.C
+    expected = np.zeros_like(dC)
+    for comp in (0, 1):
+        ia, ib = r.dofs.dof(b.shaft_a, b.node_a, comp), r.dofs.dof(b.shaft_b, b.node_b, comp)
+        expected[ia, ia] = expected[ib, ib] = b.c
+        expected[ia, ib] = expected[ib, ia] = -b.c
+    np.testing.assert_array_equal(dC, expected)
+    np.testing.assert_array_equal(r.K, r0.K)
 
 
 def test_sleeve_factors_scale_the_span_stiffness(paper_rotor):
@@ -202,7 +235,11 @@ def test_mesh_convergence_of_preset(paper_model):
     (lambda: RotorModel((Shaft("s", (0, 1), 0.01), Shaft("s", (0, 1), 0.01))), "unique"),
     (lambda: RotorModel((Shaft("s", (0, 0.5, 1), 0.01),), sleeves=(Sleeve("a", "s", 0, 0.04, 0.005, span=(0, 0.5)),)),
      "outer_radius"),
-    (lambda: ShaftBearing("i", "a", 0, "b", 0, k=-1), "k"),
+    (lambda: ShaftBearing("i", "a", 0, "b", 0, k=-1), r"shaft bearing 'i' k must be > 0, got -1"),
+    (lambda: Disc("d", "s", True, 1.0, 0.0, 0.0), r"disc 'd' node must be an integer, got True"),
+    (lambda: Disc("d", "s", 0, "1.5", 0.0, 0.0), r"disc 'd' mass must be a number, got a string \('1.5'\)"),
+    (lambda: Shaft("s", (0, "1"), 0.01), r"shaft 's' nodes must be a number, got a sequence holding '1'"),
+    (lambda: Sleeve("a", "s", 0, 0.04, 0.03, span=(0, 0.5, 1)), r"sleeve 'a' span must be two axial positions"),
 ])
 def test_bad_models_are_named(build, needle):
     with pytest.raises(ParameterError, match=needle):

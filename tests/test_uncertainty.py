@@ -49,6 +49,24 @@ def test_vertex_method_misses_interior_peak_but_chebyshev_scan_finds_it():
     assert errs[-1] < errs[0]  # converges with the order
 
 
+def test_inclusion_bounds_are_exactly_c0_minus_plus_the_sum_of_the_other_coefficients():
+    """f = -1 + 2 T1(x) - 3 T2(y) + 0.5 T1(x) T1(y) is its own surrogate (order 2): c0 = -1 and
+    sum_{k != 0} |c_k| = 5.5, so the inclusion function is exactly [-6.5, 4.5].  The true range is
+    [-6.5, 4 + 1/96] (f = 2 + 2x - 6y^2 + xy/2): tight below, 0.49 too wide above."""
+    def f(x):
+        t2y = 2 * x[:, 1] ** 2 - 1
+        return -1.0 + 2 * x[:, 0] - 3 * t2y + 0.5 * x[:, 0] * x[:, 1]
+
+    inc = interval_analysis(f, 2, order=2, points=3, bounds="inclusion")
+    assert float(inc.lower) == pytest.approx(-6.5, abs=1e-12)
+    assert float(inc.upper) == pytest.approx(4.5, abs=1e-12)
+    lo, hi = fit(f(collocation_points(2, 3)), 2, 2, 3).inclusion_bounds()
+    assert (float(lo), float(hi)) == pytest.approx((-6.5, 4.5), abs=1e-12)
+    scan = interval_analysis(f, 2, order=2, points=3)
+    assert float(scan.lower) == pytest.approx(-6.5, abs=1e-12)
+    assert 4.0 < float(scan.upper) <= 4 + 1 / 96 + 1e-12
+
+
 def test_inclusion_function_encloses_the_surrogate():
     f = lambda x: np.exp(0.7 * x[:, 0]) * np.cos(2 * x[:, 1])  # noqa: E731
     scan = interval_analysis(f, 2, order=6, points=7)
@@ -74,6 +92,16 @@ def test_lambda_definition():
     assert pk == pytest.approx(0.15)
 
 
+def test_lambda_uses_both_deviations():
+    """Eq. (22): Delta Z = max(Z^c - lower, upper - Z^c), pointwise and at the peak: here the lower one wins."""
+    nominal, lower, upper = np.array([1.0, 4.0, 2.0]), np.array([0.7, 3.0, 1.9]), np.array([1.1, 4.2, 2.5])
+    pw, pk = lambda_metrics(nominal, lower, upper)
+    np.testing.assert_allclose(pw, [0.3, 0.25, 0.25], rtol=1e-14)
+    assert pk == pytest.approx((4.0 - 3.0) / 4.0, rel=1e-14)  # peaks 4.0, 3.0, 4.2: the lower deviation is larger
+    _, pk_up = lambda_metrics(nominal, nominal - 0.01, upper + 1.0)
+    assert pk_up == pytest.approx((5.2 - 4.0) / 4.0, rel=1e-14)  # ... and here the upper one
+
+
 def test_uncertain_interval():
     i = uncertain(1.5e-5, 0.6)
     assert (i.lower, i.upper) == pytest.approx((0.6e-5, 2.4e-5))
@@ -83,7 +111,7 @@ def test_uncertain_interval():
 
 
 def test_points_must_exceed_order():
-    with pytest.raises(ParameterError, match="m"):
+    with pytest.raises(ParameterError, match=r"points \(m\) must be >= order \+ 1 = 5, got 4"):
         interval_analysis(peaked, 2, order=4, points=4)
 
 
@@ -126,9 +154,16 @@ def test_lambda_independent_of_eccentricity(steady_problem):
 
 
 def test_consistent_model_barely_moves(steady_problem):
+    """The contracted model changes K_i by 0.2 %: lambda is small but not zero.  Here the amplitude is
+    monotone in each fit, so lambda equals the largest relative change at the box's vertices, computed on the
+    full model (an independent number)."""
     import dataclasses
-    res = interval_analysis(dataclasses.replace(steady_problem, stiffness_model="contracted"), 3)
-    assert res.lambda_peak < 0.002
+    p = dataclasses.replace(steady_problem, stiffness_model="contracted")
+    res = interval_analysis(p, 3)
+    z0 = p(np.zeros((1, 3)))[0]
+    at_vertices = np.abs(p(vertices(3)) - z0).max() / z0
+    assert res.lambda_peak == pytest.approx(at_vertices, rel=1e-6)
+    assert 1e-4 < res.lambda_peak < 0.002
 
 
 def test_process_pool_gives_identical_results(steady_problem):
