@@ -121,6 +121,7 @@ class AssembledRotor:
         """Stiffness for sleeve factors of shape ``(..., n_sleeves)``; returns ``(..., n, n)``."""
         if factors is None:
             return self.K
+        v.finite("factors", factors)
         f = np.asarray(factors, dtype=float)
         if f.shape[-1:] != (len(self.sleeve_names),):
             raise v.ParameterError(

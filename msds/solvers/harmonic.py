@@ -123,8 +123,8 @@ def harmonic_response(rotor: AssembledRotor, speeds, unbalances, factors=None):
         frequencies (n_speeds,) and ``Q`` the amplitudes of shape
         ``(..., n_speeds, n_dof)`` (complex, m).
     """
+    v.nonnegative("speeds", speeds)
     w = np.atleast_1d(np.asarray(speeds, dtype=float))
-    v.nonnegative("speeds", w)
     K = rotor.stiffness(factors)[..., None, :, :]  # (..., 1, n, n)
     Gs = rotor.gyroscopic(1.0)
     out = {}
