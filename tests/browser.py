@@ -3,13 +3,38 @@
 import contextlib
 import functools
 import http.server
+import importlib.util
+import os
 import shutil
 import threading
+
+import pytest
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 #: Flags for a root, offline, headless Chromium (no background traffic to the outside).
 FLAGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
          "--disable-component-update", "--disable-sync", "--disable-default-apps", "--disable-extensions"]
+
+
+def unavailable(*modules):
+    """Why the browser tests cannot run here, or None."""
+    for m in modules:
+        if importlib.util.find_spec(m) is None:
+            return f"the Python package {m!r} is not installed"
+    if CHROMIUM is None:
+        return "Debian's chromium is not installed (scripts/browser.sh installs it when run as root)"
+    return None
+
+
+def require(*modules):
+    """Skip when a browser test cannot run here, except under CI (``CI`` set): there it fails with the reason,
+    because these are the only tests that build the book and serve the dashboard."""
+    why = unavailable(*modules)
+    if why is None:
+        return
+    if os.environ.get("CI"):
+        pytest.fail(f"CI is set and {why}: the browser tests must run in CI", pytrace=False)
+    pytest.skip(why)
 
 
 @contextlib.contextmanager

@@ -11,15 +11,14 @@ from pathlib import Path
 
 import pytest
 
-from browser import CHROMIUM, browser, serve
+from browser import browser, require, serve
 
 ROOT = Path(__file__).resolve().parent.parent
-pytest.importorskip("playwright")
-pytestmark = pytest.mark.skipif(CHROMIUM is None, reason="Debian's chromium is not installed (scripts/browser.sh)")
 
 
 @pytest.fixture(scope="session")
 def book_html():
+    require("playwright")  # before the 3-minute build: skips here, fails under CI
     given = os.environ.get("MSDS_BOOK_HTML")
     if given:
         return Path(given)

@@ -11,12 +11,9 @@ from pathlib import Path
 
 import pytest
 
-from browser import CHROMIUM, browser
+from browser import browser, require
 
 ROOT = Path(__file__).resolve().parent.parent
-pytest.importorskip("playwright")
-pytest.importorskip("voila")
-pytestmark = pytest.mark.skipif(CHROMIUM is None, reason="Debian's chromium is not installed (scripts/browser.sh)")
 
 
 def _free_port():
@@ -27,6 +24,7 @@ def _free_port():
 
 @pytest.fixture(scope="module")
 def dashboard():
+    require("playwright", "voila")  # skips here, fails under CI
     port = _free_port()
     env = {k: v for k, v in os.environ.items() if k != "MPLBACKEND"}
     voila = Path(sys.executable).parent / "voila"

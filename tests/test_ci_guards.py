@@ -1,0 +1,39 @@
+"""CI cannot pass without the browser tests: scripts/browser.sh fails, and the tests fail rather than skip."""
+
+import os
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+import browser
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def test_missing_chromium_skips_locally_and_fails_under_ci(monkeypatch):
+    monkeypatch.setattr(browser, "CHROMIUM", None)
+    monkeypatch.delenv("CI", raising=False)
+    with pytest.raises(pytest.skip.Exception, match="Debian's chromium is not installed"):
+        browser.require("pytest")
+    monkeypatch.setenv("CI", "true")
+    with pytest.raises(pytest.fail.Exception, match="CI is set and Debian's chromium is not installed"):
+        browser.require("pytest")
+    monkeypatch.setattr(browser, "CHROMIUM", "/usr/bin/chromium")
+    with pytest.raises(pytest.fail.Exception, match="the Python package 'no_such_package' is not installed"):
+        browser.require("no_such_package")
+    assert browser.require("pytest") is None
+
+
+@pytest.mark.parametrize("ci,status", [("true", 1), (None, 0)])
+def test_browser_script_without_chromium_or_apt(ci, status):
+    """With neither chromium nor apt-get on PATH the script cannot install: it says why, and fails under CI."""
+    env = {"PATH": "/nonexistent", "HOME": os.environ.get("HOME", "/")}
+    if ci:
+        env["CI"] = ci
+    r = subprocess.run([shutil.which("bash"), str(ROOT / "scripts" / "browser.sh")], env=env, capture_output=True,
+                       text=True)
+    assert r.returncode == status, r.stderr
+    assert "chromium not found and cannot be installed here" in r.stderr
+    assert ("CI needs the browser tests" in r.stderr) == bool(ci)
