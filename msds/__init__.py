@@ -22,7 +22,8 @@ _NAMES = {
     "stiffness_table": "msds.fit", "STIFFNESS_MODELS": "msds.fit",
     "ParameterError": "msds._validate",
     # model building
-    "paper_model": "msds.presets.paper_rotor", "load_model": "msds.model_file", "dump_model": "msds.model_file",
+    "paper_model": "msds.presets.paper_rotor", "load_model": "msds.model_file", "loads_model": "msds.model_file",
+    "dump_model": "msds.model_file",
     "assemble": "msds.fe", "AssembledRotor": "msds.fe",
     # solvers
     "modes": "msds.solvers", "campbell": "msds.solvers", "critical_speeds": "msds.solvers",
