@@ -12,22 +12,33 @@ import browser
 ROOT = Path(__file__).resolve().parent.parent
 
 
+def _outcome(*modules):
+    """What browser.require decides, caught here (a skip raised inside a test would skip this test)."""
+    try:
+        browser.require(*modules)
+    except pytest.fail.Exception as exc:
+        return "fail", str(exc)
+    except pytest.skip.Exception as exc:
+        return "skip", str(exc)
+    return "run", ""
+
+
 def test_missing_chromium_skips_locally_and_fails_under_ci(monkeypatch):
     monkeypatch.setattr(browser, "CHROMIUM", None)
     monkeypatch.delenv("CI", raising=False)
-    with pytest.raises(pytest.skip.Exception, match="Debian's chromium is not installed"):
-        browser.require("pytest")
+    kind, msg = _outcome("pytest")
+    assert kind == "skip" and "Debian's chromium is not installed" in msg
     monkeypatch.setenv("CI", "true")
-    with pytest.raises(pytest.fail.Exception, match="CI is set and Debian's chromium is not installed"):
-        browser.require("pytest")
+    kind, msg = _outcome("pytest")
+    assert kind == "fail" and "CI is set and Debian's chromium is not installed" in msg
     monkeypatch.setattr(browser, "CHROMIUM", "/usr/bin/chromium")
-    with pytest.raises(pytest.fail.Exception, match="the Python package 'no_such_package' is not installed"):
-        browser.require("no_such_package")
-    assert browser.require("pytest") is None
+    kind, msg = _outcome("no_such_package")
+    assert kind == "fail" and "the Python package 'no_such_package' is not installed" in msg
+    assert _outcome("pytest") == ("run", "")
 
 
 @pytest.mark.parametrize("ci,status", [("true", 1), (None, 0)])
-def test_browser_script_without_chromium_or_apt(ci, status):
+def test_chromium_setup_script_without_chromium_or_apt(ci, status):
     """With neither chromium nor apt-get on PATH the script cannot install: it says why, and fails under CI."""
     env = {"PATH": "/nonexistent", "HOME": os.environ.get("HOME", "/")}
     if ci:

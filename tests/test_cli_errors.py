@@ -130,6 +130,20 @@ def test_a_real_process_prints_one_line_and_no_warning(tmp_path):
                        "--sleeve-outer-radius")
 
 
+def test_warnings_are_errors_inside_a_command_even_outside_pytest():
+    """pytest turns RuntimeWarnings into errors itself (pyproject.toml); a plain interpreter does not, so the
+    command's own filter is checked in one."""
+    import subprocess
+    import sys
+
+    code = ("import warnings, numpy as np, msds.cli as c\n"
+            "c._run_stiffness = lambda ns: (warnings.warn('lost precision', RuntimeWarning), np.float64(1e300) * 1e300)\n"
+            "raise SystemExit(c.main(['stiffness', '--delta', '1e-5']))\n")
+    r = subprocess.run([sys.executable, "-W", "default", "-c", code], capture_output=True, text=True)
+    assert r.returncode == 2 and r.stdout == "", r.stderr
+    assert r.stderr.count("\n") == 1 and "lost precision" in r.stderr and "Warning" not in r.stderr.split(":")[0]
+
+
 def test_floating_point_trouble_is_an_error_not_a_warning(capsys, monkeypatch):
     """Inside a command NumPy's warnings are errors: an overflow ends as the one line, with the command line."""
     import msds.cli as cli
