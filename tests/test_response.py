@@ -267,3 +267,16 @@ def test_envelope_window_spans_the_beat(paper_rotor, ub):
     np.testing.assert_allclose(a[3:-3], ss.amplitude, rtol=0.001)
     _, one = envelope(tr, n_points=40, revolutions=1)
     assert one.min() < 0.9 * ss.amplitude  # the beat is real: one revolution is not enough
+
+
+@pytest.mark.parametrize("unbalances,needle", [
+    ("disc1", r"unbalances must be a sequence of Unbalance \(see unbalance_set\), got 'disc1'"),
+    ([1, 2], r"unbalances must hold Unbalance objects \(see unbalance_set\), got 1"),
+    (Unbalance("disc1", 1.0, 1e-5), r"unbalances must be a sequence of Unbalance"),
+])
+def test_unbalances_of_the_wrong_type_are_named(paper_rotor, unbalances, needle):
+    with pytest.raises(ParameterError, match=needle):
+        steady_state(paper_rotor, 500.0, unbalances)
+    with pytest.raises(ParameterError, match=r"unbalance disc must be a non-empty string, got 3"):
+        Unbalance(3, 1.0, 1e-5)
+    assert len(unbalance_set(paper_rotor, "disc1", 1e-5)) == 1  # one name, not four letters

@@ -50,6 +50,7 @@ class Unbalance:
     phase: float = 0.0
 
     def __post_init__(self):
+        v.text("unbalance disc", self.disc)
         v.nonnegative(f"unbalance mass on {self.disc!r}", self.mass)
         v.nonnegative("eccentricity", self.eccentricity)
         v.finite("phase", self.phase)
@@ -72,6 +73,8 @@ def unbalance_set(rotor: AssembledRotor, discs, eccentricity, phases=None):
         rad; default all 0 (in phase).
     """
     v.nonnegative("eccentricity", eccentricity)
+    if isinstance(discs, str):  # one name, not its letters
+        discs = (discs,)
     discs = tuple(discs)
     phases = (0.0,) * len(discs) if phases is None else tuple(phases)
     if len(phases) != len(discs):
@@ -95,8 +98,12 @@ def unbalance_loads(rotor, unbalances):
     at constant speed the complex amplitude on ``x = Re(X exp(i Omega t))`` is ``Omega^2 (a_x - i a_y)``.
     """
     names = rotor.dofs.shaft_names
+    if isinstance(unbalances, (str, Unbalance)) or not hasattr(unbalances, "__iter__"):
+        raise v.ParameterError(f"unbalances must be a sequence of Unbalance (see unbalance_set), got {unbalances!r}")
     per = {}
     for u in unbalances:
+        if not isinstance(u, Unbalance):
+            raise v.ParameterError(f"unbalances must hold Unbalance objects (see unbalance_set), got {u!r}")
         s = names.index(_shaft_of_disc(rotor, u.disc))
         ax, ay = per.setdefault(s, (np.zeros(rotor.n_dof, complex), np.zeros(rotor.n_dof, complex)))
         ix, iy = rotor.disc_dofs[rotor.disc_index(u.disc)]
