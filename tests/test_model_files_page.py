@@ -49,3 +49,27 @@ def test_every_bearing_key_in_its_table(kind):
     section = PAGE.split(f'`kind = "{kind}"`', 1)[1].split("`kind = ", 1)[0].split("### ", 1)[0]
     keys = {k for ks in groups for k in ks} - {"kind"}
     assert sorted(k for k in keys if f"`{k}`" not in section) == []
+
+
+def test_commands_on_the_textbook_file(tmp_path):
+    """model, modes, steady and runup on the page's file (a model without the paper's names)."""
+    import json
+
+    from cli_helpers import run
+
+    p = tmp_path / "textbook.toml"
+    p.write_text(_textbook())
+    d = json.loads(run("model", "--model", str(p), "--json").stdout)
+    assert d["n_dof"] == 28 and d["speed_ratios"] == {"shaft": 1.0} and [x["name"] for x in d["discs"]] == \
+        ["disc1", "disc2"]
+    m = json.loads(run("modes", "--model", str(p), "--speeds", "0:400:5", "--n-modes", "6", "--json").stdout)
+    ross = [86.65811435, 86.65811435, 274.31285391, 274.31285391, 716.78631221, 716.78631221]
+    np.testing.assert_allclose(m["speeds"][0]["natural_frequencies"], ross, rtol=0.005)
+    s = json.loads(run("steady", "--model", str(p), "--speed", "300", "--disc", "disc2", "--json").stdout)
+    rotor = msds.assemble(msds.loads_model(_textbook()))
+    api = msds.steady_state(rotor, 300.0, msds.unbalance_set(rotor, ("disc1", "disc2"), 2e-5), disc="disc2")
+    assert s["disc"] == "disc2" and s["amplitude"] == pytest.approx(float(api.amplitude), rel=1e-12)
+    r = json.loads(run("runup", "--model", str(p), "--speed-end", "200", "--points", "40", "--json").stdout)
+    assert r["disc"] == "disc1" and r["excitation_ratios"] == [1.0] and len(r["amplitude"]) == 40
+    res = msds.runup(rotor, msds.unbalance_set(rotor, ("disc1", "disc2"), 2e-5), speed_end=200.0, disc="disc1")
+    np.testing.assert_allclose(r["amplitude"], msds.envelope(res, n_points=40, revolutions=1)[1], rtol=1e-12)
