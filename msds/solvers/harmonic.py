@@ -155,14 +155,14 @@ def _period(ratios, max_denominator, max_revolutions, n_periods_irrational):
     for r in rs:
         v.positive("speed ratio", r)
     if not rs:
-        return 1.0, True
+        return 1, True
     fracs = [Fraction(r).limit_denominator(max_denominator) for r in rs]
     if any(abs(float(f) - r) > 1e-9 * r for f, r in zip(fracs, rs)):
-        return float(n_periods_irrational), False
+        return n_periods_irrational, False
     n = Fraction(lcm(*(f.denominator for f in fracs)), gcd(*(f.numerator for f in fracs)))
     if n > max_revolutions:
-        return float(n_periods_irrational), False
-    return float(n), True
+        return n_periods_irrational, False
+    return (int(n) if n.denominator == 1 else float(n)), True
 
 
 def common_period(ratios, *, max_denominator=20, max_revolutions=400, n_periods_irrational=40):
@@ -183,8 +183,8 @@ def common_period(ratios, *, max_denominator=20, max_revolutions=400, n_periods_
 
     Returns
     -------
-    float
-        Revolutions of the reference speed (may be fractional).
+    int or float
+        Revolutions of the reference speed: an int when whole, else a float (e.g. 0.5).
     """
     return _period(ratios, max_denominator, max_revolutions, n_periods_irrational)[0]
 
