@@ -271,7 +271,8 @@ def loads_model(text, source="<string>"):
         sleeves.append(t.build(Sleeve, "", t.string("name"), *at(t), t.number("length"), t.number("outer_radius"),
                                t.material(), t.number("interference"), t.numbers("span", length=2)))
     bearings = []
-    every_bearing_key = tuple(dict.fromkeys(k for ks in (_AMB_EQ, _AMB_PHYS, _LINEAR, _INTERSHAFT) for g in ks for k in g))
+    every_bearing_key = tuple(dict.fromkeys(k for ks in (_AMB_EQ, _AMB_PHYS, _LINEAR, _INTERSHAFT)
+                                            for g in ks for k in g))
     for t in _tables(source, d, "bearing"):
         kind = t.t.get("kind")
         if kind is None:  # a misspelt "kind" is reported as that, with the suggestion
