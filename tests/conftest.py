@@ -46,6 +46,9 @@ def book_html(request):
     import subprocess
     from pathlib import Path
 
+    from browser import require
+
+    require("playwright")  # before the 3-minute build: skips here, fails under CI
     root = Path(__file__).resolve().parent.parent
     reporter = request.config.pluginmanager.get_plugin("terminalreporter")
     capture = request.config.pluginmanager.get_plugin("capturemanager")

@@ -25,11 +25,9 @@ from urllib.parse import unquote, urlparse
 
 import pytest
 
-from browser import CHROMIUM, browser, serve
+from browser import browser, require, serve
 
 ROOT = Path(__file__).resolve().parent.parent
-pytest.importorskip("playwright")
-pytestmark = pytest.mark.skipif(CHROMIUM is None, reason="Debian's chromium is not installed (scripts/browser.sh)")
 
 #: Viewports: a laptop and a phone (CSS px).
 VIEWPORTS = {"laptop": (1280, 800), "phone": (390, 844)}

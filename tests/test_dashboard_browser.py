@@ -10,16 +10,14 @@ from pathlib import Path
 
 import pytest
 
-from browser import CHROMIUM, browser, free_port
+from browser import browser, free_port, require
 
 ROOT = Path(__file__).resolve().parent.parent
-pytest.importorskip("playwright")
-pytest.importorskip("voila")
-pytestmark = pytest.mark.skipif(CHROMIUM is None, reason="Debian's chromium is not installed (scripts/browser.sh)")
 
 
 @pytest.fixture(scope="module")
 def dashboard():
+    require("playwright", "voila")  # skips here, fails under CI
     port = free_port()
     env = {k: v for k, v in os.environ.items() if k != "MPLBACKEND"}
     voila = Path(sys.executable).parent / "voila"

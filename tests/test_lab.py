@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from browser import CHROMIUM, browser, free_port
+from browser import browser, free_port, require
 
 ROOT = Path(__file__).resolve().parent.parent
 pytest.importorskip("jupyterlab")
@@ -70,8 +70,8 @@ def test_lab_serves_the_notebooks_and_starts_a_kernel(lab):
                                                       method="DELETE"), timeout=30)
 
 
-@pytest.mark.skipif(CHROMIUM is None, reason="Debian's chromium is not installed (scripts/browser.sh)")
 def test_lab_opens_a_notebook_offline(lab):
+    require("playwright")  # skips here, fails under CI
     base, token = lab
     with browser() as b:
         page = b.new_page()

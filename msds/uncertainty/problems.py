@@ -66,8 +66,8 @@ class RotorProblem:
         are passed on (e.g. ``(("section", "pi/4"),)``); with the default model, the preset's options.
     unbalance : tuple of str
         Unbalanced discs (each disc's own mass at ``eccentricity``, m).
-    disc : str
-        Output disc.
+    disc : str, optional
+        Output disc (default: the preset's first disc).
     speed_ratio : float
     alpha, speed_start, speed_end : run-up settings (rad/s^2, rad/s, rad/s)
     revolutions : float
@@ -95,7 +95,7 @@ class RotorProblem:
     target: str = "envelope"
     revolutions: float = 1.0
     n_modes: int = N_MODES
-    disc: str = "disc1"
+    disc: str = None
     speed: float = 580.0
     overrides: tuple = field(default=())
 
