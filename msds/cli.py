@@ -147,15 +147,22 @@ def _runup_work(rotor, speed_start, speed_end, alpha, batch, n_modes=None, facto
     """
     from .solvers.runup import N_MODES, reduce, time_grid
 
+    from .solvers.runup import ETD_STEPS_PER_PERIOD
+
     t_end = (speed_end - speed_start) / alpha
     w_max = max(speed_end * max(float(rotor.speed_ratios.max()), 1.0), 1.0)
-    if t_end * w_max > 2 * math.pi * 4 * MAX_STEPS * 100:  # hopeless: do not even build the step
-        return 10**18, math.inf, t_end, t_end / 10**18
+    # A lower bound first (the step is at most the forcing's): a hopeless request is refused at once.
+    dt = 2 * math.pi / (w_max * ETD_STEPS_PER_PERIOD)
+    if t_end / dt > 10 * MAX_STEPS:
+        steps = int(min(math.ceil(t_end / dt), 10**18))
+        return steps, 8.0 * steps * (2 + 3 * batch), t_end, dt
     red = reduce(rotor, max_frequency=0.0, n_modes=N_MODES if n_modes is None else n_modes)
     dt, steps = time_grid(red, speed_start=speed_start, alpha=alpha, t_end=t_end, factors=factors)
     n_patterns = 4 * rotor.speed_ratios.size
     r = red.basis.shape[1]
-    return steps, 8.0 * steps * (2 * (1 + n_patterns + r) + 3 * batch), t_end, dt
+    # Per step: the modal forcing and load history (shared) and, per sample, the march's trace and
+    # its contiguous copies (x, y) and the radius the envelope takes: about 5 doubles per sample.
+    return steps, 8.0 * steps * (2 * (1 + n_patterns + r) + 5 * batch), t_end, dt
 
 
 def _steady_bytes(rotor, batch, revolutions, points_per_rev, ratios):
@@ -173,7 +180,7 @@ def _guard_runup(ns, rotor, batch, what="runup", *, n_modes=None, factors=None):
     steps, nbytes, t_end, dt = _runup_work(rotor, ns.speed_start, ns.speed_end, ns.alpha, batch, n_modes, factors)
     if steps > ns.max_steps:
         raise v.ParameterError(
-            f"{what}: {t_end:.4g} s of run-up in steps of {dt:.3g} s needs "
+            f"{what}: {t_end:.4g} s of run-up in steps of {dt:.3g} s needs at least "
             f"{f'{steps:,}' if steps < 10**12 else f'{t_end / dt:.3g}'} time steps, more "
             f"than --max-steps {ns.max_steps:,}; raise --alpha, lower --speed-end, or raise --max-steps")
     _guard_memory(ns, nbytes, f"{what}: {steps:,} time steps" + (f" for {batch} samples" if batch > 1 else ""))
@@ -851,9 +858,9 @@ def _run_interval(ns):
         # One batch of run-ups gives every reading of Eq. (17): the envelope, x(t) and the peak itself.
         from .uncertainty import runup_bands
 
-        bands = runup_bands(prob, order=ns.order)
+        bands = runup_bands(prob, order=ns.order, targets=tuple(dict.fromkeys(("peak", ns.target))))
         res = bands[ns.target]
-        by_target = {k: bands[k].alternatives[ns.bounds]["lambda_peak"] for k in ("peak", "envelope", "trace")}
+        by_target = {k: bands[k].alternatives[ns.bounds]["lambda_peak"] for k in bands if k in ("peak", ns.target)}
         if ns.bounds != "scan":
             res = _with_bounds(res, ns.bounds)
     else:

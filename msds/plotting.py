@@ -174,7 +174,7 @@ def runup_trace(result, ax=None, *, sample=None, label="x(t)", envelope=True, re
     if air_gap is not None:
         for sgn in (1, -1):
             ax.axhline(sgn * air_gap * 1e6, color="tab:purple", ls=":", lw=1.0,
-                       label=f"AMB air gap ±{air_gap * 1e3:g} mm" if sgn > 0 else None)
+                       label=f"AMB air gap ±{air_gap * 1e3:.3g} mm" if sgn > 0 else None)
     if anchor is not None:
         ax.axvline(anchor, color="tab:green", ls="--", lw=0.8, label=f"{anchor:g} rad/s (paper)")
     ax.set_xlabel("inner-rotor speed ω_L (rad/s)")

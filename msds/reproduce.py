@@ -287,9 +287,12 @@ def rows(d):
         out.append(_row(key, lam9, _lambda_verdict(lam9, next(p for p in PAPER if p[0] == key)[3]), reading,
                         "steady state at 580 rad/s, discs 1-3"))
     wins = [d["fig9"][k]["window"] for k in FIG9]
+    beats = [1.0 / (ru - 1.0) for ru in FIG9.values()]
     dec = bool(np.all(np.diff(wins) < 0))
-    out.append(_row("fig9_period", f"common period: {', '.join(str(w) for w in wins)} inner revolutions",
-                    "agrees" if dec else "differs: r_u = 6/5, 7/5, 8/5 all repeat after 5 inner revolutions", reading))
+    out.append(_row("fig9_period", f"common period {', '.join(str(w) for w in wins)} inner revolutions; beat "
+                    f"{', '.join(f'{b:.2f}' for b in beats)}",
+                    "agrees" if dec else "agrees for the beat 1/(r_u - 1), the ring's lobes; the orbit's exact period "
+                    "is 5 inner revolutions for all three (6/5, 7/5, 8/5)", reading))
     return out
 
 

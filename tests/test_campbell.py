@@ -143,7 +143,9 @@ def test_paper_preset_matches_the_reference_solver(paper_rotor):
     new = campbell(paper_rotor, speeds, n_modes=12)
     old = reference_campbell(paper_rotor, speeds, n_modes=12)
     np.testing.assert_allclose(new.frequencies, old["frequencies"], rtol=1e-9)
-    np.testing.assert_allclose(new.damping_ratios, old["damping_ratios"], rtol=1e-7, atol=1e-12)
+    # The damping ratio -Re(lambda)/|lambda| inherits the eigenvalues' absolute error (about 1e-9 of |lambda|
+    # here), so lightly damped modes (zeta ~ 1e-4) agree to an absolute 1e-9, not to a relative 1e-7.
+    np.testing.assert_allclose(new.damping_ratios, old["damping_ratios"], rtol=1e-7, atol=1e-9)
     np.testing.assert_allclose(new.shaft_energy_fraction, old["shaft_energy_fraction"], atol=1e-9)
     assert (new.whirl == old["whirl"]).all() and (new.mode_type == old["mode_type"]).all()
     for w in (0.0, 580.0):

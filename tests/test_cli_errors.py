@@ -8,6 +8,8 @@ Most probes run ``msds.cli.main`` in-process (a subprocess costs a second of imp
 import json
 import math
 
+import re
+
 import numpy as np
 import pytest
 
@@ -28,7 +30,8 @@ def files(tmp_path_factory, paper_model):
     (d / "deep.toml").write_text("a = " + "[" * 3000 + "]" * 3000 + "\n")
     (d / "typo.toml").write_text(text.replace("mass =", "mas =", 1))
     (d / "string.toml").write_text(text.replace("mass = ", "mass = 'a' #", 1))
-    (d / "bool.toml").write_text(text.replace("node = 1\n", "node = true\n", 1))
+    head, first_disc = text.split("[[disc]]", 1)  # disc[0]'s node index becomes a boolean
+    (d / "bool.toml").write_text(head + "[[disc]]" + re.sub(r"node = \d+\n", "node = true\n", first_disc, count=1))
     (d / "ones.toml").write_text(dump_model(paper_model.with_speed_ratio(1.0)))
     (d / "one.toml").write_text(single_shaft_toml())
     (d / "big.toml").write_text(single_shaft_toml().replace("[0.0, 0.25, 0.5, 0.75, 1.0]",
@@ -70,10 +73,10 @@ PROBES = [
     ("steady --speed 200 --delta 1", "--delta (m) must be in (0.0, 0.01], got 1.0"),
     ("runup --alpha 1e300", "--alpha (rad/s^2) must be in (0.0, 1000000.0], got 1e+300"),
     ("runup --speed-end 1e300", "--speed-end (rad/s) must be in [0.0, 100000.0], got 1e+300"),
-    ("runup --alpha 1e-3", "runup: 1.5e+06 s of run-up in steps of 0.000175 s needs at least 8,594,366,927 time steps, "
+    ("runup --alpha 1e-3", "runup: 1.5e+06 s of run-up in steps of 0.000291 s needs at least 5,156,620,157 time steps, "
                            "more than --max-steps 1,000,000; raise --alpha, lower --speed-end, or raise --max-steps"),
-    ("runup --max-memory 0.001", "runup: 17,189 time steps needs about 0.00"),
-    ("runup --subdivide 64", f"--subdivide 64: the model would have 1800 DOFs, more than the {MAX_DOFS}"),
+    ("runup --max-memory 0.001", "runup: 16,117 time steps needs about 0.01"),
+    ("runup --subdivide 64", f"--subdivide 64: the model would have 2568 DOFs, more than the {MAX_DOFS}"),
     ("runup --subdivide 65", "--subdivide must be in [1, 64], got 65"),
     ("runup --model {d}/one.toml --delta 1e-5", "--delta: the model has no AMB sleeves"),
     # interval
@@ -83,8 +86,8 @@ PROBES = [
                                                      "more than --max-solves 2000"),
     ("interval steady --uncertainty 0.5 --max-solves 100", "the study needs 126 deterministic solves (5^3 + 1)"),
     ("interval steady --uncertainty 0.5 --grid sparse --level 6 --max-solves 100", "(level 6 in 3 variables)"),
-    ("interval runup --uncertainty 0.5 --order 8 --speed-end 5000", "interval runup: 190,986 time steps for 730 "
-                                                                    "samples needs about 7.35 GiB, more than --max-memory 2 GiB"),
+    ("interval runup --uncertainty 0.5 --order 8 --speed-end 5000", "interval runup: 114,592 time steps for 730 "
+                                                                    "samples needs about 3.19 GiB, more than --max-memory 2 GiB"),
     ("interval steady --uncertainty 0.5 --speed-ratio 1e300", "--speed-ratio must be in (0.0, 100.0], got 1e+300"),
     ("interval steady --uncertainty 0.5 --eccentricity 0", "--eccentricity (m) must be in (0.0, 1.0], got 0.0"),
     ("interval steady --uncertainty 0.5 --disc nope", "--disc: unknown disc 'nope'"),
@@ -209,18 +212,19 @@ def test_json_never_holds_nan_or_infinity(payload, path, capsys):
 
 
 def test_work_guards_report_their_estimate():
-    """The run-up estimate is a lower bound that the paper case meets exactly (17,189 steps)."""
+    """The run-up estimate is the solver's own step rule: the paper case's steps, exactly as the run takes them."""
     from msds.cli import _runup_work
     from msds.fe import assemble
-    from msds.presets.paper_rotor import paper_model
+    from msds.presets.paper_rotor import paper_model, paper_stiffness
 
-    rotor = assemble(paper_model())
+    rotor = assemble(paper_model(), **paper_stiffness())
     steps, nbytes, t_end, dt = _runup_work(rotor, 0.0, 1500.0, 500.0, 1)
-    assert steps == 17189 and t_end == 3.0 and dt == pytest.approx(2 * math.pi / (1800 * 20))
+    assert t_end == 3.0 and dt == pytest.approx(t_end / steps, rel=1e-12)
+    assert dt <= 2 * math.pi / (1800 * 12) * (1 + 1e-12)  # at least 12 steps per period of the top frequency
     assert 1e6 < nbytes < 1e8
-    assert _runup_work(rotor, 0.0, 1500.0, 500.0, 101)[1] - nbytes == 8.0 * steps * 7 * 100  # each sample's history
+    assert _runup_work(rotor, 0.0, 1500.0, 500.0, 101)[1] - nbytes == 8.0 * steps * 5 * 100  # each sample's history
     r = json.loads(run("runup", "--json").stdout)
-    assert r["dt"] == pytest.approx(3.0 / 17189, rel=1e-12)  # the solver took exactly the estimated steps
+    assert r["steps"] == steps and r["dt"] == pytest.approx(dt, rel=1e-12)  # the solver took the estimated steps
     from msds.uncertainty import n_evaluations, sparse_points
 
     assert n_evaluations(3, order=20) == 9262 and n_evaluations(1, order=4) == 6

@@ -28,7 +28,8 @@ from .. import _validate as v
 from ..parameters import Disc, Material, MagneticBearing, RotorModel, Shaft, ShaftBearing, Sleeve
 from . import load_preset
 
-__all__ = ["paper_model", "paper_stiffness", "PAPER_NODES", "AMB_PHYSICS_KEYS"]
+__all__ = ["paper_model", "paper_stiffness", "paper_nodes", "PAPER_NODES", "PAPER_NODES_END", "PAPER_NODES_ELEMENT",
+           "AMB_PHYSICS_KEYS"]
 
 #: Default shortest element the layout may create, m (the register's ``min_element_length`` rules).
 MIN_ELEMENT = 0.02
@@ -38,6 +39,9 @@ PAPER_NODES = {1: ("inner", 1), 2: ("inner", 3), 3: ("inner", 4), 4: ("inner", 5
                6: ("outer", 4), 7: ("outer", 2), 8: ("outer", 1), 9: ("outer", 0)}
 PAPER_NODES_END = {1: ("inner", 0), 2: ("inner", 2), 3: ("inner", 3), 4: ("inner", 4), 5: ("inner", 6),
                    6: ("outer", 4), 7: ("outer", 2), 8: ("outer", 1), 9: ("outer", 0)}
+#: The same for ``sleeve_span = "element"``: the paper's nine nodes and nothing else.
+PAPER_NODES_ELEMENT = {1: ("inner", 0), 2: ("inner", 1), 3: ("inner", 2), 4: ("inner", 3), 5: ("inner", 4),
+                       6: ("outer", 3), 7: ("outer", 2), 8: ("outer", 1), 9: ("outer", 0)}
 
 #: Register names of the AMB physics, in the order of :meth:`MagneticBearing.from_physics`.
 AMB_PHYSICS_KEYS = {"air_gap": "amb_air_gap", "pole_area": "amb_pole_area", "turns": "amb_turns",
@@ -59,6 +63,15 @@ def paper_stiffness(preset="paper"):
     a = {k: x["value"] for k, x in load_preset(preset)["assumptions"].items()}
     return {"stiffness_model": a["stiffness_reading"], "section": a["stiffness_section"],
             "units": a["stiffness_units"], "reading": a["interference_reading"]}
+
+
+def paper_nodes(overrides=None, *, preset="paper"):
+    """Paper node number -> (shaft, node index) for the register's layout options (``amb_position``,
+    ``sleeve_span``), with ``overrides`` as in :func:`paper_model`."""
+    _, a = _register(preset, overrides)
+    if a.get("sleeve_span", "sleeve") == "element":
+        return dict(PAPER_NODES_ELEMENT)
+    return dict(PAPER_NODES_END if a.get("amb_position", "centre") == "end" else PAPER_NODES)
 
 
 def _register(preset, overrides):
@@ -103,6 +116,15 @@ def paper_model(overrides=None, *, preset="paper"):
         zi = (0.0, Ls, z1, z3, z4, Li - Ls, Li)
         zo = (z3, z3 + a["outer_disc4_offset"], z3 + a["outer_disc3_offset"], z6 - Ls, z6)
         nodes = PAPER_NODES_END
+    span = a.get("sleeve_span", "sleeve")
+    v.choice("sleeve_span", span, ("sleeve", "element"))
+    if span == "element":
+        if pos != "end":
+            raise v.ParameterError("sleeve_span='element' needs amb_position='end' (the paper's element at node 1)")
+        # The paper's literal reading: K_i on the whole element at the AMB node, the paper's 5 + 4 nodes.
+        zi = (0.0, z1, z3, z4, Li)
+        zo = (z3, z3 + a["outer_disc4_offset"], z3 + a["outer_disc3_offset"], z6)
+        nodes = PAPER_NODES_ELEMENT
     min_len = a.get("min_element_length", MIN_ELEMENT)
     # Clearances between neighbouring components (sleeve halves are exempt: they are the sleeve itself).
     gaps = {"sleeve 1 to disc 1": z1 - Ls, "disc 1 to the inter-shaft bearing": z3 - z1,
@@ -127,9 +149,9 @@ def paper_model(overrides=None, *, preset="paper"):
     sleeve_mat = Material(a["sleeve_E"], a["sleeve_nu"], a["sleeve_density"])
     delta = a["interference"]
     sleeves = (
-        Sleeve("amb1", "inner", nodes[1][1], Ls, a["sleeve_outer_radius"], sleeve_mat, delta, (0.0, Ls)),
-        Sleeve("amb2", "inner", nodes[5][1], Ls, a["sleeve_outer_radius"], sleeve_mat, delta, (Li - Ls, Li)),
-        Sleeve("amb3", "outer", nodes[6][1], Ls, a["outer_sleeve_outer_radius"], sleeve_mat, delta, (z6 - Ls, z6)),
+        Sleeve("amb1", "inner", nodes[1][1], Ls, a["sleeve_outer_radius"], sleeve_mat, delta, (0.0, zi[1])),
+        Sleeve("amb2", "inner", nodes[5][1], Ls, a["sleeve_outer_radius"], sleeve_mat, delta, (zi[-2], Li)),
+        Sleeve("amb3", "outer", nodes[6][1], Ls, a["outer_sleeve_outer_radius"], sleeve_mat, delta, (zo[-2], z6)),
     )
     amb = {arg: a[key] for arg, key in AMB_PHYSICS_KEYS.items()}
     bearings = (

@@ -79,8 +79,17 @@ def lambda_metrics(nominal, lower, upper, *, signed=False):
     return pointwise, float(peak)
 
 
-def surrogate_bounds(s, points, chunk=2000):
-    """Min and max of a surrogate over ``points`` (evaluated in chunks to bound memory)."""
+def surrogate_bounds(s, points, chunk=None):
+    """Min and max of a surrogate over ``points`` (evaluated in chunks to bound memory).
+
+    ``chunk`` points per evaluation; by default as many as keep the evaluation's intermediate arrays
+    (points x (n+1)^(r-1) x outputs for a tensor surrogate) near 2e7 numbers, so a surrogate of a
+    whole time series (10^4 outputs and more) is scanned in bounded memory.
+    """
+    if chunk is None:
+        coef = getattr(s, "coefficients", None)
+        per_point = coef.size // (s.order + 1) if coef is not None else 64 * int(np.prod(np.shape(s(points[:1]))))
+        chunk = int(min(2000, max(1, 2e7 // max(per_point, 1))))
     lo = hi = None
     for k in range(0, len(points), chunk):
         y = s(points[k:k + chunk])

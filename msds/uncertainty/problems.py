@@ -207,11 +207,11 @@ class RotorProblem:
         return envelope(res, revolutions=self.revolutions).amplitude
 
 
-def runup_bands(prob, *, order=4):
+def runup_bands(prob, *, order=4, targets=("envelope", "trace", "peak")):
     """Interval bounds of a run-up problem for the three expansion targets from ONE batch of run-ups.
 
-    ``prob.target`` is ignored: the envelope, the trace x(t) and the peak are all expanded (Chebyshev,
-    tensor grid of order ``order``) from the same deterministic solves.
+    ``prob.target`` is ignored: each of ``targets`` (the envelope, the trace x(t), the peak) is expanded
+    (Chebyshev, tensor grid of order ``order``) from the same deterministic solves.
 
     Returns
     -------
@@ -227,9 +227,12 @@ def runup_bands(prob, *, order=4):
     X = np.vstack([collocation_points(prob.r, order + 1), np.zeros((1, prob.r))])
     res = prob.run(X)
     env = envelope(res, revolutions=prob.revolutions)
+    for t in targets:
+        v.choice("targets", t, TARGETS)
     values = {"envelope": env.amplitude, "trace": res.x, "peak": res.peak_amplitude}
     out = {}
-    for name, y in values.items():
+    for name in targets:
+        y = values[name]
         def f(x, y=y):  # the batch is already computed: look the rows up (X is the grid plus the nominal)
             return y if len(x) == len(X) else y[:-1]
         out[name] = interval_analysis(f, prob.r, order=order, signed=(name == "trace"))
