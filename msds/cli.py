@@ -477,16 +477,45 @@ def _speeds(text):
     return np.linspace(a, b, n)
 
 
+def _modes_speeds(text):
+    """``--speeds`` of ``modes``: ``START:STOP:N`` as for the other commands, or one speed ``S:S:1``."""
+    from . import _validate as v
+
+    parts = text.split(":")
+    try:
+        one = len(parts) == 3 and int(parts[2]) == 1
+        a, b = float(parts[0]), float(parts[1])
+    except ValueError:
+        one = False
+    if not one:
+        return _speeds(text)
+    _range("--speeds START", a, 0.0, _SPEED_MAX, unit="rad/s")
+    if b != a:
+        raise v.ParameterError(f"--speeds with N=1 is a single speed: STOP must equal START={a!r}, got {b!r}")
+    return np.array([a])
+
+
 def _add_modes(sub):
-    p = sub.add_parser("modes", help="damped modes over speed, Campbell data, critical speeds",
-                       description="Damped natural frequencies, whirl and mode type over a speed range, the "
-                       "critical speeds where they cross the 1x inner and r_u x outer excitation lines, and the "
-                       "first bending critical.")
+    p = sub.add_parser("modes", help="damped modes over speed, Campbell data, critical speeds (forward first)",
+                       description="Damped natural frequencies, whirl and mode type over a speed range, and the "
+                       "critical speeds where they cross the excitation lines: one line per distinct shaft speed "
+                       "ratio r_s (frequency = r_s x inner speed), named after its shaft(s). Critical speeds are "
+                       "listed forward whirl first (the ones unbalance excites), then backward; rigid-body "
+                       "(zero-frequency) modes of a free rotor are reported but are never critical speeds.")
     _add_model_source(p)
-    p.add_argument("--speeds", default="0:1500:151", help="START:STOP:N inner speeds, rad/s (default 0:1500:151)")
-    p.add_argument("--n-modes", type=int, default=12, help="modes tracked per speed (default 12)")
+    p.add_argument("--speeds", default="0:1500:151",
+                   help="START:STOP:N inner speeds, rad/s (default 0:1500:151; one speed: S:S:1)")
+    p.add_argument("--n-modes", type=int, default=12,
+                   help="modes tracked per speed (default 12; when the model has fewer, those are given and a "
+                   "note says so)")
     p.add_argument("--bending-threshold", type=float, default=0.5,
                    help="shaft strain-energy share above which a mode is 'bending' (default 0.5)")
+    p.add_argument("--sort", choices=("frequency", "tracked"), default="frequency",
+                   help="order of the modes at each speed: 'frequency' ascending (default) or 'tracked' (Campbell "
+                   "branch order, the same branch in the same place at every speed); each row has a 'branch' list")
+    p.add_argument("--critical-order", choices=("forward-first", "speed"), default="forward-first",
+                   help="order of the critical speeds: forward whirl first, each group by speed (default), or all "
+                   "by speed")
     p.add_argument("--json", action="store_true", help="print JSON on stdout")
     p.set_defaults(run=_run_modes)
 
@@ -495,30 +524,62 @@ def _run_modes(ns):
     from . import _validate as v
     from .solvers import campbell, critical_speeds, first_bending_critical
 
-    speeds = _speeds(ns.speeds)
+    speeds = _modes_speeds(ns.speeds)
     v.in_range("--n-modes", ns.n_modes, 1, 200)
     v.in_range("--bending-threshold", ns.bending_threshold, 0.0, 1.0)
     model, rotor = _load(ns)
     cmp = campbell(rotor, speeds, n_modes=ns.n_modes, bending_threshold=ns.bending_threshold)
-    crit = critical_speeds(cmp)
-    fb = first_bending_critical(crit)
+    for what, x in (("natural frequencies", cmp.frequencies), ("damping ratios", cmp.damping_ratios),
+                    ("strain-energy shares", cmp.shaft_energy_fraction)):
+        if not np.all(np.isfinite(x)):  # the JSON must stay valid: refuse rather than write NaN
+            raise v.ParameterError(f"modes: the model gives non-finite {what} (check its stiffness, mass and "
+                                   "damping values for overflow)")
+    crit = critical_speeds(cmp, order=ns.critical_order)
+    # The reference line (ratio 1: the inner speed itself) for the first bending critical; else the slowest line.
+    ref = min(cmp.excitations, key=lambda k: (abs(cmp.excitations[k] - 1.0) > 1e-12, cmp.excitations[k]))
+    fb = first_bending_critical(crit, ref)
+    tracked = np.broadcast_to(np.arange(cmp.n_modes), cmp.frequencies.shape)
+    order = cmp.ascending() if ns.sort == "frequency" else tracked
     rows = []
     for i, w in enumerate(speeds):
-        order = np.argsort(cmp.frequencies[i])
-        rows.append({"speed": float(w), "natural_frequencies": cmp.frequencies[i, order].tolist(),
-                     "damping_ratios": cmp.damping_ratios[i, order].tolist(),
-                     "whirl": [cmp.whirl[i, j] for j in order], "mode_type": [cmp.mode_type[i, j] for j in order],
-                     "shaft_energy_fraction": cmp.shaft_energy_fraction[i, order].tolist()})
-    payload = {"speed_ratio": cmp.speed_ratio, "speeds": rows,
-               "critical_speeds": [{"speed": c.speed, "frequency": c.frequency, "excitation": c.excitation,
-                                    "whirl": c.whirl, "mode_type": c.mode_type,
-                                    "shaft_energy_fraction": c.shaft_energy_fraction} for c in crit],
+        o = order[i]
+        rows.append({"speed": float(w), "branch": o.tolist(), "natural_frequencies": cmp.frequencies[i, o].tolist(),
+                     "damping_ratios": cmp.damping_ratios[i, o].tolist(),
+                     "whirl": [cmp.whirl[i, j] for j in o], "mode_type": [cmp.mode_type[i, j] for j in o],
+                     "shaft_energy_fraction": cmp.shaft_energy_fraction[i, o].tolist()})
+
+    def entry(c):
+        return {"speed": c.speed, "frequency": c.frequency, "excitation": c.excitation, "ratio": c.ratio,
+                "shafts": list(c.shafts), "whirl": c.whirl, "mode_type": c.mode_type, "branch": c.branch,
+                "shaft_energy_fraction": c.shaft_energy_fraction}
+
+    payload = {"speed_ratio": cmp.speed_ratio, "excitations": dict(cmp.excitations),
+               "excitation_shafts": {k: list(x) for k, x in cmp.excitation_shafts.items()},
+               "sort": ns.sort, "critical_order": ns.critical_order, "n_modes": cmp.n_modes,
+               "warnings": list(cmp.warnings), "speeds": rows,
+               "critical_speeds": [entry(c) for c in crit],
                "first_bending_critical": fb.speed if fb is not None else None,
+               "first_bending_excitation": ref,
                "bending_threshold": ns.bending_threshold}
-    lines = [f"{len(crit)} critical speeds in {speeds[0]:g}-{speeds[-1]:g} rad/s:"]
-    lines += [f"  {c.speed:8.1f} rad/s  {c.excitation:5s} {c.whirl:8s} {c.mode_type:7s} "
-              f"shaft energy {c.shaft_energy_fraction:.2f}" for c in crit]
-    lines.append("first bending critical: " + (f"{fb.speed:.1f} rad/s" if fb else "none in range"))
+    lines = [f"note: {w}" for w in cmp.warnings]
+    if speeds.size == 1:
+        r = rows[0]
+        lines.append(f"{cmp.n_modes} modes at {speeds[0]:g} rad/s:")
+        lines += [f"  {f:10.2f} rad/s  {w:8s} {t:10s} damping {z:.4f}  shaft energy {e:.2f}"
+                  for f, w, t, z, e in zip(r["natural_frequencies"], r["whirl"], r["mode_type"], r["damping_ratios"],
+                                           r["shaft_energy_fraction"])]
+    span = f"{speeds[0]:g}-{speeds[-1]:g} rad/s" if speeds.size > 1 else f"{speeds[0]:g} rad/s (one speed: none)"
+    lines.append(f"{len(crit)} critical speeds in {span}; excitation lines "
+                 + ", ".join(f"{r:g}x ({k})" for k, r in cmp.excitations.items()) + ":")
+    groups = ((("forward", "backward"), ("forward whirl", "backward whirl")) if ns.critical_order == "forward-first"
+              else ((None,), (None,)))
+    for key, title in zip(*groups):
+        sel = [c for c in crit if key is None or c.whirl == key]
+        if title is not None:
+            lines.append(f" {title} ({len(sel)}):")
+        lines += [f"  {c.speed:8.1f} rad/s  {c.excitation:11s} {c.whirl:8s} {c.mode_type:10s} "
+                  f"shaft energy {c.shaft_energy_fraction:.2f}" for c in sel]
+    lines.append(f"first bending critical ({ref} excitation): " + (f"{fb.speed:.1f} rad/s" if fb else "none in range"))
     _emit(payload, ns.json, "\n".join(lines))
 
 
@@ -604,8 +665,9 @@ def _add_runup(sub):
     p.add_argument("--speed-end", type=float, default=1500.0, help="rad/s (> start, <= 1e5)")
     p.add_argument("--forcing", choices=("exact", "paper"), default="exact",
                    help="exact run-up force (default) or Eq. (3) as printed")
-    p.add_argument("--revolutions", type=float, default=1.0,
-                   help="envelope window, inner revolutions (default 1; 5 = the common period at r_u = 1.2)")
+    p.add_argument("--revolutions", type=float, default=None,
+                   help="envelope window, reference revolutions (default: one revolution of the slowest unbalanced "
+                   "shaft, 1 for the paper's rotor; 5 = the common period at r_u = 1.2)")
     p.add_argument("--n-modes", type=int, default=None, help="Ritz modes (default: msds.solvers.runup.N_MODES)")
     p.add_argument("--trace", action="store_true", help="include the time trace t, speed, x, y in the JSON")
     _add_response_options(p)
@@ -627,20 +689,26 @@ def _run_runup(ns):
     from . import _validate as v
     from .solvers.runup import N_MODES, envelope, runup
 
+    from .solvers.harmonic import excitation_ratios
+
     _check_runup_speeds(ns)
-    v.positive("--revolutions", ns.revolutions)
+    if ns.revolutions is not None:
+        v.positive("--revolutions", ns.revolutions)
     n_modes = N_MODES if ns.n_modes is None else ns.n_modes
     v.in_range("--n-modes", n_modes, 1, 10000)
     model, rotor, ub, factors = _response_setup(ns)
     disc = _disc(ns, rotor)
+    ratios = excitation_ratios(rotor, ub)
+    revolutions = 1.0 / min(ratios) if ns.revolutions is None else ns.revolutions
     _guard_runup(ns, rotor, 1, n_modes=n_modes, factors=factors)
     res = runup(rotor, ub, speed_start=ns.speed_start, speed_end=ns.speed_end, alpha=ns.alpha, factors=factors,
                 forcing=ns.forcing, n_modes=n_modes, cutoff=1e-9, disc=disc)
-    env = envelope(res, revolutions=ns.revolutions)
+    env = envelope(res, revolutions=revolutions)
     amp, at = (env.amplitude, env.speed_at_max) if factors is None else (env.amplitude[0], env.speed_at_max[0])
     peak_speed, peak_amp = float(np.ravel(res.peak_speed)[0]), float(np.ravel(res.peak_amplitude)[0])
     payload = {"peak_speed": peak_speed, "peak_amplitude": peak_amp, "speed": env.speed, "amplitude": amp,
-               "speed_at_max": at, "revolutions": ns.revolutions, "disc": disc, **ns.stiffness,
+               "speed_at_max": at, "revolutions": revolutions, "excitation_ratios": list(ratios), "disc": disc,
+               **ns.stiffness,
                "forcing": ns.forcing, "dt": res.dt, "steps": int(res.t.size - 1), "ritz_modes": res.n_modes}
     if ns.trace:
         payload["trace"] = {"t": res.t, "speed": res.speed, "x": np.ravel(res.x), "y": np.ravel(res.y)}

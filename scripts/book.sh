@@ -17,6 +17,9 @@ for a in "$@"; do
   esac
 done
 "$VENV/bin/python" -m msds.symbolic.codegen --check
+# The paper's studies (msds.reproduce.compute) are shared by notebooks 03-06 and the reproduction page:
+# computed once per build and kept under _build/, keyed by a digest of msds's source and presets.
+export MSDS_CACHE_DIR="${MSDS_CACHE_DIR:-$ROOT/_build/.msds-cache}"
 # -W: warnings are errors; execution is forced in _config.yml (book/_ext/execution.py reads MSDS_BOOK_EXECUTE).
 "$VENV/bin/jupyter-book" build . --all --toc book/_toc.yml --config _config.yml -W --keep-going --quiet ${ARGS[@]+"${ARGS[@]}"}
 OUT="$ROOT/_build/html"

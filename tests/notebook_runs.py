@@ -18,6 +18,11 @@ def execute(nb, out_dir):
     import papermill
 
     os.environ.pop("MPLBACKEND", None)  # the kernel must use matplotlib's inline backend to display figures
+    # Notebooks 03-06 and the reproduction page share one computation of the paper's studies
+    # (msds.reproduce.compute); its cache is keyed by a digest of the package's source.
+    import tempfile
+
+    os.environ.setdefault("MSDS_CACHE_DIR", str(Path(tempfile.gettempdir()) / "msds-test-cache"))
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     papermill.execute_notebook(str(nb), str(out_dir / nb.name), parameters={"quick": True, "output_dir": str(out_dir)},

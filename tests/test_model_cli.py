@@ -134,7 +134,7 @@ def test_model_matrices_npz(tmp_path, preset_rotor):
     assert "per unit of its OWN spin speed" in readme and "speed_ratios[s]" in readme
     # The stated convention rebuilds the solver's gyroscopic matrix at 580 rad/s exactly.
     G = sum(ratio * z[f"G_{name}"] for name, ratio in zip(z["shaft_names"], z["speed_ratios"]))
-    np.testing.assert_allclose(580.0 * G, paper_rotor.gyroscopic(580.0), rtol=0, atol=0)
+    np.testing.assert_allclose(580.0 * G, preset_rotor.gyroscopic(580.0), rtol=0, atol=0)
 
 
 def test_model_matrices_npz_write_errors(tmp_path):

@@ -69,7 +69,9 @@ def test_commands_on_the_textbook_file(tmp_path):
     rotor = msds.assemble(msds.loads_model(_textbook()))
     api = msds.steady_state(rotor, 300.0, msds.unbalance_set(rotor, ("disc1", "disc2"), 2e-5), disc="disc2")
     assert s["disc"] == "disc2" and s["amplitude"] == pytest.approx(float(api.amplitude), rel=1e-12)
-    r = json.loads(run("runup", "--model", str(p), "--speed-end", "200", "--points", "40", "--json").stdout)
-    assert r["disc"] == "disc1" and r["excitation_ratios"] == [1.0] and len(r["amplitude"]) == 40
-    res = msds.runup(rotor, msds.unbalance_set(rotor, ("disc1", "disc2"), 2e-5), speed_end=200.0, disc="disc1")
-    np.testing.assert_allclose(r["amplitude"], msds.envelope(res, n_points=40, revolutions=1)[1], rtol=1e-12)
+    r = json.loads(run("runup", "--model", str(p), "--speed-end", "200", "--json").stdout)
+    assert r["disc"] == "disc1" and r["excitation_ratios"] == [1.0] and r["revolutions"] == 1.0
+    res = msds.runup(rotor, msds.unbalance_set(rotor, ("disc1", "disc2"), 2e-5), speed_end=200.0, disc="disc1",
+                     cutoff=1e-9)
+    np.testing.assert_allclose(r["amplitude"], msds.envelope(res).amplitude, rtol=1e-12)
+    assert r["peak_amplitude"] == pytest.approx(float(res.peak_amplitude), rel=1e-12)

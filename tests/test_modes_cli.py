@@ -45,9 +45,9 @@ def test_fewer_modes_than_asked(tmp_path):
     assert d["n_modes"] == 8 and all(len(row["natural_frequencies"]) == 8 for row in d["speeds"])
     assert len(d["warnings"]) == 1 and "12" in d["warnings"][0]
     assert "note:" in r.stderr and "12" in r.stderr
-    r = run("modes", "--n-modes", "40", "--speeds", "0:100:3", "--json")  # the preset has 36 DOFs
+    r = run("modes", "--n-modes", "60", "--speeds", "0:100:3", "--json")  # the preset has 48 DOFs
     assert r.returncode == 0 and "note:" in r.stderr
-    assert strict_json(r.stdout)["n_modes"] < 40
+    assert strict_json(r.stdout)["n_modes"] < 60
 
 
 def test_free_rotor_has_rigid_body_modes_and_no_zero_critical(tmp_path):
@@ -64,7 +64,8 @@ def test_free_rotor_has_rigid_body_modes_and_no_zero_critical(tmp_path):
 def test_reversed_shafts_same_critical_speeds(tmp_path, paper_model):
     rev = dataclasses.replace(paper_model, shafts=paper_model.shafts[::-1])
     a = strict_json(run("modes", "--speeds", "0:1500:76", "--json").stdout)
-    b = strict_json(run("modes", "--model", write(tmp_path, rev), "--speeds", "0:1500:76", "--json").stdout)
+    b = strict_json(run("modes", "--model", write(tmp_path, rev), "--stiffness-model", "literal", "--speeds", "0:1500:76",
+                        "--json").stdout)
     assert a["excitations"] == b["excitations"] == {"inner": 1.0, "outer": 1.2}
     np.testing.assert_allclose([c["speed"] for c in a["critical_speeds"]], [c["speed"] for c in b["critical_speeds"]],
                                rtol=1e-9)

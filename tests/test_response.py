@@ -343,16 +343,19 @@ def test_exact_amplitude_batched_equals_looped(paper_rotor, ub):
 
 
 def test_envelope_window_spans_the_beat(paper_rotor, ub):
-    """At constant speed the two-frequency orbit beats; the default window (the common period, 5 inner
-    revolutions for r_u = 1.2) sees the whole beat, so the envelope is flat at the steady amplitude (to 0.1 %:
-    the Ritz truncation).  A one-revolution window would follow the beat down to the smaller radii.  (The
-    window is capped at 5 % of the record, hence 1 s here; the ends are half windows.)"""
+    """At constant speed the two-frequency orbit beats; a window of the common period (5 inner revolutions for
+    r_u = 1.2) sees the whole beat, so that envelope is flat at the steady amplitude (to 0.1 %: the Ritz
+    truncation and the time step).  The default one-revolution window follows the beat down to the smaller
+    radii, and its largest value is still the steady amplitude."""
+    from msds.solvers.harmonic import common_period
+
     ss = steady_state(paper_rotor, 430.0, ub)
     tr = transient(paper_rotor, ub, speed_start=430.0, alpha=0.0, t_end=1.0, initial="steady")
-    _, a = envelope(tr, n_points=40, speed_ratio=1.2)
-    np.testing.assert_allclose(a[3:-3], ss.amplitude, rtol=0.001)
-    _, one = envelope(tr, n_points=40, revolutions=1)
+    a = envelope(tr, revolutions=common_period((1.0, 1.2))).amplitude
+    np.testing.assert_allclose(a[:-1], ss.amplitude, rtol=0.001)  # the last window is partial
+    one = envelope(tr).amplitude
     assert one.min() < 0.9 * ss.amplitude  # the beat is real: one revolution is not enough
+    assert one.max() == pytest.approx(float(ss.amplitude), rel=0.001)
 
 
 @pytest.mark.parametrize("unbalances,needle", [

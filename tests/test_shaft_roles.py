@@ -100,16 +100,17 @@ def test_reversed_model_file_gives_the_preset_numbers(tmp_path, paper_model):
     p = tmp_path / "reversed.toml"
     p.write_text(dump_model(reversed_shafts(paper_model)))
     assert loads_model(p.read_text()).shafts[0].name == "outer"
-    for cmd in (["steady", "--speed", "200"], ["runup", "--speed-end", "300", "--points", "60"]):
+    lit = ["--stiffness-model", "literal"]  # the preset's reading; a model file's default is 'contracted'
+    for cmd in (["steady", "--speed", "200"], ["runup", "--speed-end", "300"]):
         ref = json.loads(run(*cmd, "--json").stdout)
-        got = json.loads(run(*cmd, "--model", str(p), "--unbalance", "disc2,disc3", "--json").stdout)
+        got = json.loads(run(*cmd, "--model", str(p), *lit, "--unbalance", "disc2,disc3", "--json").stdout)
         key = "amplitude"
         np.testing.assert_allclose(got[key], ref[key], rtol=RTOL, atol=RTOL * np.max(ref[key]))
         assert got["disc"] == ref["disc"] == "disc1"
     assert got["peak_speed"] == ref["peak_speed"] and got["excitation_ratios"] == [1.0, 1.2]
     # --speed-ratio sets the shaft whose ratio is not 1, wherever it is listed.
     a = json.loads(run("steady", "--speed", "580", "--speed-ratio", "1.4", "--json").stdout)
-    b = json.loads(run("steady", "--speed", "580", "--speed-ratio", "1.4", "--model", str(p), "--unbalance",
+    b = json.loads(run("steady", "--speed", "580", "--speed-ratio", "1.4", "--model", str(p), *lit, "--unbalance",
                        "disc2,disc3", "--json").stdout)
     assert b["amplitude"] == pytest.approx(a["amplitude"], rel=RTOL) and a["revolutions"] == 5.0  # 7/5
 
@@ -153,10 +154,9 @@ def test_single_shaft_at_ratio_two_on_the_command_line(tmp_path):
     two, one = tmp_path / "two.toml", tmp_path / "one.toml"
     two.write_text(single_shaft_toml(speed_ratio=2.0))
     one.write_text(single_shaft_toml(speed_ratio=1.0))
-    a = json.loads(run("runup", "--model", str(two), "--speed-end", "200", "--alpha", "400", "--points", "50",
-                       "--json").stdout)
-    b = json.loads(run("runup", "--model", str(one), "--speed-end", "400", "--alpha", "800", "--points", "50",
-                       "--json").stdout)
+    a = json.loads(run("runup", "--model", str(two), "--speed-end", "200", "--alpha", "400", "--json").stdout)
+    b = json.loads(run("runup", "--model", str(one), "--speed-end", "400", "--alpha", "800", "--json").stdout)
+    assert a["revolutions"] == 0.5 and b["revolutions"] == 1.0  # one revolution of the unbalanced shaft
     assert a["excitation_ratios"] == [2.0] and a["disc"] == "d"
     np.testing.assert_allclose(a["amplitude"], b["amplitude"], rtol=1e-12, atol=1e-12 * max(b["amplitude"]))
     np.testing.assert_allclose(np.array(a["speed"]) * 2, b["speed"], rtol=1e-12)
@@ -211,8 +211,8 @@ def test_speed_ratio_flag_ambiguity_and_shaft_flag(tmp_path, paper_model):
     assert_usage_error(run("steady", "--speed", "300", "--model", str(p), "--speed-ratio", "1.3"),
                        "--speed-ratio is ambiguous for this model (speed ratios inner=1, outer=1): name the shaft "
                        "with --shaft NAME")
-    a = json.loads(run("steady", "--speed", "300", "--model", str(p), "--speed-ratio", "1.3", "--shaft", "outer",
-                       "--unbalance", "disc2,disc3", "--json").stdout)
+    a = json.loads(run("steady", "--speed", "300", "--model", str(p), "--stiffness-model", "literal", "--speed-ratio",
+                       "1.3", "--shaft", "outer", "--unbalance", "disc2,disc3", "--json").stdout)
     b = json.loads(run("steady", "--speed", "300", "--speed-ratio", "1.3", "--json").stdout)
     assert a["amplitude"] == pytest.approx(b["amplitude"], rel=RTOL)
     assert_usage_error(run("steady", "--speed", "300", "--shaft", "outer"), "--shaft names the shaft --speed-ratio sets")
