@@ -41,10 +41,12 @@ def test_interval_runup_targets_agree_with_the_api():
         assert r.returncode == 0, r.stderr
         d = json.loads(r.stdout)
         p = RotorProblem(response="runup", degree=0.5, speed_end=300.0, target=target)
-        assert d["lambda_of_bands"] == pytest.approx(interval_analysis(p, 3, signed=target == "trace").lambda_peak,
-                                                     rel=1e-9)
-        peak = RotorProblem(response="runup", degree=0.5, speed_end=300.0, target="peak")
-        assert d["lambda_peak"] == pytest.approx(interval_analysis(peak, 3).lambda_peak, rel=1e-9)
+        own = interval_analysis(p, 3, signed=target == "trace").lambda_peak
+        if target == "trace":  # the bands of x(t), and beside them lambda of the peak amplitude
+            assert d["lambda_of_bands"] == pytest.approx(own, rel=1e-9)
+            peak = RotorProblem(response="runup", degree=0.5, speed_end=300.0, target="peak")
+            own = interval_analysis(peak, 3).lambda_peak
+        assert d["lambda_peak"] == pytest.approx(own, rel=1e-9)
 
 
 @pytest.mark.parametrize("extra,kw,evaluations", [

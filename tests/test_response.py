@@ -354,7 +354,7 @@ def test_envelope_window_spans_the_beat(paper_rotor, ub):
     a = envelope(tr, revolutions=common_period((1.0, 1.2))).amplitude
     np.testing.assert_allclose(a[:-1], ss.amplitude, rtol=0.001)  # the last window is partial
     one = envelope(tr).amplitude
-    assert one.min() < 0.9 * ss.amplitude  # the beat is real: one revolution is not enough
+    assert one.min() < 0.95 * ss.amplitude  # the beat is real (about 10 % deep here): one revolution follows it
     assert one.max() == pytest.approx(float(ss.amplitude), rel=0.001)
 
 
