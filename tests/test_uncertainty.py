@@ -194,3 +194,14 @@ def test_dask_executor_optional(steady_problem):
 def test_problem_validation(kw, needle):
     with pytest.raises(ParameterError, match=needle):
         RotorProblem(**kw)
+
+
+def test_lambda_of_a_signed_signal():
+    """For x(t) the bounds of |x| follow from [x_lo, x_hi]: the upper is max(|x_lo|, |x_hi|), the lower 0 where the
+    interval holds 0.  Here Z_c = 2 (at the third instant), Z_up = 2.1, Z_lo = 1.0: lambda = (2 - 1) / 2."""
+    x = np.array([0.0, 1.0, -2.0])
+    lo, hi = np.array([-0.1, 0.9, -2.1]), np.array([0.1, 1.1, -1.0])
+    _, peak = lambda_metrics(x, lo, hi, signed=True)
+    assert peak == pytest.approx(0.5, rel=1e-12)
+    _, unsigned = lambda_metrics(np.abs(x), np.abs(x), np.abs(x) * 1.05)
+    assert unsigned == pytest.approx(0.05, rel=1e-12)

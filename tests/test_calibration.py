@@ -1,0 +1,163 @@
+"""The calibration, the mode behind a peak, the identifiability study and the reproduction table.
+
+The calibration's full run (about an hour) is not repeated here; the register's values are checked
+against both targets (the quick re-run the issue asks for), the search's building blocks are tested
+on their own, and its record is checked to agree with the register.
+"""
+
+import json
+
+import numpy as np
+import pytest
+
+from msds import _validate as v
+from msds.calibration import (CALIBRATED, TARGET_LAMBDA, TARGET_PEAK, check, from_unit, screen, to_unit,
+                              write_register)
+from msds.presets import load_preset
+from msds.presets.paper_rotor import paper_model
+
+
+def test_register_values_meet_both_targets():
+    """The quick re-run: disc 1's run-up peak within 1 % of 580 rad/s and lambda(90 %) within 10 % of 5 %."""
+    out = check()
+    assert out["success"]
+    assert abs(out["peak_speed"] / TARGET_PEAK - 1) <= 0.01
+    assert abs(out["lambda_peak"] / TARGET_LAMBDA - 1) <= 0.1
+
+
+def test_check_reports_failure_off_target():
+    """The same check on a model far from the calibration (stiffer AMBs: the peak moves) says so."""
+    reg = load_preset()["assumptions"]
+    values = {k: reg[k]["value"] for k in CALIBRATED}
+    values["amb_kp"] = 4.0
+    out = check(values)
+    assert not out["success"] and abs(out["peak_speed"] / TARGET_PEAK - 1) > 0.01
+
+
+def test_unit_cube_maps_to_feasible_layouts_and_back():
+    """Every point of the unit cube is a valid model (the layout polytope), and to_unit inverts from_unit."""
+    rng = np.random.default_rng(3)
+    for u in rng.uniform(0, 1, (40, len(CALIBRATED))):
+        p = from_unit(u)
+        reg = load_preset()["assumptions"]
+        for k in CALIBRATED:  # inside the register's ranges
+            lo, hi = reg[k]["range"]
+            assert lo - 1e-12 <= p[k] <= hi + 1e-12, (k, p[k])
+        try:
+            paper_model(p)
+        except v.ParameterError as exc:  # only the AMB gain may be too small for the negative stiffness
+            assert "too small to overcome the negative stiffness" in str(exc)
+        np.testing.assert_allclose(to_unit(p), u, atol=1e-12)
+
+
+def test_screen_is_seeded():
+    a, b = screen(8, 5), screen(8, 5)
+    assert [x["values"] for x in a] == [x["values"] for x in b] and len(a) > 0
+    assert all(set(x) >= {"u", "values", "steady_speed", "kept"} for x in a)
+
+
+def test_write_register_changes_only_the_value_lines(tmp_path):
+    from importlib import resources
+
+    src = resources.files("msds.presets").joinpath("paper.toml").read_text()
+    p = tmp_path / "paper.toml"
+    p.write_text(src)
+    text = write_register({"amb_kp": 2.5, "z_disc1": 0.07}, p)
+    changed = [(a, b) for a, b in zip(src.splitlines(), text.splitlines()) if a != b]
+    assert len(changed) == 2 and all(a.startswith("value = ") for a, _ in changed)
+    assert "value = 2.5" in text and "value = 0.07" in text
+    with pytest.raises(v.ParameterError, match=r"amb_kp = 9\.0 is outside its register range \[1\.3, 4\.0\]"):
+        write_register({"amb_kp": 9.0}, p)
+
+
+def test_the_record_agrees_with_the_register():
+    """The committed record of the calibration run produced the register's values (to their 6 digits)."""
+    from msds.presets import calibration_record
+
+    rec = calibration_record()
+    reg = load_preset()["assumptions"]
+    assert rec["success"]
+    for k in CALIBRATED:
+        assert reg[k]["value"] == pytest.approx(rec["values"][k], rel=1e-5), k
+    assert rec["settings"]["seed"] == 2 and rec["candidates"]
+
+
+# ---- the mode behind a peak
+
+
+def test_modal_contributions_add_up_to_the_harmonic_response(preset_rotor):
+    from msds.solvers.harmonic import harmonic_response, unbalance_set
+    from msds.solvers.participation import contributions
+
+    ub = unbalance_set(preset_rotor, ("disc2", "disc3"), 2e-5)
+    _, terms = contributions(preset_rotor, 577.0, ub)
+    resp = harmonic_response(preset_rotor, [577.0], ub)
+    ix, iy = preset_rotor.disc_dofs[0]
+    for s, (Om, c) in terms.items():
+        Q = resp[s][1][0]
+        assert c.sum() == pytest.approx(0.5 * (Q[ix] + 1j * Q[iy]), rel=1e-8)
+
+
+def test_mode_behind_a_jeffcott_resonance():
+    """A disc on a massless-ish shaft: the mode behind the response near its critical is that one forward mode."""
+    from msds.fe import assemble
+    from msds.parameters import Disc, LinearBearing, RotorModel, Shaft
+    from msds.solvers import modes
+    from msds.solvers.harmonic import Unbalance
+    from msds.solvers.participation import mode_behind
+
+    sh = Shaft("s", tuple(np.linspace(0, 0.8, 5)), 0.01, 0.0)
+    model = RotorModel((sh,), (Disc("d", "s", 2, 12.0, 0.05, 0.1),),
+                       bearings=(LinearBearing("a", "s", 0, 5e6, 5e6, 50.0, 50.0),
+                                 LinearBearing("b", "s", 4, 5e6, 5e6, 50.0, 50.0)))
+    r = assemble(model)
+    wn = modes(r, 0.0, n_modes=1).natural_frequencies[0]
+    mb = mode_behind(r, wn, [Unbalance("d", 12.0, 1e-5)])
+    assert mb.whirl == "forward" and mb.frequency == pytest.approx(wn, rel=0.02)
+    assert mb.shaft_energy_fraction > 0.5 and mb.share == pytest.approx(1.0, abs=0.05)
+
+
+def test_the_preset_peak_is_a_forward_bending_mode(preset_rotor):
+    from msds.solvers.harmonic import unbalance_set
+    from msds.solvers.participation import mode_behind
+
+    mb = mode_behind(preset_rotor, check()["peak_speed"], unbalance_set(preset_rotor, ("disc2", "disc3"), 2e-5))
+    assert mb.whirl == "forward" and mb.excitation == "inner" and mb.shaft_energy_fraction > 0.5
+    assert mb.frequency < TARGET_PEAK  # the run-up peak lags the mode behind it
+    assert 0 < mb.sleeve_energy_fraction < mb.shaft_energy_fraction
+
+
+# ---- identifiability
+
+
+def test_sensitivity_ranks_a_planted_dependence():
+    from msds.identifiability import sensitivity
+
+    reg = load_preset()["assumptions"]
+    base = {k: reg[k]["value"] for k in CALIBRATED}
+    rng = np.random.default_rng(0)
+    rows = []
+    for _ in range(12):
+        u = rng.uniform(0, 1, len(CALIBRATED))
+        vals = from_unit(u)
+        rows.append({"values": vals, "lambda_90": 0.01 + 0.05 * to_unit(vals)[CALIBRATED.index("amb_kd")]})
+    s = sensitivity(rows, ["lambda_90"])["lambda_90"]
+    assert s["amb_kd"] == pytest.approx(1.0) and max(abs(x) for k, x in s.items() if k != "amb_kd") < 0.9
+    with pytest.raises(v.ParameterError, match="at least 3 models"):
+        sensitivity(rows[:2], ["lambda_90"])
+    del base
+
+
+def test_stored_identifiability_table_is_this_code_s():
+    """A regression check of the stored table (book/data/identifiability.json, from `python -m msds
+    identifiability`): one of its rows recomputed now gives the same numbers."""
+    from pathlib import Path
+
+    from msds.identifiability import evaluate_model
+
+    table = json.loads((Path(__file__).resolve().parent.parent / "book" / "data" / "identifiability.json").read_text())
+    assert len(table["rows"]) >= 3
+    row = table["rows"][0]
+    again = evaluate_model(row["values"])
+    for q in ("peak_speed", "lambda_90", "fig8a", "fig9b", "mode_frequency"):
+        assert again[q] == pytest.approx(row[q], rel=1e-6), q
