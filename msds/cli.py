@@ -712,6 +712,9 @@ def _run_runup(ns):
                "forcing": ns.forcing, "dt": res.dt, "steps": int(res.t.size - 1), "ritz_modes": res.n_modes}
     if ns.trace:
         payload["trace"] = {"t": res.t, "speed": res.speed, "x": np.ravel(res.x), "y": np.ravel(res.y)}
+    payload["warnings"] = _air_gap_warnings(rotor, peak_amp, f"{disc}'s run-up")
+    for w in payload["warnings"]:
+        print(f"warning: {w}", file=sys.stderr)
     _emit(payload, ns.json, f"run-up {ns.speed_start:g}-{ns.speed_end:g} rad/s at {ns.alpha:g} rad/s^2: peak "
           f"{peak_amp * 1e6:.3f} um at {peak_speed:.1f} rad/s ({res.t.size - 1} steps of {res.dt:.3g} s, "
           f"{res.n_modes} Ritz modes; stiffness {_reading_label(ns.stiffness)})")
@@ -722,6 +725,35 @@ def _reading_label(st):
         return st["stiffness_model"]
     return (f"literal = Eq. (13) as printed ({st.get('section', 'pi/64')}, {st.get('units', 'SI')}), "
             "dimensionally inconsistent")
+
+
+def _air_gap_warnings(rotor, radius, where):
+    """Warnings when a radius (m) exceeds the smallest AMB air gap of the model (the linearised bearing's limit)."""
+    gaps = [dict(b.physics)["air_gap"] for b in rotor.model.bearings if getattr(b, "physics", ())]
+    if not gaps:
+        return []
+    gap, r = min(gaps), float(np.max(radius))
+    if r <= gap:
+        return []
+    return [f"{where} reaches {r * 1e3:.3g} mm, beyond the AMB air gap {gap * 1e3:.3g} mm: the rotor would touch the "
+            "stator, and the linearised bearing model does not hold there"]
+
+
+def _amb_node_amplitudes(rotor, speed, ub, factors):
+    """Largest steady radius at every AMB node, m (from the harmonic response of every DOF)."""
+    from .solvers.harmonic import common_period, excitation_ratios, harmonic_response, orbit_maximum
+
+    resp = harmonic_response(rotor, [speed], ub, factors)
+    ratios = excitation_ratios(rotor, ub)
+    out = []
+    for b in rotor.model.bearings:
+        if getattr(b, "physics", ()):
+            ix, iy = rotor.dofs.dof(b.shaft, b.node, 0), rotor.dofs.dof(b.shaft, b.node, 1)
+            X = np.stack([Q[..., 0, ix] for _, Q in resp.values()], axis=-1)
+            Y = np.stack([Q[..., 0, iy] for _, Q in resp.values()], axis=-1)
+            freqs = [float(Om[0]) for Om, _ in resp.values()]
+            out.append(orbit_maximum(X, Y, freqs, 2 * np.pi * common_period(ratios) / speed))
+    return np.max(np.array(out), axis=0) if out else np.zeros(())
 
 
 def _add_steady(sub):
@@ -812,6 +844,12 @@ def _run_steady(ns):
         payload = {"speed": ns.speed, "amplitude": float(ss.amplitude), "orbit": {"t": ss.t, "x": ss.x, "y": ss.y},
                    "disc": disc, "revolutions": ss.revolutions, **ns.stiffness}
         human = f"steady state at {ns.speed:g} rad/s: amplitude Z = {float(ss.amplitude) * 1e6:.4f} um"
+    f_all = f if ns.samples is not None else factors
+    payload["warnings"] = (_air_gap_warnings(rotor, ss.amplitude, f"{disc}'s orbit")
+                           + _air_gap_warnings(rotor, _amb_node_amplitudes(rotor, ns.speed, ub, f_all),
+                                               "the orbit at an AMB"))
+    for w in payload["warnings"]:
+        print(f"warning: {w}", file=sys.stderr)
     _emit(payload, ns.json, human)
 
 

@@ -87,3 +87,21 @@ def test_steady_samples_of_interference(tmp_path):
     nominal = json.loads(run("steady", "--speed", "580", "--stiffness-model", "literal", "--json").stdout)
     assert d["amplitudes"][0] == pytest.approx(nominal["amplitude"], rel=1e-12)
     assert d["amplitudes"][1] != pytest.approx(nominal["amplitude"], rel=1e-6)
+
+
+def test_air_gap_warnings():
+    """Fig. 8b's case (e = 2e-3 m) drives disc 1 and the AMB journals beyond the air gap: the JSON says so (and
+    stderr); Fig. 8a's (e = 2e-4 m) does not."""
+    from msds.presets import load_preset
+
+    gap = load_preset()["assumptions"]["amb_air_gap"]["value"]
+    big = run("steady", "--speed", "580", "--unbalance", "disc1,disc2", "--eccentricity", "2e-3", "--json")
+    d = json.loads(big.stdout)
+    assert d["amplitude"] > gap and len(d["warnings"]) == 2
+    assert all(f"beyond the AMB air gap {gap * 1e3:.3g} mm" in w for w in d["warnings"])
+    assert big.stderr.count("warning:") == 2
+    small = json.loads(run("steady", "--speed", "580", "--unbalance", "disc1,disc2", "--eccentricity", "2e-4",
+                           "--json").stdout)
+    assert small["warnings"] == [] and small["amplitude"] < gap
+    r = json.loads(run("runup", "--speed-end", "300", "--json").stdout)
+    assert r["warnings"] == []
