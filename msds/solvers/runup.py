@@ -22,17 +22,24 @@ Method
 ------
 *Ritz reduction.* The displacement is expanded on the lowest undamped modes
 of the nominal, non-rotating rotor, :math:`q = \Phi\eta`: at least
-``n_modes`` (20) and every mode below ``cutoff`` times the largest excitation
+``n_modes`` (:data:`N_MODES`) and every mode below ``cutoff`` times the largest excitation
 frequency.  One basis serves every sample (a Ritz basis need not be modal for
-the perturbed ones); ``cutoff=numpy.inf`` keeps every mode and is exact (a
-test checks it against ``scipy.integrate.solve_ivp``).  *Time march.* Classical fourth-order Runge-Kutta with a fixed step
-chosen so that the largest excitation frequency gets ``steps_per_period``
-steps and every eigenvalue of the reduced, damped, spinning system (at rest
-and at the top speed, for the extreme stiffness factors of the batch) lies
-inside RK4's stability region with a margin (:func:`stable_step`): heavy
-bearing damping shortens the step instead of making the march diverge.
-Every stage is a handful of matrix products over the whole batch of
-samples.  The observed order is 4 (a test checks it).
+the perturbed ones), so a sample's response does not depend on its batch;
+``cutoff=numpy.inf`` keeps every mode and is exact (a test checks it against
+``scipy.integrate.solve_ivp``).
+
+*Time march.* By default (``method="etd"``) an exponential fourth-order
+Runge-Kutta scheme (Krogstad 2005): the nominal linear part (stiffness with every
+sleeve factor 1, bearing damping) is integrated exactly through its matrix
+exponential and :math:`\varphi`-functions, and the forcing, the gyroscopic term
+and each sample's sleeve-stiffness deviation explicitly.  The step gives the
+largest excitation frequency :data:`ETD_STEPS_PER_PERIOD` steps and is shortened
+until the free one-step map is stable (:func:`etd_growth`); stiff, heavily damped
+modes cost nothing in step size.  The reference (``method="rk4"``) is classical
+fourth-order Runge-Kutta with a step inside its stability region for every
+eigenvalue of the reduced, damped, spinning system (:func:`stable_step`).  Every
+stage is a handful of matrix products over the whole batch of samples; both
+methods' observed order is 4 (a test checks it).
 
 *Envelope and peak.* The result is the time trace of the output disc.  Its
 peak (:attr:`RunUp.peak_speed`, :attr:`RunUp.peak_amplitude`) is the largest
@@ -62,7 +69,8 @@ ETD_DEVIATION = 0.25
 #: (chosen by convergence: see the book's page on the run-up solver).
 ETD_STEPS_PER_PERIOD = 12
 
-__all__ = ["N_MODES", "RunUp", "Envelope", "ReducedRotor", "reduce", "time_grid", "stable_step", "etd_growth", "window_centres", "runup", "transient", "envelope"]
+__all__ = ["N_MODES", "ETD_DEVIATION", "ETD_STEPS_PER_PERIOD", "RunUp", "Envelope", "ReducedRotor", "reduce",
+           "time_grid", "stable_step", "etd_growth", "window_centres", "runup", "transient", "envelope"]
 
 
 @dataclass(frozen=True)
@@ -574,8 +582,9 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
         Keep Ritz modes up to ``cutoff`` times the largest excitation frequency
         (``numpy.inf`` keeps all: exact).
     n_modes : int
-        Keep at least this many modes (default 20: on the paper preset, 20 modes reach 6400 rad/s and keep
-        the envelope within 0.3 % of the all-mode solution over 0-1500 rad/s; see benchmarks/bench_runup.py).
+        Keep at least this many modes (default :data:`N_MODES`, chosen on the paper preset by the
+        convergence of lambda of the run-up peak against every mode of the model: see the book's
+        chapter 4 and benchmarks/bench_runup.py).
     reduced : ReducedRotor, optional
         A precomputed reduction (reused across calls).
     dt : float, optional
@@ -583,12 +592,12 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
     static_correction : {None, "basis"}
         ``"basis"``: enrich the Ritz basis with the static deflections under
         unit loads at the unbalanced discs and the output disc (re-orthogonalised
-        by a Rayleigh-Ritz solve).  It restores the truncated modes'
-        quasi-static part, but the enriched basis holds stiff Ritz vectors
-        (about 24,000 rad/s here) that shorten the stable step, and on this
-        rotor the truncation error is mostly dynamic coupling through the AMB
-        damping and gyroscopics, so more true modes (the default) do better
-        per unit of work.  ``None`` (default): modal truncation.
+        by a Rayleigh-Ritz solve, see :func:`reduce`, which also offers vectors
+        for the sleeves' stiffness and the bearings).  It restores the truncated
+        modes' quasi-static part; on the paper preset the truncation error is
+        mostly dynamic coupling through the AMB damping and gyroscopics, so more
+        true modes (the default) do better per unit of work.  ``None`` (default):
+        modal truncation.
 
     Returns
     -------
