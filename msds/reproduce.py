@@ -36,7 +36,8 @@ PAPER = [
      "prediction"),
     ("bending", "Sec. 4.2", "the peak is the first-order bending mode (shaft strain-energy share > 0.5)", "bending",
      "-", "check"),
-    ("fig4_inside", "Fig. 4", "the nominal run-up lies between the shaft-only and bonded bounds", "yes", "-", "check"),
+    ("fig4_inside", "Fig. 4", "the nominal run-up lies between the shaft-only and bonded bounds", "everywhere", "-",
+     "check"),
     ("fig5_widest", "Fig. 5", "speed where the 60 % band (envelope) is widest", 580.0, "rad/s", "prediction"),
     ("fig6_grows", "Fig. 6", "the band widens as the uncertain degree grows (at the peak)", "grows", "-", "check"),
     ("fig6_below", "Fig. 6", "the band is concentrated below 1000 rad/s (share of its area)", "mostly", "-", "check"),
@@ -214,9 +215,9 @@ def rows(d):
     f3 = d["fig3"]
     out.append(_row("pressure", f3["pressure"], "textbook value (Shigley): 71 MPa", "Lamé, radial delta, radii"))
     g_lit, g_con = f3["literal"][-1] / f3["literal"][0] - 1, f3["contracted"][-1] / f3["contracted"][0] - 1
-    out.append(_row("ki_grows", f"printed: {g_lit:+.1%}; consistent: {g_con:+.2%}",
-                    "agrees for the printed formula only" if g_lit > 0 > g_con else "check the readings",
-                    "Eq. (13) as printed vs the contracted section"))
+    out.append(_row("ki_grows", g_lit, "agrees for the printed formula only" if g_lit > 0 > g_con else
+                    "check the readings", "Eq. (13) as printed", f"change of K_i over 0.005-0.02 mm; the consistent "
+                    f"(contracted) section: {g_con:+.2%}"))
     nom = d["fig4"]["nominal"]
     ps = float(nom.peak_speed)
     miss = ps / TARGET_PEAK - 1
@@ -239,8 +240,9 @@ def rows(d):
     lo, hi = np.minimum(env["shaft"], env["bonded"]), np.maximum(env["shaft"], env["bonded"])
     inside = float(np.mean((env["nominal"] >= lo * (1 - 1e-3)) & (env["nominal"] <= hi * (1 + 1e-3))))
     inside_c = float(np.mean((env["contracted"] >= lo * (1 - 1e-3)) & (env["contracted"] <= hi * (1 + 1e-3))))
-    out.append(_row("fig4_inside", f"printed reading: {inside:.0%} of the revolutions; consistent: {inside_c:.0%}",
-                    "agrees" if inside > 0.99 else f"differs ({inside:.0%} inside)", "envelopes, 1 revolution"))
+    out.append(_row("fig4_inside", inside, "agrees" if inside > 0.99 else f"differs: inside at {inside:.0%} of the "
+                    "revolutions", reading, f"share of the revolutions inside the band; the consistent model: "
+                    f"{inside_c:.0%}"))
     sweep = d["sweep"]
     s60 = sweep[0.6] if 0.6 in sweep else sweep[min(sweep, key=lambda b: abs(b - 0.6))]
     width = s60["envelope"].upper - s60["envelope"].lower

@@ -1,4 +1,6 @@
-"""Regenerate the notebook reference data and images: ``.venv/bin/python tests/regenerate_references.py``.
+"""Regenerate the notebook reference data and images: ``.venv/bin/python tests/regenerate_references.py [NN ...]``.
+
+With arguments, only the notebooks whose names start with them (e.g. ``03 04``).
 
 Runs every notebook with its quick parameters and writes tests/reference/<notebook>/: the figure data
 (JSON) each notebook writes and every figure it displays (fig_NN.png).  Review the diff before committing:
@@ -14,8 +16,10 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from notebook_runs import NOTEBOOKS, REFERENCE, execute, images  # noqa: E402
 
 
-def main():
+def main(prefixes=()):
     for nb in NOTEBOOKS:
+        if prefixes and not nb.stem.startswith(tuple(prefixes)):
+            continue
         dest = REFERENCE / nb.stem
         if dest.exists():
             shutil.rmtree(dest)
@@ -30,4 +34,4 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    main(sys.argv[1:])
