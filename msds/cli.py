@@ -604,6 +604,8 @@ def _add_interval(sub):
             q.add_argument("--n-modes", type=int, default=None, help="Ritz modes (default N_MODES)")
         else:
             q.add_argument("--speed", type=float, default=580.0)
+        q.add_argument("--sensitivity", action="store_true",
+                       help="add Sobol indices and one-at-a-time bands of each fit, from the surrogate (no extra solves)")
         q.add_argument("--json", action="store_true")
         q.set_defaults(run=_run_interval)
 
@@ -634,6 +636,8 @@ def _run_interval(ns):
             raise v.ParameterError(f"--unbalance: unknown disc {d!r} (discs: {', '.join(known)})")
     if ns.bounds == "inclusion" and ns.grid == "sparse":
         raise v.ParameterError("--bounds inclusion needs --grid tensor")
+    if ns.sensitivity and ns.grid != "tensor":
+        raise v.ParameterError("--sensitivity needs --grid tensor (the indices come from the tensor surrogate)")
     if ns.section is not None and ns.stiffness_model != "literal":
         raise v.ParameterError("--section needs --stiffness-model literal")
     opts = (("section", ns.section),) if ns.section is not None else ()
@@ -678,6 +682,13 @@ def _run_interval(ns):
                    "revolutions": ns.revolutions, **base}
         human = (f"run-up ({ns.target}): lambda_peak = {res.lambda_peak:.4%}, lambda_max = {res.lambda_max:.4%} "
                  f"(bounds: {others}; {res.evaluations} solves)")
+    if ns.sensitivity:
+        from .uncertainty.sensitivity import sensitivity_summary
+
+        names = ["all fits"] if ns.variables == "shared" else [s.name for s in prob.model().sleeves]
+        payload["sensitivity"] = sens = sensitivity_summary(res, names)
+        human += "\nSobol (uniform): " + ", ".join(
+            f"{n} S={a:.3f} S_T={b:.3f}" for n, a, b in zip(names, sens["sobol"]["first_order"], sens["sobol"]["total"]))
     _emit(payload, ns.json, human)
 
 

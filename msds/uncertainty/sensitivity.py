@@ -73,7 +73,7 @@ from .chebyshev import ChebyshevSurrogate
 
 __all__ = ["InputDistribution", "SobolIndices", "OneAtATime", "ResponseDistribution", "chebyshev_to_legendre",
            "legendre_coefficients", "sobol_indices", "one_at_a_time", "jansen_indices", "response_distribution",
-           "sample_inputs", "sleeve_energy_shares", "DISTRIBUTIONS"]
+           "sample_inputs", "sleeve_energy_shares", "sensitivity_summary", "DISTRIBUTIONS"]
 
 #: Names accepted by :class:`InputDistribution`.
 DISTRIBUTIONS = ("uniform", "truncnorm")
@@ -605,3 +605,33 @@ def sleeve_energy_shares(rotor, speed, unbalances, *, disc=None, factors=None):
     shares = np.array([f[k] * float(np.real(phi.conj() @ rotor.K_sleeves[k] @ phi)) / u
                        for k in range(len(rotor.sleeve_names))])
     return shares, mb
+
+
+def sensitivity_summary(result, names=None, *, sigma=1.0 / 3.0):
+    """Plain-data sensitivity of an interval result (for the command line's ``--sensitivity``).
+
+    Parameters
+    ----------
+    result : IntervalResult
+        From :func:`msds.uncertainty.interval_analysis` with ``grid="tensor"``.
+    names : sequence of str, optional
+        Variable names (default ``x1..xr``).
+    sigma : float
+        Standard deviation of the truncated-normal law, half-widths.
+
+    Returns
+    -------
+    dict
+        ``sobol`` (uniform law, exact from the surrogate), ``sobol_truncnorm`` (quadrature) and
+        ``one_at_a_time`` (``lambda_peak`` of each variable alone, Eq. 22 on the peak); no model runs.
+    """
+    s = result.surrogate
+    _check_surrogate(s)
+    names = [f"x{i + 1}" for i in range(s.r)] if names is None else list(names)
+    if len(names) != s.r:
+        raise v.ParameterError(f"names must hold one name per variable ({s.r}), got {len(names)}")
+    oat = one_at_a_time(s, result.nominal)
+    return {"sobol": sobol_indices(s).to_dict(names),
+            "sobol_truncnorm": {**sobol_indices(s, "truncnorm", sigma=sigma).to_dict(names), "sigma": float(sigma)},
+            "one_at_a_time": {"variables": names, "lambda_peak": oat.lambda_peak.tolist()},
+            "evaluations": 0}
