@@ -11,6 +11,8 @@ Format (SI units; every table is an array of tables)::
     inner_radius = 0.0075            # m, scalar or one per element (default 0)
     speed_ratio = 1.0                # spin / reference speed (default 1)
     material = { E = 2.1e11, nu = 0.3, rho = 7850.0 }
+    beam = "euler-bernoulli"         # or "timoshenko" (optional; default euler-bernoulli)
+    shear_coefficient = 0.53         # Timoshenko kappa (optional; default Cowper's for the section)
 
     [[disc]]                         # either mass + Id + Ip ...
     name = "disc1"
@@ -95,9 +97,12 @@ def loads_model(text, source="<string>"):
         shafts = []
         for i, t in enumerate(d["shaft"]):
             w = f"{source}: shaft[{i}]"
-            _take(t, w, ("name", "nodes", "outer_radius"), ("inner_radius", "speed_ratio", "material"))
+            _take(t, w, ("name", "nodes", "outer_radius"),
+                  ("inner_radius", "speed_ratio", "material", "beam", "shear_coefficient"))
+            kappa = t.get("shear_coefficient")
             shafts.append(Shaft(t["name"], tuple(t["nodes"]), t["outer_radius"], t.get("inner_radius", 0.0),
-                                _material(t.get("material"), w), float(t.get("speed_ratio", 1.0))))
+                                _material(t.get("material"), w), float(t.get("speed_ratio", 1.0)),
+                                t.get("beam", "euler-bernoulli"), None if kappa is None else float(kappa)))
         discs = []
         for i, t in enumerate(d.get("disc", [])):
             w = f"{source}: disc[{i}]"
@@ -187,9 +192,12 @@ def dump_model(model: RotorModel) -> str:
         lines.append("")
 
     for s in model.shafts:
+        # beam and shear_coefficient only when not the defaults, so older files and their dumps stay identical
+        beam = {} if s.beam == "euler-bernoulli" else {"beam": s.beam}
+        kappa = {} if s.shear_coefficient is None else {"shear_coefficient": s.shear_coefficient}
         table("shaft", {"name": s.name, "nodes": list(s.nodes), "outer_radius": list(s.outer_radius),
                         "inner_radius": list(s.inner_radius), "speed_ratio": s.speed_ratio,
-                        "material": _mat(s.material)})
+                        "material": _mat(s.material), **beam, **kappa})
     for d in model.discs:
         table("disc", {"name": d.name, "shaft": d.shaft, "node": int(d.node), "mass": d.mass, "Id": d.Id, "Ip": d.Ip})
     for s in model.sleeves:

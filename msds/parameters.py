@@ -30,10 +30,14 @@ __all__ = [
     "ShaftBearing",
     "RotorModel",
     "MU0",
+    "BEAMS",
 ]
 
 #: Vacuum permeability, H/m.
 MU0 = 4e-7 * math.pi
+
+#: Shaft element theories (:attr:`Shaft.beam`).
+BEAMS = ("euler-bernoulli", "timoshenko")
 
 
 @dataclass(frozen=True)
@@ -69,7 +73,7 @@ def _per_element(name, value, n):
 
 @dataclass(frozen=True)
 class Shaft:
-    """A straight shaft of Euler-Bernoulli elements between consecutive nodes.
+    """A straight shaft of beam elements (Euler-Bernoulli by default) between consecutive nodes.
 
     Parameters
     ----------
@@ -83,6 +87,12 @@ class Shaft:
     material : Material
     speed_ratio : float
         Spin speed divided by the reference (inner-rotor) speed, > 0.
+    beam : {"euler-bernoulli", "timoshenko"}
+        Element theory: Euler-Bernoulli (default) or Timoshenko (shear deformation and section
+        rotations, :mod:`msds.symbolic.timoshenko_element`).
+    shear_coefficient : float, optional
+        Timoshenko shear coefficient :math:`\kappa` in (0, 1]; default (None): Cowper's value for
+        each element's hollow circular section.
     """
 
     name: str
@@ -91,6 +101,8 @@ class Shaft:
     inner_radius: object = 0.0
     material: Material = field(default_factory=Material)
     speed_ratio: float = 1.0
+    beam: str = "euler-bernoulli"
+    shear_coefficient: float = None
 
     def __post_init__(self):
         nodes = tuple(float(z) for z in self.nodes)
@@ -107,6 +119,9 @@ class Shaft:
         if any(i >= o for i, o in zip(ri, ro)):
             raise v.ParameterError(f"shaft {self.name!r}: inner_radius must be < outer_radius, got {ri} vs {ro}")
         v.positive(f"shaft {self.name!r} speed_ratio", self.speed_ratio)
+        v.choice(f"shaft {self.name!r} beam", self.beam, BEAMS)
+        if self.shear_coefficient is not None:
+            v.in_range(f"shaft {self.name!r} shear_coefficient", self.shear_coefficient, 0.0, 1.0, low_open=True)
         object.__setattr__(self, "nodes", nodes)
         object.__setattr__(self, "outer_radius", ro)
         object.__setattr__(self, "inner_radius", ri)
@@ -469,6 +484,11 @@ class RotorModel:
         z = np.asarray(self.shaft(sleeve.shaft).nodes)
         mid = 0.5 * (z[1:] + z[:-1])
         return tuple(int(i) for i in np.nonzero((mid > sleeve.span[0]) & (mid < sleeve.span[1]))[0])
+
+    def with_beam(self, beam, shear_coefficient=None):
+        """A copy with every shaft's element theory set to ``beam`` (see :attr:`Shaft.beam`)."""
+        return replace(self, shafts=tuple(replace(s, beam=beam, shear_coefficient=shear_coefficient)
+                                          for s in self.shafts))
 
     def with_speed_ratio(self, ratio, shaft="outer"):
         """A copy with the speed ratio of ``shaft`` set to ``ratio``."""

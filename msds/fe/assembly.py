@@ -29,9 +29,10 @@ import numpy as np
 from .. import _validate as v
 from ..fit import STIFFNESS_MODELS, InterferenceFit, bending_stiffness
 from ..generated import beam_element as gb
+from ..generated import timoshenko_element as gt
 from ..parameters import RotorModel, ShaftBearing
 
-__all__ = ["DofMap", "AssembledRotor", "assemble", "sleeve_stiffness"]
+__all__ = ["DofMap", "AssembledRotor", "assemble", "sleeve_stiffness", "shear_parameter"]
 
 NDOF_NODE = 4
 
@@ -184,6 +185,33 @@ def _section(ro, ri, mat):
     return mat.E * I, mat.rho * A, mat.rho * I
 
 
+def shear_parameter(shaft, EI=None):
+    r"""Timoshenko shear parameter :math:`\Phi = 12 EI / (\kappa G A L^2)` of every element of ``shaft`` (-).
+
+    ``G = E / (2 (1 + nu))``, ``A`` the element's annulus and :math:`\kappa` ``shaft.shear_coefficient`` or
+    Cowper's value for the section; ``EI`` (N m^2, per element) defaults to the section's own.  Zero for an
+    Euler-Bernoulli shaft.
+    """
+    ro, ri = np.array(shaft.outer_radius), np.array(shaft.inner_radius)
+    if shaft.beam != "timoshenko":
+        return np.zeros(shaft.n_elements)
+    mat = shaft.material
+    kappa = gt.shear_coefficient(mat.nu, ri / ro) if shaft.shear_coefficient is None else shaft.shear_coefficient
+    kGA = kappa * mat.E / (2 * (1 + mat.nu)) * np.pi * (ro**2 - ri**2)
+    EI = _section(ro, ri, mat)[0] if EI is None else np.asarray(EI, dtype=float)
+    return 12 * EI / (kGA * shaft.lengths**2)
+
+
+def _elements(shaft):
+    """The element functions of the shaft's beam theory: ``(stiffness, mass, gyroscopic)`` of ``(L, value, phi)``."""
+    if shaft.beam == "timoshenko":
+        return (gt.shaft_stiffness, lambda L, mu, rId, phi: gt.shaft_translational_mass(L, mu, phi)
+                + gt.shaft_rotary_inertia(L, rId, phi), gt.shaft_gyroscopic)
+    return (lambda L, EI, phi: gb.shaft_stiffness(L, EI),
+            lambda L, mu, rId, phi: gb.shaft_translational_mass(L, mu) + gb.shaft_rotary_inertia(L, rId),
+            lambda L, rIp, phi: gb.shaft_gyroscopic(L, rIp))
+
+
 def assemble(model: RotorModel, stiffness_model="contracted", **stiffness_options) -> AssembledRotor:
     """Assemble ``model`` under a sleeve stiffness model.
 
@@ -227,13 +255,25 @@ def assemble(model: RotorModel, stiffness_model="contracted", **stiffness_option
                                        f"overlap on element {e} of shaft {s.shaft!r}")
             span_of[(s.shaft, e)] = j
 
+    # A Timoshenko element's shape functions depend on its shear parameter; in a sleeve span it is that of the
+    # span's bending stiffness K_i with the shaft section's shear stiffness (a sleeve factor then scales the
+    # whole element stiffness, Phi fixed at the nominal K_i).
+    phi_of = {}
+    for s in model.shafts:
+        EI_e = _section(np.array(s.outer_radius), np.array(s.inner_radius), s.material)[0].copy()
+        for (name, e), j in span_of.items():
+            if name == s.name:
+                EI_e[e] = ki[j]
+        phi_of[s.name] = shear_parameter(s, EI_e)
     for si, s in enumerate(model.shafts):
         ro, ri = np.array(s.outer_radius), np.array(s.inner_radius)
         EI, mu, rId = _section(ro, ri, s.material)
         L = s.lengths
-        Ke = gb.shaft_stiffness(L, EI)
-        Me = gb.shaft_translational_mass(L, mu) + gb.shaft_rotary_inertia(L, rId)
-        Ge = gb.shaft_gyroscopic(L, 2 * rId)
+        stiff, mass, gyro = _elements(s)
+        phi = phi_of[s.name]
+        Ke = stiff(L, EI, shear_parameter(s))
+        Me = mass(L, mu, rId, phi)
+        Ge = gyro(L, 2 * rId, phi)
         for e in range(s.n_elements):
             g0 = NDOF_NODE * (offsets[si] + e)
             sl = slice(g0, g0 + 2 * NDOF_NODE)
@@ -243,7 +283,7 @@ def assemble(model: RotorModel, stiffness_model="contracted", **stiffness_option
             if j is None:
                 K_base[sl, sl] += Ke[e]
             else:
-                K_sl[j, sl, sl] += gb.shaft_stiffness(L[e], ki[j])
+                K_sl[j, sl, sl] += stiff(L[e], ki[j], phi[e])
 
     for d in model.discs:
         g0 = dofs.dof(d.shaft, d.node, 0)
@@ -265,13 +305,14 @@ def assemble(model: RotorModel, stiffness_model="contracted", **stiffness_option
             M[sl, sl] += gb.disc_mass(m, Id)
             G[si, sl, sl] += gb.disc_gyroscopic(Ip)
             continue
+        _, mass, gyro = _elements(sh)
         for e in model.sleeve_elements(s):
             _, mu, rId = _section(np.array(s.outer_radius), np.array(sh.outer_radius[e]), s.material)
             L = sh.lengths[e]
             g0 = NDOF_NODE * (offsets[si] + e)
             sl = slice(g0, g0 + 2 * NDOF_NODE)
-            M[sl, sl] += gb.shaft_translational_mass(L, mu) + gb.shaft_rotary_inertia(L, rId)
-            G[si, sl, sl] += gb.shaft_gyroscopic(L, 2 * rId)
+            M[sl, sl] += mass(L, mu, rId, phi_of[sh.name][e])
+            G[si, sl, sl] += gyro(L, 2 * rId, phi_of[sh.name][e])
 
     for b in model.bearings:
         if isinstance(b, ShaftBearing):

@@ -21,7 +21,7 @@ from pathlib import Path
 import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 
-from . import beam_element, interference_fit
+from . import beam_element, interference_fit, timoshenko_element
 
 GENERATED_DIR = Path(__file__).resolve().parent.parent / "generated"
 
@@ -214,6 +214,60 @@ def _beam_module():
     return text.rstrip() + "\n"
 
 
+def _timoshenko_module():
+    s = timoshenko_element.symbols()
+    L = Arg("length", s["L"], "Element length, m (> 0).")
+    phi = Arg("phi", s["Phi"], "Shear parameter Phi = 12 EI / (kappa G A L^2), - (>= 0; 0 gives Euler-Bernoulli).")
+    mats = timoshenko_element.element_matrices()
+    funcs = [
+        MatrixFunc(
+            "shaft_stiffness",
+            mats["K"],
+            (L, Arg("EI", s["EI"], "Bending stiffness E*I, N m^2."), phi),
+            "Timoshenko bending-and-shear stiffness matrix K of a shaft element.",
+            r":math:`U = \frac12 \int_0^L [EI\,(\psi_x'^2 + \psi_y'^2) + \kappa GA\,(\gamma_x^2 + \gamma_y^2)]\,dz`, "
+            r"interdependent interpolation, :math:`\kappa GA = 12 EI / (\Phi L^2)`.",
+            _ELEMENT_DOFS,
+        ),
+        MatrixFunc(
+            "shaft_translational_mass",
+            mats["M_T"],
+            (L, Arg("mu", s["mu"], "Mass per unit length rho*A, kg/m."), phi),
+            "Consistent translational mass matrix of a Timoshenko shaft element.",
+            r":math:`T = \frac12 \int_0^L \mu\,(\dot x^2 + \dot y^2)\,dz`.",
+            _ELEMENT_DOFS,
+        ),
+        MatrixFunc(
+            "shaft_rotary_inertia",
+            mats["M_R"],
+            (L, Arg("rho_Id", s["rId"], "Diametral inertia per unit length rho*I, kg m."), phi),
+            "Consistent rotary-inertia mass matrix of a Timoshenko shaft element (section rotations).",
+            r":math:`T = \frac12 \int_0^L \rho I_d\,(\dot\theta_x^2 + \dot\theta_y^2)\,dz`.",
+            _ELEMENT_DOFS,
+        ),
+        MatrixFunc(
+            "shaft_gyroscopic",
+            mats["G"],
+            (L, Arg("rho_Ip", s["rIp"], "Polar inertia per unit length rho*J = 2 rho*I, kg m."), phi),
+            "Gyroscopic matrix G of a Timoshenko shaft element per unit spin speed (skew-symmetric).",
+            r"From :math:`\Omega\int_0^L \rho I_p\,\dot\theta_x\theta_y\,dz`; the equation of motion holds "
+            r":math:`+\Omega G \dot q`.",
+            _ELEMENT_DOFS,
+        ),
+    ]
+    nu, m = sp.symbols("nu m", real=True)
+    kappa = ScalarFunc("shear_coefficient", timoshenko_element.shear_coefficient_cowper(),
+                       (Arg("nu", nu, "Poisson ratio, -."), Arg("m", m, "Radius ratio r_i / r_o, - (0 <= m < 1).")),
+                       "Cowper's (1966) shear coefficient of a hollow circular section.",
+                       r":math:`\kappa = 6(1+\nu)(1+m^2)^2 / [(7+6\nu)(1+m^2)^2 + (20+12\nu)m^2]`.", "-, in (0, 1).")
+    text = _header(["msds/symbolic/timoshenko_element.py"])
+    text += f"__all__ = {[f.name for f in funcs] + [kappa.name]!r}\n\n\n".replace("'", '"')
+    for f in funcs:
+        text += "\n".join(_emit_matrix(f)) + "\n"
+    text += "\n".join(_emit_scalar(kappa)) + "\n"
+    return text.rstrip() + "\n"
+
+
 def _fit_module():
     s = interference_fit.symbols()
     A = {
@@ -290,10 +344,11 @@ def generate():
     """Return ``{filename: source}`` for every generated module."""
     init = (
         '"""Generated NumPy code (see :mod:`msds.symbolic.codegen`). Do not edit."""\n\n'
-        "from . import beam_element, interference_fit\n\n"
-        '__all__ = ["beam_element", "interference_fit"]\n'
+        "from . import beam_element, interference_fit, timoshenko_element\n\n"
+        '__all__ = ["beam_element", "interference_fit", "timoshenko_element"]\n'
     )
-    return {"__init__.py": init, "beam_element.py": _beam_module(), "interference_fit.py": _fit_module()}
+    return {"__init__.py": init, "beam_element.py": _beam_module(), "interference_fit.py": _fit_module(),
+            "timoshenko_element.py": _timoshenko_module()}
 
 
 def main(argv=None):
