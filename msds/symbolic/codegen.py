@@ -21,7 +21,7 @@ from pathlib import Path
 import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 
-from . import beam_element, interference_fit, timoshenko_element
+from . import beam_element, interference_fit, rotating_fit, timoshenko_element
 
 GENERATED_DIR = Path(__file__).resolve().parent.parent / "generated"
 
@@ -34,6 +34,9 @@ class _Printer(NumPyPrinter):
         self._module = "np"
 
     def _module_format(self, fqn, register=True):
+        for prefix in ("numpy.", "np."):  # e.g. np.sqrt, which the base class would print bare
+            if fqn.startswith(prefix):
+                return "np." + fqn[len(prefix):]
         name = super()._module_format(fqn, register)
         return name.replace("numpy.", "np.")
 
@@ -268,6 +271,52 @@ def _timoshenko_module():
     return text.rstrip() + "\n"
 
 
+def _rotating_module():
+    s = rotating_fit.symbols()
+    docs = {
+        "r": "Radius, m (r_in <= r <= r_out, > 0).", "r_in": "Inner radius, m (>= 0).", "r_out": "Outer radius, m.",
+        "p_in": "Pressure on the inner surface, Pa (> 0 compresses).", "p_out": "Pressure on the outer surface, Pa.",
+        "delta": "Radial interference at rest, m (> 0).", "omega": "Spin speed, rad/s.",
+        "a": "Shaft bore radius, m (0 <= a < b).", "b": "Shaft outer (interface) radius, m.",
+        "c": "Sleeve outer radius, m (> b).", "E": "Young's modulus, Pa.", "nu": "Poisson ratio, -.",
+        "rho": "Density, kg/m^3.", "E1": "Shaft Young's modulus, Pa.", "nu1": "Shaft Poisson ratio, -.",
+        "rho1": "Shaft density, kg/m^3.", "E2": "Sleeve Young's modulus, Pa.", "nu2": "Sleeve Poisson ratio, -.",
+        "rho2": "Sleeve density, kg/m^3.",
+    }
+    order = list(docs)
+
+    def args_of(expr):
+        free = {str(x) for x in expr.free_symbols}
+        return tuple(Arg(k, s[k], docs[k]) for k in order if s[k].name in free)
+
+    sig_r, sig_t, u = rotating_fit.annulus_fields()
+    body = r"\rho\omega^2 r"
+    scalars = [
+        ("annulus_radial_stress", sig_r, "Radial stress of a spinning plane-stress annulus with surface pressures.",
+         rf"Lame with the body force :math:`{body}`: :math:`\sigma_r(r_{{in}}) = -p_{{in}}`, "
+         r":math:`\sigma_r(r_{out}) = -p_{out}`.", "Pa (> 0 in tension)."),
+        ("annulus_hoop_stress", sig_t, "Hoop stress of a spinning plane-stress annulus with surface pressures.",
+         rf"Lame with the body force :math:`{body}`.", "Pa (> 0 in tension)."),
+        ("annulus_radial_displacement", u, "Radial displacement of a spinning plane-stress annulus.",
+         r":math:`u = C_1 r + C_2/r - (1-\nu^2)\rho\omega^2 r^3/(8E)`.", "m (> 0 outwards)."),
+        ("contact_pressure", rotating_fit.contact_pressure(), "Contact pressure of a shrink fit spinning at omega.",
+         r"From :math:`u_{sleeve}(b) - u_{shaft}(b) = \delta` with the rotating Lame fields; "
+         r":math:`P = (\delta - \Delta(\omega))/C`.", "Pa (<= 0 once the fit has opened)."),
+        ("interference_loss", rotating_fit.interference_loss(), "Centrifugal loss of radial interference.",
+         r":math:`\Delta(\omega) = u^{free}_{sleeve}(b) - u^{free}_{shaft}(b)`, proportional to "
+         r":math:`\omega^2`.", "m (> 0: the fit loosens)."),
+        ("opening_speed", rotating_fit.opening_speed(), "Speed at which the fit opens (contact pressure zero).",
+         r":math:`\omega_{open} = \sqrt{\delta\,\omega^2/\Delta(\omega)}`; defined for a positive loss "
+         r"(the sleeve grows faster than the shaft).", "rad/s."),
+    ]
+    funcs = [ScalarFunc(n, e, args_of(e), summ, mod, ret) for n, e, summ, mod, ret in scalars]
+    text = _header(["msds/symbolic/rotating_fit.py"])
+    text += f"__all__ = {[f.name for f in funcs]!r}\n\n\n".replace("'", '"')
+    for f in funcs:
+        text += "\n".join(_emit_scalar(f)) + "\n"
+    return text.rstrip() + "\n"
+
+
 def _fit_module():
     s = interference_fit.symbols()
     A = {
@@ -344,11 +393,11 @@ def generate():
     """Return ``{filename: source}`` for every generated module."""
     init = (
         '"""Generated NumPy code (see :mod:`msds.symbolic.codegen`). Do not edit."""\n\n'
-        "from . import beam_element, interference_fit, timoshenko_element\n\n"
-        '__all__ = ["beam_element", "interference_fit", "timoshenko_element"]\n'
+        "from . import beam_element, interference_fit, rotating_fit, timoshenko_element\n\n"
+        '__all__ = ["beam_element", "interference_fit", "rotating_fit", "timoshenko_element"]\n'
     )
     return {"__init__.py": init, "beam_element.py": _beam_module(), "interference_fit.py": _fit_module(),
-            "timoshenko_element.py": _timoshenko_module()}
+            "rotating_fit.py": _rotating_module(), "timoshenko_element.py": _timoshenko_module()}
 
 
 def main(argv=None):
