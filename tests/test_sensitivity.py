@@ -105,15 +105,25 @@ def test_jansen_estimator_converges_on_the_polynomial():
 
 def test_surrogate_indices_match_sampling_on_the_full_model():
     """The steady amplitude at 580 rad/s, 90 % uncertain degree: indices from the 125-point surrogate against
-    the Saltelli/Jansen estimate from 5120 full-model solves.  Tolerance: 0.015 on S_i (the first-order
-    estimator's sampling error at n = 1024, measured 0.004), 0.005 on S_T (measured 3e-4)."""
+    the Saltelli/Jansen estimate from 5120 full-model solves.  Tolerance 0.002 on S_i and S_T (the estimators'
+    sampling error at n = 1024 with centred outputs, measured 3e-4)."""
     prob = RotorProblem(response="steady", degree=0.9)
     res = interval_analysis(prob, prob.r)
     s = sobol_indices(res.surrogate)
     j = jansen_indices(prob, prob.r, 1024, seed=0)
-    np.testing.assert_allclose(s.first_order, j.first_order, atol=0.015)
-    np.testing.assert_allclose(s.total, j.total, atol=0.005)
+    np.testing.assert_allclose(s.first_order, j.first_order, atol=0.002)
+    np.testing.assert_allclose(s.total, j.total, atol=0.002)
     assert s.total[1] > 0.5  # the AMB 2 fit dominates here
+
+
+def test_surrogate_indices_of_the_runup_peak_match_sampling():
+    """The run-up peak of disc 1 (to 600 rad/s, past the peak), 90 %: surrogate indices against 640 full run-ups
+    (n = 128).  Tolerance 0.04, the sampling error at this n (measured 0.01-0.04 at n = 64)."""
+    prob = RotorProblem(response="runup", target="peak", degree=0.9, speed_end=600.0)
+    s = sobol_indices(interval_analysis(prob, prob.r).surrogate)
+    j = jansen_indices(prob, prob.r, 128, seed=0)
+    np.testing.assert_allclose(s.first_order, j.first_order, atol=0.04)
+    np.testing.assert_allclose(s.total, j.total, atol=0.04)
 
 
 def test_one_at_a_time_bands_of_a_separable_function():

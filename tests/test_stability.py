@@ -56,7 +56,8 @@ def test_jeffcott_cross_coupling_threshold_is_c_omega_n():
 
 def test_rotating_damping_destabilises_above_the_known_speed():
     """Internal (rotating) damping c_i with stationary c_e: damping c_e + c_i and cross-coupling c_i Omega, unstable
-    above Omega = omega_n (1 + c_e / c_i) (e.g. Genta 2005, Sec. 7.3); located within 0.5 %."""
+    above Omega = omega_n (1 + c_e / c_i) (the classical result, e.g. Genta 2005, Dynamics of Rotating Systems);
+    located within 0.5 %."""
     ce, ci = 30.0, 60.0
     speeds = np.linspace(0.5, 2.5, 41) * W_N
     ld = np.array([lowest_log_decrement(jeffcott(ce + ci, ci * w), [w], n_modes=2)[0][0] for w in speeds])

@@ -365,7 +365,8 @@ def jansen_indices(f, r, n=1024, distribution="uniform", *, sigma=None, seed=0, 
         S_{T_i} \approx \frac{\frac1{2n}\sum [f(A) - f(A_B^{(i)})]^2}{D}
 
     (Saltelli et al. 2010, Table 2 (b) and (f); the second is Jansen's), with :math:`D` the
-    sample variance of :math:`f(A), f(B)`.  The points are scrambled Sobol' points in
+    sample variance of :math:`f(A), f(B)` and every :math:`f` centred on their sample mean (which
+    removes from the first-order estimate a noise term proportional to the mean).  The points are scrambled Sobol' points in
     :math:`[0, 1)^{2r}` (``scipy.stats.qmc.Sobol``, ``seed``) mapped by the law's inverse
     distribution function.  Statistical error falls like :math:`n^{-1/2}` or faster.
 
@@ -399,7 +400,10 @@ def jansen_indices(f, r, n=1024, distribution="uniform", *, sigma=None, seed=0, 
     blocks = [A, B] + [np.where(np.arange(r) == i, B, A) for i in range(r)]
     Y = evaluate(f, np.vstack(blocks), executor)
     Y = Y.reshape((r + 2, int(n)) + Y.shape[1:])
-    fA, fB, fAB = Y[0], Y[1], Y[2:]
+    # Centre the outputs on their sample mean: the estimators are unchanged in expectation, but the first-order
+    # one loses a noise term proportional to the mean (large here: a response varies by percent about its value).
+    mean = np.mean(Y[:2].reshape((2 * int(n),) + Y.shape[2:]), axis=0)
+    fA, fB, fAB = Y[0] - mean, Y[1] - mean, Y[2:] - mean
     D = np.var(np.concatenate([fA, fB], axis=0), axis=0)
     D_first = {(i,): np.mean(fB * (fAB[i] - fA), axis=0) for i in range(r)}
     D_tot = [0.5 * np.mean((fA - fAB[i]) ** 2, axis=0) for i in range(r)]
@@ -409,7 +413,6 @@ def jansen_indices(f, r, n=1024, distribution="uniform", *, sigma=None, seed=0, 
     Dsum = float(np.sum(D))
     aS = np.array([float(np.sum(D_first[(i,)])) / Dsum for i in range(r)]) if Dsum > 0 else np.zeros(r)
     aT = np.array([float(np.sum(D_tot[i])) / Dsum for i in range(r)]) if Dsum > 0 else np.zeros(r)
-    mean = np.mean(np.concatenate([fA, fB], axis=0), axis=0)
     return SobolIndices(S, T, mean, D, {(i,): S[i] for i in range(r)}, aS, aT, d.kind, "jansen", int(n) * (r + 2))
 
 
