@@ -10,6 +10,7 @@ parts:
       - file: notebooks/05_steady_unbalance
       - file: notebooks/06_speed_ratio
       - file: notebooks/07_explorers
+      - file: notebooks/09_beyond_the_paper
   - caption: Reference
     chapters:
       - file: book/reproduction

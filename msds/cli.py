@@ -605,7 +605,7 @@ def _add_interval(sub):
         else:
             q.add_argument("--speed", type=float, default=580.0)
         q.add_argument("--sensitivity", action="store_true",
-                       help="add Sobol indices and one-at-a-time bands of each fit, from the surrogate (no extra solves)")
+                       help="add Sobol indices and one-at-a-time bands of each fit (from the surrogate, no solves)")
         q.add_argument("--json", action="store_true")
         q.set_defaults(run=_run_interval)
 
@@ -687,8 +687,9 @@ def _run_interval(ns):
 
         names = ["all fits"] if ns.variables == "shared" else [s.name for s in prob.model().sleeves]
         payload["sensitivity"] = sens = sensitivity_summary(res, names)
+        sob = sens["sobol"]
         human += "\nSobol (uniform): " + ", ".join(
-            f"{n} S={a:.3f} S_T={b:.3f}" for n, a, b in zip(names, sens["sobol"]["first_order"], sens["sobol"]["total"]))
+            f"{n} S={a:.3f} S_T={b:.3f}" for n, a, b in zip(names, sob["first_order"], sob["total"]))
     _emit(payload, ns.json, human)
 
 

@@ -37,8 +37,7 @@ from .generated import rotating_fit as g
 OPEN_INTERFERENCE = 1e-12
 
 __all__ = ["OPEN_INTERFERENCE", "RotatingFitState", "rotating_fit_state", "opening_speed", "interference_loss",
-           "sleeve_fits",
-           "sleeve_speeds", "effective_interference", "loosening_factors", "loosened_runup"]
+           "sleeve_fits", "sleeve_speeds", "effective_interference", "loosening_factors", "loosened_runup"]
 
 
 def _args(fit: InterferenceFit):

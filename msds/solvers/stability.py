@@ -13,11 +13,12 @@ Logarithmic decrement
     batched solve); overdamped and rigid-body modes are left out.
 
 AMB gains
-    Under ideal PD control each AMB is :math:`k_{eq} = k_i k_a k_s k_p - k_s`,
-    :math:`c_{eq} = k_i k_a k_s k_d` (:meth:`msds.parameters.MagneticBearing.from_physics`).
+    Under ideal PD control each AMB is :math:`k_{eq} = k_i k_a k_{sens} k_p - k_s`,
+    :math:`c_{eq} = k_i k_a k_{sens} k_d` (:meth:`msds.parameters.MagneticBearing.from_physics`; :math:`k_a`
+    amplifier, :math:`k_{sens}` sensor gain, :math:`k_s` the negative stiffness).
     :func:`with_amb_gains` changes ``kp`` and ``kd`` of every AMB of an assembled rotor without
     re-assembling (both enter the matrices linearly); a ``kp`` at or below the negative-stiffness
-    limit :math:`k_p = k_s/(k_i k_a k_s)` is refused, as the model refuses it.
+    limit :math:`k_p = k_s/(k_i k_a k_{sens})` is refused, as the model refuses it.
 
 Cross-coupling margin
     A destabilising cross-coupled stiffness :math:`q` (force :math:`F_x = -q y`,
@@ -86,7 +87,7 @@ def _ambs(rotor):
 
 
 def amb_kp_limit(rotor: AssembledRotor):
-    """The smallest ``kp`` (-) that overcomes the negative stiffness of every AMB: max of ``k_s / (k_i k_a k_s)``."""
+    """The smallest ``kp`` (-) that overcomes the negative stiffness of every AMB: max of ``k_s / (k_i k_a k_sens)``."""
     lim = []
     for b in _ambs(rotor):
         p = dict(b.physics)
@@ -138,7 +139,7 @@ def with_cross_coupling(rotor: AssembledRotor, q, nodes):
 
 
 def cross_coupling_threshold(rotor: AssembledRotor, speed, nodes, *, q_start=1.0, q_max=1e9, rtol=1e-4, n_modes=12):
-    """The smallest cross-coupled stiffness (N/m) at ``nodes`` that brings the lowest log decrement to zero at ``speed``.
+    """The smallest cross-coupled stiffness (N/m) at ``nodes`` that makes the lowest log decrement zero at ``speed``.
 
     ``q`` grows tenfold from ``q_start`` until the lowest of the ``n_modes`` tracked modes is unstable, then the
     bracket is bisected (in ``log q``) to ``rtol``.  Returns ``inf`` when no ``q`` up to ``q_max`` destabilises
@@ -252,8 +253,8 @@ def stability_map(rotor: AssembledRotor, kp, kd, speeds, *, n_modes=12, progress
     preset = {"kp": float(b["kp"]), "kd": float(b["kd"]), "lowest_log_decrement": float(ld[k]),
               "at_speed": float(speeds[k]), "frequency": float(f[k]), "whirl": str(w[k]),
               "kp_over_limit": float(b["kp"] / lim)}
-    with np.errstate(invalid="ignore"):
-        lowest = np.where(np.all(np.isnan(out), axis=2), np.nan, np.nanmin(np.where(np.isnan(out), np.inf, out), axis=2))
+    refused = np.all(np.isnan(out), axis=2)
+    lowest = np.where(refused, np.nan, np.min(np.where(np.isnan(out), np.inf, out), axis=2))
     return StabilityMap(kp, kd, speeds, out, lowest, lim, preset)
 
 

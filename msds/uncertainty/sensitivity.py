@@ -366,9 +366,9 @@ def jansen_indices(f, r, n=1024, distribution="uniform", *, sigma=None, seed=0, 
 
     (Saltelli et al. 2010, Table 2 (b) and (f); the second is Jansen's), with :math:`D` the
     sample variance of :math:`f(A), f(B)` and every :math:`f` centred on their sample mean (which
-    removes from the first-order estimate a noise term proportional to the mean).  The points are scrambled Sobol' points in
-    :math:`[0, 1)^{2r}` (``scipy.stats.qmc.Sobol``, ``seed``) mapped by the law's inverse
-    distribution function.  Statistical error falls like :math:`n^{-1/2}` or faster.
+    removes from the first-order estimate a noise term proportional to the mean).  The points are
+    scrambled Sobol' points in :math:`[0, 1)^{2r}` (``scipy.stats.qmc.Sobol``, ``seed``) mapped by
+    the law's inverse distribution function.  Statistical error falls like :math:`n^{-1/2}` or faster.
 
     Parameters
     ----------
