@@ -187,3 +187,12 @@ def test_sleeve_energy_shares_are_the_rayleigh_derivative():
         m = modes(rotor, 1e-3, factors=f)
         w = m.natural_frequencies[np.argmin(np.abs(m.natural_frequencies - w0))]
         assert (w**2 / w0**2 - 1) / 1e-5 == pytest.approx(e[j], rel=1e-3)
+
+
+def test_truncated_normal_quadrature_is_converged_by_default():
+    """An order-8 surrogate of a smooth function: the default quadrature equals 128 nodes per axis to 1e-12."""
+    X = collocation_points(3, 9)
+    s = fit(np.exp(X[:, 0]) * np.cos(2 * X[:, 1]) + X[:, 2] ** 3, 3, 8, 9)
+    a, b = sobol_indices(s, "truncnorm"), sobol_indices(s, "truncnorm", quad_points=128)
+    np.testing.assert_allclose(a.first_order, b.first_order, atol=1e-12)
+    np.testing.assert_allclose(a.total, b.total, atol=1e-12)

@@ -296,7 +296,8 @@ def sobol_indices(surrogate: ChebyshevSurrogate, distribution="uniform", *, sigm
         ``quadrature`` (the only one for other laws): tensor Gauss quadrature of the surrogate.
     quad_points : int, optional
         Nodes per axis for ``quadrature`` (default ``order + 1`` for the uniform law, where it is
-        exact, and 64 for the truncated normal).
+        exact, and ``max(32, 2 (order + 1))`` for the truncated normal, converged to rounding for the
+        surrogates of the interval method).
 
     Returns
     -------
@@ -328,7 +329,7 @@ def sobol_indices(surrogate: ChebyshevSurrogate, distribution="uniform", *, sigm
                 D_u[supp] = D_u[supp] + flat[row]
         D = sum(D_u.values())
         return _indices_from_partials(D_u, D, r, L[(0,) * r], d.kind, "legendre")
-    q = (n + 1 if d.kind == "uniform" else 64) if quad_points is None else quad_points
+    q = (n + 1 if d.kind == "uniform" else max(32, 2 * (n + 1))) if quad_points is None else quad_points
     x, w = d.quadrature(q)
     grid = np.array(np.meshgrid(*[x] * r, indexing="ij")).reshape(r, -1).T
     F = surrogate(grid).reshape((int(q),) * r + surrogate.output_shape)
