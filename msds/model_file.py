@@ -11,6 +11,8 @@ Format (SI units; every table is an array of tables)::
     inner_radius = 0.0075            # m, scalar or one per element (optional, default 0: solid)
     speed_ratio = 1.0                # spin / reference speed (optional, default 1)
     material = { E = 2.1e11, nu = 0.3, rho = 7850.0 }   # required: Pa, -, kg/m^3
+    beam = "euler-bernoulli"         # or "timoshenko" (optional; default euler-bernoulli)
+    shear_coefficient = 0.53         # Timoshenko kappa (optional; default Cowper's for the section)
 
     [[disc]]                         # either mass + Id + Ip ...
     name = "disc1"
@@ -90,7 +92,7 @@ _MATERIAL = ("E", "nu", "rho")
 _TOP = ("name", "shaft", "disc", "sleeve", "bearing")
 
 # Key sets per table: (required, optional).  The loader reads every value through a typed getter below.
-_SHAFT = (("name", "nodes", "outer_radius", "material"), ("inner_radius", "speed_ratio"))
+_SHAFT = (("name", "nodes", "outer_radius", "material"), ("inner_radius", "speed_ratio", "beam", "shear_coefficient"))
 _DISC_MASS = (("name", "shaft", "node", "mass", "Id", "Ip"), ())
 _DISC_GEOMETRY = (("name", "shaft", "node", "density", "thickness", "outer_radius"), ("inner_radius",))
 _SLEEVE = (("name", "shaft", "node", "length", "outer_radius", "interference", "span", "material"), ())
@@ -245,9 +247,10 @@ def loads_model(text, source="<string>"):
         if name in n_nodes:
             raise t.error("name", f"shaft name {name!r} is used twice")
         nodes = t.numbers("nodes")
+        kappa = t.number("shear_coefficient") if "shear_coefficient" in t.t else None
         shafts.append(t.build(Shaft, "", name, nodes, t.numbers("outer_radius", scalar=True),
                               t.numbers("inner_radius", 0.0, scalar=True), t.material(),
-                              t.number("speed_ratio", 1.0)))
+                              t.number("speed_ratio", 1.0), t.string("beam", "euler-bernoulli"), kappa))
         n_nodes[name] = len(nodes)
 
     def at(t, key="shaft", node="node"):
@@ -365,9 +368,12 @@ def dump_model(model: RotorModel) -> str:
         lines.append("")
 
     for s in model.shafts:
+        # beam and shear_coefficient only when not the defaults, so older files and their dumps stay identical
+        beam = {} if s.beam == "euler-bernoulli" else {"beam": s.beam}
+        kappa = {} if s.shear_coefficient is None else {"shear_coefficient": s.shear_coefficient}
         table("shaft", {"name": s.name, "nodes": list(s.nodes), "outer_radius": list(s.outer_radius),
                         "inner_radius": list(s.inner_radius), "speed_ratio": s.speed_ratio,
-                        "material": _mat(s.material)})
+                        "material": _mat(s.material), **beam, **kappa})
     for d in model.discs:
         table("disc", {"name": d.name, "shaft": d.shaft, "node": int(d.node), "mass": d.mass, "Id": d.Id, "Ip": d.Ip})
     for s in model.sleeves:

@@ -21,7 +21,7 @@ from pathlib import Path
 import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 
-from . import beam_element, interference_fit
+from . import beam_element, interference_fit, rotating_fit, timoshenko_element
 
 GENERATED_DIR = Path(__file__).resolve().parent.parent / "generated"
 
@@ -34,6 +34,9 @@ class _Printer(NumPyPrinter):
         self._module = "np"
 
     def _module_format(self, fqn, register=True):
+        for prefix in ("numpy.", "np."):  # e.g. np.sqrt, which the base class would print bare
+            if fqn.startswith(prefix):
+                return "np." + fqn[len(prefix):]
         name = super()._module_format(fqn, register)
         return name.replace("numpy.", "np.")
 
@@ -214,6 +217,106 @@ def _beam_module():
     return text.rstrip() + "\n"
 
 
+def _timoshenko_module():
+    s = timoshenko_element.symbols()
+    L = Arg("length", s["L"], "Element length, m (> 0).")
+    phi = Arg("phi", s["Phi"], "Shear parameter Phi = 12 EI / (kappa G A L^2), - (>= 0; 0 gives Euler-Bernoulli).")
+    mats = timoshenko_element.element_matrices()
+    funcs = [
+        MatrixFunc(
+            "shaft_stiffness",
+            mats["K"],
+            (L, Arg("EI", s["EI"], "Bending stiffness E*I, N m^2."), phi),
+            "Timoshenko bending-and-shear stiffness matrix K of a shaft element.",
+            r":math:`U = \frac12 \int_0^L [EI\,(\psi_x'^2 + \psi_y'^2) + \kappa GA\,(\gamma_x^2 + \gamma_y^2)]\,dz`, "
+            r"interdependent interpolation, :math:`\kappa GA = 12 EI / (\Phi L^2)`.",
+            _ELEMENT_DOFS,
+        ),
+        MatrixFunc(
+            "shaft_translational_mass",
+            mats["M_T"],
+            (L, Arg("mu", s["mu"], "Mass per unit length rho*A, kg/m."), phi),
+            "Consistent translational mass matrix of a Timoshenko shaft element.",
+            r":math:`T = \frac12 \int_0^L \mu\,(\dot x^2 + \dot y^2)\,dz`.",
+            _ELEMENT_DOFS,
+        ),
+        MatrixFunc(
+            "shaft_rotary_inertia",
+            mats["M_R"],
+            (L, Arg("rho_Id", s["rId"], "Diametral inertia per unit length rho*I, kg m."), phi),
+            "Consistent rotary-inertia mass matrix of a Timoshenko shaft element (section rotations).",
+            r":math:`T = \frac12 \int_0^L \rho I_d\,(\dot\theta_x^2 + \dot\theta_y^2)\,dz`.",
+            _ELEMENT_DOFS,
+        ),
+        MatrixFunc(
+            "shaft_gyroscopic",
+            mats["G"],
+            (L, Arg("rho_Ip", s["rIp"], "Polar inertia per unit length rho*J = 2 rho*I, kg m."), phi),
+            "Gyroscopic matrix G of a Timoshenko shaft element per unit spin speed (skew-symmetric).",
+            r"From :math:`\Omega\int_0^L \rho I_p\,\dot\theta_x\theta_y\,dz`; the equation of motion holds "
+            r":math:`+\Omega G \dot q`.",
+            _ELEMENT_DOFS,
+        ),
+    ]
+    nu, m = sp.symbols("nu m", real=True)
+    kappa = ScalarFunc("shear_coefficient", timoshenko_element.shear_coefficient_cowper(),
+                       (Arg("nu", nu, "Poisson ratio, -."), Arg("m", m, "Radius ratio r_i / r_o, - (0 <= m < 1).")),
+                       "Cowper's (1966) shear coefficient of a hollow circular section.",
+                       r":math:`\kappa = 6(1+\nu)(1+m^2)^2 / [(7+6\nu)(1+m^2)^2 + (20+12\nu)m^2]`.", "-, in (0, 1).")
+    text = _header(["msds/symbolic/timoshenko_element.py"])
+    text += f"__all__ = {[f.name for f in funcs] + [kappa.name]!r}\n\n\n".replace("'", '"')
+    for f in funcs:
+        text += "\n".join(_emit_matrix(f)) + "\n"
+    text += "\n".join(_emit_scalar(kappa)) + "\n"
+    return text.rstrip() + "\n"
+
+
+def _rotating_module():
+    s = rotating_fit.symbols()
+    docs = {
+        "r": "Radius, m (r_in <= r <= r_out, > 0).", "r_in": "Inner radius, m (>= 0).", "r_out": "Outer radius, m.",
+        "p_in": "Pressure on the inner surface, Pa (> 0 compresses).", "p_out": "Pressure on the outer surface, Pa.",
+        "delta": "Radial interference at rest, m (> 0).", "omega": "Spin speed, rad/s.",
+        "a": "Shaft bore radius, m (0 <= a < b).", "b": "Shaft outer (interface) radius, m.",
+        "c": "Sleeve outer radius, m (> b).", "E": "Young's modulus, Pa.", "nu": "Poisson ratio, -.",
+        "rho": "Density, kg/m^3.", "E1": "Shaft Young's modulus, Pa.", "nu1": "Shaft Poisson ratio, -.",
+        "rho1": "Shaft density, kg/m^3.", "E2": "Sleeve Young's modulus, Pa.", "nu2": "Sleeve Poisson ratio, -.",
+        "rho2": "Sleeve density, kg/m^3.",
+    }
+    order = list(docs)
+
+    def args_of(expr):
+        free = {str(x) for x in expr.free_symbols}
+        return tuple(Arg(k, s[k], docs[k]) for k in order if s[k].name in free)
+
+    sig_r, sig_t, u = rotating_fit.annulus_fields()
+    body = r"\rho\omega^2 r"
+    scalars = [
+        ("annulus_radial_stress", sig_r, "Radial stress of a spinning plane-stress annulus with surface pressures.",
+         rf"Lame with the body force :math:`{body}`: :math:`\sigma_r(r_{{in}}) = -p_{{in}}`, "
+         r":math:`\sigma_r(r_{out}) = -p_{out}`.", "Pa (> 0 in tension)."),
+        ("annulus_hoop_stress", sig_t, "Hoop stress of a spinning plane-stress annulus with surface pressures.",
+         rf"Lame with the body force :math:`{body}`.", "Pa (> 0 in tension)."),
+        ("annulus_radial_displacement", u, "Radial displacement of a spinning plane-stress annulus.",
+         r":math:`u = C_1 r + C_2/r - (1-\nu^2)\rho\omega^2 r^3/(8E)`.", "m (> 0 outwards)."),
+        ("contact_pressure", rotating_fit.contact_pressure(), "Contact pressure of a shrink fit spinning at omega.",
+         r"From :math:`u_{sleeve}(b) - u_{shaft}(b) = \delta` with the rotating Lame fields; "
+         r":math:`P = (\delta - \Delta(\omega))/C`.", "Pa (<= 0 once the fit has opened)."),
+        ("interference_loss", rotating_fit.interference_loss(), "Centrifugal loss of radial interference.",
+         r":math:`\Delta(\omega) = u^{free}_{sleeve}(b) - u^{free}_{shaft}(b)`, proportional to "
+         r":math:`\omega^2`.", "m (> 0: the fit loosens)."),
+        ("opening_speed", rotating_fit.opening_speed(), "Speed at which the fit opens (contact pressure zero).",
+         r":math:`\omega_{open} = \sqrt{\delta\,\omega^2/\Delta(\omega)}`; defined for a positive loss "
+         r"(the sleeve grows faster than the shaft).", "rad/s."),
+    ]
+    funcs = [ScalarFunc(n, e, args_of(e), summ, mod, ret) for n, e, summ, mod, ret in scalars]
+    text = _header(["msds/symbolic/rotating_fit.py"])
+    text += f"__all__ = {[f.name for f in funcs]!r}\n\n\n".replace("'", '"')
+    for f in funcs:
+        text += "\n".join(_emit_scalar(f)) + "\n"
+    return text.rstrip() + "\n"
+
+
 def _fit_module():
     s = interference_fit.symbols()
     A = {
@@ -290,10 +393,11 @@ def generate():
     """Return ``{filename: source}`` for every generated module."""
     init = (
         '"""Generated NumPy code (see :mod:`msds.symbolic.codegen`). Do not edit."""\n\n'
-        "from . import beam_element, interference_fit\n\n"
-        '__all__ = ["beam_element", "interference_fit"]\n'
+        "from . import beam_element, interference_fit, rotating_fit, timoshenko_element\n\n"
+        '__all__ = ["beam_element", "interference_fit", "rotating_fit", "timoshenko_element"]\n'
     )
-    return {"__init__.py": init, "beam_element.py": _beam_module(), "interference_fit.py": _fit_module()}
+    return {"__init__.py": init, "beam_element.py": _beam_module(), "interference_fit.py": _fit_module(),
+            "rotating_fit.py": _rotating_module(), "timoshenko_element.py": _timoshenko_module()}
 
 
 def main(argv=None):
