@@ -10,6 +10,9 @@ parts:
       - file: notebooks/05_steady_unbalance
       - file: notebooks/06_speed_ratio
       - file: notebooks/07_explorers
+  - caption: Beyond the reproduction
+    chapters:
+      - file: notebooks/08_identifiability
       - file: notebooks/09_beyond_the_paper
   - caption: Reference
     chapters:
