@@ -81,7 +81,7 @@ def _per_element(name, value, n):
 
 @dataclass(frozen=True)
 class Shaft:
-    """A straight shaft of beam elements (Euler-Bernoulli by default) between consecutive nodes.
+    r"""A straight shaft of beam elements (Euler-Bernoulli by default) between consecutive nodes.
 
     Parameters
     ----------
