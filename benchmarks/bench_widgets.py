@@ -1,10 +1,19 @@
 """Response time of the explorers: ``OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/bench_widgets.py``.
 
-For each explorer, sets one control to several values in turn and prints the median time of an update
-(compute and render to PNG, as a control change does), from one run.  Target: 150 ms for the first three.
+Builds the four explorers, then moves one control of each to several fresh values, the explorers
+interleaved (one move of each in turn, so that a change of the machine's load falls on all of them
+alike), and prints per explorer the median, min and max time of an update as a control change runs
+it (compute and render to PNG: ``Explorer.last_ms``).  Targets (issue 13): 50 ms for the interference,
+Campbell and orbit explorers; 200 ms for the run-up explorer, or instant on a surrogate.
+
+It also prints each explorer's construction time (the run-up explorer builds its surrogate then) and,
+when the run-up explorer has one, the time of its check against a direct computation.
+``--repeat N`` runs the moves N times over (default 1).
 """
 
+import argparse
 import os
+import time
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
@@ -12,23 +21,46 @@ import numpy as np  # noqa: E402
 
 from msds import widgets as w  # noqa: E402
 
+#: (explorer, control, values): every value differs from the control's initial value and from the others,
+#: so no move is served by a cache of an earlier one.
 CASES = [
-    ("interference_explorer", "delta_um", [10, 11, 12, 13, 14, 15, 16]),
-    ("campbell_explorer", "ratio", [1.25, 1.3, 1.35, 1.4, 1.45, 1.5, 1.55]),
-    ("orbit_explorer", "speed", [500, 520, 540, 560, 600, 620, 640]),
-    ("runup_explorer", "degree", [0.3, 0.4, 0.5]),
+    ("interference_explorer", "delta_um", [10, 11, 12, 13, 14, 16, 17, 18, 19]),
+    ("campbell_explorer", "ratio", [1.25, 1.3, 1.35, 1.4, 1.45, 1.5, 1.55, 1.6, 1.22]),
+    ("orbit_explorer", "speed", [500, 520, 540, 560, 600, 620, 640, 660, 680]),
+    ("runup_explorer", "degree", [0.3, 0.4, 0.5, 0.35, 0.45, 0.55, 0.25, 0.65, 0.7]),
 ]
 
 
-def main():
-    for name, control, values in CASES:
-        e = getattr(w, name)()
-        times = []
-        for x in values:
-            e.controls[control].value = x
-            times.append(e.last_ms)
-        print(f"{name:24s} {control:10s} median {np.median(times):7.1f} ms  (min {min(times):.1f}, max {max(times):.1f}, "
-              f"{len(times)} updates)")
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeat", type=int, default=1, help="run the moves this many times over")
+    args = ap.parse_args(argv)
+    explorers, built = {}, {}
+    for name, _, _ in CASES:
+        t0 = time.perf_counter()
+        explorers[name] = getattr(w, name)()
+        built[name] = time.perf_counter() - t0
+    times = {name: [] for name, _, _ in CASES}
+    for rep in range(args.repeat):
+        for k in range(max(len(v) for _, _, v in CASES)):
+            for name, control, values in CASES:
+                if k < len(values):
+                    # A repeat visits values already seen: offset them by a fresh fraction of a step.
+                    c = explorers[name].controls[control]
+                    x = values[k] + rep * getattr(c, "step", 0) / (args.repeat + 1) if rep else values[k]
+                    c.value = x
+                    times[name].append(explorers[name].last_ms)
+    print(f"OPENBLAS_NUM_THREADS={os.environ.get('OPENBLAS_NUM_THREADS')}, load average "
+          f"{os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
+    for name, control, _ in CASES:
+        t = times[name]
+        print(f"{name:24s} {control:9s} median {np.median(t):7.1f} ms  (min {min(t):.1f}, max {max(t):.1f}, "
+              f"{len(t)} updates; built in {built[name]:.2f} s)")
+    e = explorers["runup_explorer"]
+    if hasattr(e, "check"):
+        t0 = time.perf_counter()
+        e.check()
+        print(f"runup_explorer check against a direct computation: {time.perf_counter() - t0:.2f} s")
 
 
 if __name__ == "__main__":
