@@ -45,6 +45,8 @@ __all__ = [
     "FitState",
     "STIFFNESS_MODELS",
     "fit_state",
+    "StressField",
+    "stress_field",
     "bending_stiffness",
     "stiffness_table",
 ]
@@ -157,6 +159,49 @@ def fit_state(fit: InterferenceFit) -> FitState:
         u_inner=g.shaft_radial_displacement(a, b, k["E1"], k["nu1"], P, a) if a > 0 else np.zeros_like(P),
         u_sleeve=g.sleeve_radial_displacement(b, k["c"], k["E2"], k["nu2"], P, b),
     )
+
+
+@dataclass(frozen=True)
+class StressField:
+    """Lame stresses across shaft and sleeve (plane stress, signed: tension > 0), Pa.
+
+    Arrays of radii are shaped ``(n_points,)``; stresses ``delta.shape + (n_points,)``.  The hoop
+    stress jumps at the interface ``r = b`` (compression in the shaft, tension in the sleeve); the
+    radial stress is continuous there (``-P``) and vanishes at the free surfaces.
+    """
+
+    r_shaft: np.ndarray
+    sigma_r_shaft: np.ndarray
+    sigma_theta_shaft: np.ndarray
+    r_sleeve: np.ndarray
+    sigma_r_sleeve: np.ndarray
+    sigma_theta_sleeve: np.ndarray
+
+
+def stress_field(fit: InterferenceFit, n_points: int = 41) -> StressField:
+    """Radial and hoop stress against radius in the shaft (``a <= r <= b``) and the sleeve (``b <= r <= c``).
+
+    Parameters
+    ----------
+    fit : InterferenceFit
+        The fit (``delta`` may be an array: the stresses get its shape as leading axes).
+    n_points : int
+        Radii per part (>= 2), evenly spaced, both ends included.
+
+    Returns
+    -------
+    StressField
+    """
+    v.in_range("n_points", n_points, 2, 100000)
+    k = fit._args()
+    P = np.asarray(g.contact_pressure(**k))[..., None]
+    a, b, c = k["a"], k["b"], k["c"]
+    r1 = np.linspace(float(a), float(b), int(n_points))
+    r2 = np.linspace(float(b), float(c), int(n_points))
+    # A solid shaft (a = 0): the Lame field is uniform, but its formula is 0/0 on the axis itself.
+    q = np.maximum(r1, 1e-9 * float(b))
+    return StressField(r1, g.shaft_radial_stress(a, b, P, q), g.shaft_hoop_stress(a, b, P, q),
+                       r2, g.sleeve_radial_stress(b, c, P, r2), g.sleeve_hoop_stress(b, c, P, r2))
 
 
 def bending_stiffness(fit: InterferenceFit, model: str = "contracted", *, eta=0.5, section="pi/64", units="SI"):

@@ -8,7 +8,7 @@ Every function broadcasts over leading batch axes: pass arrays of shape
 # fmt: off
 import numpy as np
 
-__all__ = ["contact_pressure", "shaft_radial_stress", "shaft_hoop_stress", "shaft_radial_displacement", "sleeve_radial_displacement", "stiffness_shaft", "stiffness_sleeve", "stiffness_bonded", "stiffness_partial", "stiffness_contracted", "stiffness_literal", "stiffness_literal_pi4", "stiffness_prestress"]
+__all__ = ["contact_pressure", "shaft_radial_stress", "shaft_hoop_stress", "shaft_radial_displacement", "sleeve_radial_displacement", "sleeve_radial_stress", "sleeve_hoop_stress", "stiffness_shaft", "stiffness_sleeve", "stiffness_bonded", "stiffness_partial", "stiffness_contracted", "stiffness_literal", "stiffness_literal_pi4", "stiffness_prestress"]
 
 
 def contact_pressure(delta, a, b, c, E1, nu1, E2, nu2):
@@ -178,6 +178,64 @@ def sleeve_radial_displacement(b, c, E2, nu2, P, r):
     r = np.asarray(r, dtype=float)
     b, c, E2, nu2, P, r = np.broadcast_arrays(b, c, E2, nu2, P, r)
     return P*b**2*(-c**2 - nu2*(c**2 - r**2) - r**2)/(E2*r*(b**2 - c**2)) + np.zeros_like(b)
+
+
+def sleeve_radial_stress(b, c, P, r):
+    r"""Signed radial stress in the sleeve.
+
+    :math:`\sigma_r = \frac{P b^2}{c^2-b^2}(1 - c^2/r^2)`.
+
+    Parameters
+    ----------
+    b : array_like
+        Shaft outer (interface) radius, m.
+    c : array_like
+        Sleeve outer radius, m (> b).
+    P : array_like
+        Contact pressure, Pa (> 0 in compression).
+    r : array_like
+        Radius, m.
+
+    Returns
+    -------
+    ndarray
+        Pa (<= 0: compression).
+    """
+    b = np.asarray(b, dtype=float)
+    c = np.asarray(c, dtype=float)
+    P = np.asarray(P, dtype=float)
+    r = np.asarray(r, dtype=float)
+    b, c, P, r = np.broadcast_arrays(b, c, P, r)
+    return P*b**2*(c**2 - r**2)/(r**2*(b**2 - c**2)) + np.zeros_like(b)
+
+
+def sleeve_hoop_stress(b, c, P, r):
+    r"""Signed hoop stress in the sleeve.
+
+    :math:`\sigma_\theta = \frac{P b^2}{c^2-b^2}(1 + c^2/r^2)`.
+
+    Parameters
+    ----------
+    b : array_like
+        Shaft outer (interface) radius, m.
+    c : array_like
+        Sleeve outer radius, m (> b).
+    P : array_like
+        Contact pressure, Pa (> 0 in compression).
+    r : array_like
+        Radius, m.
+
+    Returns
+    -------
+    ndarray
+        Pa (> 0: tension).
+    """
+    b = np.asarray(b, dtype=float)
+    c = np.asarray(c, dtype=float)
+    P = np.asarray(P, dtype=float)
+    r = np.asarray(r, dtype=float)
+    b, c, P, r = np.broadcast_arrays(b, c, P, r)
+    return P*b**2*(-c**2 - r**2)/(r**2*(b**2 - c**2)) + np.zeros_like(b)
 
 
 def stiffness_shaft(a, b, E1):

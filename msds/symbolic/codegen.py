@@ -243,7 +243,7 @@ def _fit_module():
         return tuple(A[k] for k in order if A[k].symbol.name in free)
 
     sig_r, sig_t, u_sh = interference_fit.shaft_fields()
-    _, _, u_sl = interference_fit.sleeve_fields()
+    sl_r, sl_t, u_sl = interference_fit.sleeve_fields()
     ks = interference_fit.stiffness_coefficients(staged=True)
     scalars = [
         ("contact_pressure", stages[0][1],
@@ -257,6 +257,10 @@ def _fit_module():
          r":math:`u = \frac{r}{E_1}(\sigma_\theta - \nu_1 \sigma_r)`.", "m (< 0: contraction)."),
         ("sleeve_radial_displacement", u_sl, "Signed radial displacement of the sleeve.",
          r":math:`u = \frac{r}{E_2}(\sigma_\theta - \nu_2 \sigma_r)`.", "m (> 0: expansion)."),
+        ("sleeve_radial_stress", sl_r, "Signed radial stress in the sleeve.",
+         r":math:`\sigma_r = \frac{P b^2}{c^2-b^2}(1 - c^2/r^2)`.", "Pa (<= 0: compression)."),
+        ("sleeve_hoop_stress", sl_t, "Signed hoop stress in the sleeve.",
+         r":math:`\sigma_\theta = \frac{P b^2}{c^2-b^2}(1 + c^2/r^2)`.", "Pa (> 0: tension)."),
     ]
     k_docs = {
         "shaft": "Shaft section only, E1 pi/4 (b^4 - a^4) (sleeve as mass).",
