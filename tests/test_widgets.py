@@ -1,63 +1,90 @@
-"""The explorers' callbacks: set control values, check the data behind the figure."""
+"""The explorers' callbacks: set control values, check the data behind the figure.
+
+Timings stay out of the assertions (benchmarks/bench_widgets.py measures them)."""
 
 import numpy as np
 import pytest
 
 pytest.importorskip("ipywidgets")
 
+import ipywidgets as W  # noqa: E402
+from matplotlib.text import Text  # noqa: E402
+
 from msds import widgets as w  # noqa: E402
 from msds.fit import InterferenceFit, fit_state  # noqa: E402
 
-
-def test_interference_explorer_follows_its_controls():
-    e = w.interference_explorer()
-    png0 = e.image.value
-    e.controls["delta_um"].value = 10.0
-    assert e.data["contact_pressure"] == pytest.approx(float(fit_state(InterferenceFit(delta=1e-5)).contact_pressure))
-    assert e.image.value != png0
-    e.controls["reading"].value = "diametral"
-    assert e.data["contact_pressure"] == pytest.approx(float(fit_state(InterferenceFit(delta=1e-5)).contact_pressure) / 2)
-    e.controls["sleeve_mm"].value = 14.0  # c close to b: still valid
-    assert e.data["K_i"]["bonded"] > e.data["K_i"]["shaft"]
+#: The run-up explorer's order in the tests: 28 run-ups per batch instead of 126.
+RUNUP_ORDER = 2
 
 
-def test_campbell_explorer_matches_the_solver():
-    from msds.fe import assemble
-    from msds.presets.paper_rotor import paper_model, paper_stiffness
-    from msds.solvers import campbell, critical_speeds
-
-    e = w.campbell_explorer()
-    e.controls["ratio"].value = 1.5
-    e.controls["kp"].value = 2.0
-    v = e.values()
-    model = paper_model({"amb_kp": 2.0, "amb_kd": v["kd_ms"] * 1e-3, "intershaft_k": 10 ** v["log_kisb"],
-                         "speed_ratio": 1.5})
-    crit = critical_speeds(campbell(assemble(model, **paper_stiffness()), np.linspace(0, 1500, 31), n_modes=8),
-                           forward_only=True)
-    assert [c["speed"] for c in e.data["criticals"]] == pytest.approx([c.speed for c in crit])
-    assert e.data["k_eq"] == pytest.approx(model.bearings[0].k_eq)
+@pytest.fixture(scope="module")
+def runup():
+    return w.runup_explorer(order=RUNUP_ORDER)
 
 
-def test_orbit_explorer_lambda_independent_of_eccentricity():
-    e = w.orbit_explorer()
-    lam0, z0 = e.data["lambda"], e.data["amplitude"]
-    e.controls["log_e"].value = np.log10(2e-4) + 1.0
-    assert e.data["lambda"] == pytest.approx(lam0, rel=1e-9)
-    assert e.data["amplitude"] == pytest.approx(10 * z0, rel=1e-9)
-    e.controls["unbalance"].value = "discs 1, 2 and 3"
-    x, y = np.array(e.data["x"]), np.array(e.data["y"])
-    assert np.ptp(np.hypot(x, y)) > 0.05 * np.hypot(x, y).max()  # two frequencies: a ring, not a circle
+def _extremes(c):
+    """Values to visit for a control: both ends of a slider, every option of a menu."""
+    if isinstance(c, W.FloatLogSlider):
+        return [c.base ** c.min, c.base ** c.max]
+    if isinstance(c, (W.FloatSlider, W.IntSlider)):
+        return [c.min, c.max]
+    if isinstance(c, (W.Dropdown, W.SelectionSlider)):
+        return [v for _, v in c._options_full] if hasattr(c, "_options_full") else list(c.options)
+    return []
 
 
-def test_runup_explorer_band_and_progress():
-    e = w.runup_explorer()
-    seen = []
-    e.progress.observe(lambda ch: seen.append(ch["new"]), names="value")
-    e.controls["degree"].value = 0.3
-    lo, nom, hi = (np.array(e.data[k]) for k in ("lower", "nominal", "upper"))
-    assert np.all(lo <= nom + 1e-15) and np.all(nom <= hi + 1e-15)
-    assert e.data["evaluations"] == 28
-    assert len(seen) > 10 and seen[-1] == 1.0  # the bar moved during the computation
+def _visit_extremes(e):
+    """Move every control of ``e`` to each extreme in turn (back to its start after each); return what failed."""
+    failed = []
+    for name, c in e.controls.items():
+        start = c.value
+        for x in _extremes(c):
+            if x == start:
+                continue
+            before = dict(e.data)
+            c.value = x
+            if "invalid input" in e.status.value:
+                failed.append(f"{name}={x!r}: {e.status.value}")
+            elif e.data == before:
+                failed.append(f"{name}={x!r}: the data did not change")
+        c.value = start
+    return failed
+
+
+# ---------------------------------------------------------------- every explorer
+
+
+@pytest.mark.parametrize("name", ["interference_explorer", "campbell_explorer", "orbit_explorer"])
+def test_extreme_control_values_update_and_change_the_data(name):
+    e = getattr(w, name)()
+    assert _visit_extremes(e) == []
+
+
+def test_runup_extreme_control_values(runup):
+    assert _visit_extremes(runup) == []
+
+
+@pytest.mark.parametrize("name", ["interference_explorer", "campbell_explorer", "orbit_explorer"])
+def test_figure_text_is_legible_and_the_figure_fits_a_phone(name):
+    e = getattr(w, name)()
+    _check_figure(e)
+
+
+def test_runup_figure_text_is_legible(runup):
+    _check_figure(runup)
+
+
+def _check_figure(e):
+    assert e.fig.get_figwidth() <= 5.5
+    small = [(t.get_text(), t.get_fontsize()) for t in e.fig.findobj(Text)
+             if t.get_visible() and t.get_text().strip() and t.get_fontsize() < 10]
+    assert small == []
+    from PIL import Image
+    import io
+
+    with Image.open(io.BytesIO(e.image.value)) as im:
+        assert im.info["dpi"][0] == pytest.approx(e.fig.dpi, abs=0.5)  # the book's legibility check reads it
+        assert im.size[0] == round(e.fig.get_figwidth() * e.fig.dpi)
 
 
 def test_invalid_input_shows_in_status_not_as_an_exception():
@@ -70,3 +97,182 @@ def test_invalid_input_shows_in_status_not_as_an_exception():
 def test_static_snapshot_in_the_mime_bundle():
     data, _ = w.interference_explorer()._repr_mimebundle_()
     assert {"image/png", "application/vnd.jupyter.widget-view+json"} <= set(data)
+
+
+@pytest.mark.parametrize("name", ["interference_explorer", "campbell_explorer", "orbit_explorer"])
+def test_texts_fit_where_they_are_shown(name):
+    e = getattr(w, name)()
+    static = e.caption()._repr_mimebundle_()[0]
+    live = e.widget.children[0].value
+    # The book shows the caption's text/html; the dashboard and Jupyter show the widget (empty caption).
+    assert "What to notice" in static["text/html"] and e.caption().live == ""
+    for word in ("slider", "move ", "Move ", "drag"):
+        assert word not in static["text/html"]
+    assert "static" not in live and "picture" not in live
+    assert "What to notice" in e.widget.children[-1].value
+
+
+def test_notebook_intro_has_a_text_for_each_place():
+    note = w.dashboard_intro()
+    static = note._repr_mimebundle_()[0]["text/html"]
+    assert "static" not in note.live and "picture" not in note.live
+    assert "slider" not in static.lower() and "dashboard.sh" in static
+
+
+# ---------------------------------------------------------------- interference
+
+
+def test_interference_explorer_follows_its_controls():
+    e = w.interference_explorer()
+    png0 = e.image.value
+    e.controls["delta_um"].value = 10.0
+    assert e.data["contact_pressure"] == pytest.approx(float(fit_state(InterferenceFit(delta=1e-5)).contact_pressure))
+    assert e.image.value != png0
+    e.controls["reading"].value = "diametral"
+    assert e.data["contact_pressure"] == pytest.approx(float(fit_state(InterferenceFit(delta=1e-5)).contact_pressure) / 2)
+    e.controls["sleeve_mm"].value = 25.0
+    assert e.data["K_i"]["bonded"] > e.data["K_i"]["shaft"]
+
+
+def test_interference_change_is_visible_on_each_models_own_axis():
+    """15 -> 5 um moves every reading's mark by a sizeable part of its own axis (issue 12: it used to be
+    flattened by the -93 % line of the pi/64 section), and the stresses scale with delta."""
+    e = w.interference_explorer()
+    hi = dict(e.data["percent_change"])
+    s_hi = np.array(e.data["stress"]["sigma_theta_sleeve"])
+    e.controls["delta_um"].value = 5.0
+    lo = e.data["percent_change"]
+    for ax, title in zip(e.k_axes, hi):
+        y0, y1 = ax.get_ylim()
+        assert abs(hi[title] - lo[title]) > 0.15 * (y1 - y0), title
+        assert np.array(e.data["curves"][title])[0] == pytest.approx(0.0, abs=1e-9)  # from delta = 0
+    assert np.array(e.data["stress"]["sigma_theta_sleeve"]) == pytest.approx(s_hi / 3)
+    assert e.data["stress"]["sigma_r_shaft"][-1] == pytest.approx(-e.data["contact_pressure"])
+
+
+# ---------------------------------------------------------------- campbell
+
+
+def test_campbell_explorer_matches_the_solver():
+    from msds.fe import assemble
+    from msds.presets.paper_rotor import paper_model, paper_stiffness
+    from msds.solvers import campbell, critical_speeds
+
+    e = w.campbell_explorer()
+    e.controls["ratio"].value = 1.5
+    e.controls["kp"].value = 2.0
+    v = e.values()
+    # the full assembly at the new ratio, not the explorer's shortcut (the cached rotor with a new ratio)
+    model = paper_model({"amb_kp": 2.0, "amb_kd": v["kd_ms"] * 1e-3, "intershaft_k": 10 ** v["log_kisb"],
+                         "speed_ratio": 1.5})
+    cmp = campbell(assemble(model, **paper_stiffness()), e.speeds, n_modes=8)
+    crit = critical_speeds(cmp, order="forward-first")
+    assert [c["speed"] for c in e.data["criticals"]] == pytest.approx([c.speed for c in crit])
+    assert np.array(e.data["frequencies"]) == pytest.approx(cmp.frequencies)
+    assert e.data["k_eq"] == pytest.approx(model.bearings[0].k_eq)
+
+
+def test_campbell_labels_forward_and_backward_criticals():
+    e = w.campbell_explorer()
+    whirl = [c["whirl"] for c in e.data["criticals"]]
+    assert "forward" in whirl and "backward" in whirl
+    assert whirl == sorted(whirl, key=lambda x: x != "forward")  # forward first
+    fwd_inner = [c["speed"] for c in e.data["criticals"] if c["whirl"] == "forward" and "inner" in c["shafts"]]
+    assert e.data["forward_inner"] == pytest.approx(fwd_inner) and fwd_inner
+    shown = sorted(t.get_text() for t in e.labels if t.get_visible())
+    assert shown == sorted(f"{x:.0f}" for x in fwd_inner)
+
+
+# ---------------------------------------------------------------- orbit
+
+
+def test_orbit_explorer_lambda_independent_of_eccentricity():
+    e = w.orbit_explorer()
+    lam0, z0 = e.data["lambda"], e.data["amplitude"]
+    e.controls["eccentricity"].value = 10 * e.controls["eccentricity"].value
+    assert e.data["lambda"] == pytest.approx(lam0, rel=1e-9)
+    assert e.data["amplitude"] == pytest.approx(10 * z0, rel=1e-9)
+    e.controls["unbalance"].value = "discs 1, 2 and 3"
+    x, y = np.array(e.data["x"]), np.array(e.data["y"])
+    assert np.ptp(np.hypot(x, y)) > 0.05 * np.hypot(x, y).max()  # two frequencies: a ring, not a circle
+
+
+def test_orbit_explorer_equals_the_interval_analysis_of_the_problem():
+    """The explorer's shortcuts (unit eccentricity, cached and vectorised factors, one batch) give the
+    interval analysis of the RotorProblem as the library computes it."""
+    from msds.solvers.harmonic import steady_state
+    from msds.uncertainty import RotorProblem, interval_analysis
+
+    e = w.orbit_explorer()
+    e.controls["speed"].value = 700.0
+    e.controls["degree"].value = 0.4
+    e.controls["unbalance"].value = "discs 1, 2 and 3"
+    v = e.values()
+    prob = RotorProblem(response="steady", variables="fits", degree=0.4, stiffness_model="literal",
+                        unbalance=("disc1", "disc2", "disc3"), eccentricity=v["eccentricity"], speed=700.0,
+                        speed_ratio=v["ratio"])
+    res = interval_analysis(prob, prob.r)
+    assert e.data["amplitude"] == pytest.approx(float(res.nominal), rel=1e-9)
+    assert (e.data["lower"], e.data["upper"]) == pytest.approx((float(res.lower), float(res.upper)), rel=1e-9)
+    x = np.random.default_rng(1).uniform(-1, 1, (5, 3))
+    assert w._sleeve_factors(prob, x) == pytest.approx(prob.factors(x), rel=1e-12)
+    rotor = prob.rotor()
+    i = int(np.argmin(np.abs(e.curve_speeds - 500.0)))
+    z = steady_state(rotor, e.curve_speeds[i], prob.unbalances(rotor)).amplitude
+    assert e.data["curve_amplitude"][i] == pytest.approx(float(z), rel=1e-9)
+
+
+def test_orbit_warns_when_it_exceeds_the_air_gap():
+    from msds.presets import load_preset
+
+    e = w.orbit_explorer()
+    gap = load_preset()["assumptions"]["amb_air_gap"]["value"]
+    e.controls["eccentricity"].value = 2e-5
+    assert not e.data["exceeds_air_gap"] and "warning" not in e.status.value
+    e.controls["eccentricity"].value = 2e-3
+    assert e.data["upper"] > gap and e.data["exceeds_air_gap"]
+    assert "warning" in e.status.value and "air gap" in e.status.value
+    assert e.orbit_note.get_text() and e.gap_circle.get_visible()
+    assert "air gap" in e.caption().static
+
+
+# ---------------------------------------------------------------- run-up
+
+
+def test_runup_explorer_band_and_progress(runup):
+    e = runup
+    seen = []
+    e.progress.observe(lambda ch: seen.append(ch["new"]), names="value")
+    e.controls["degree"].value = 0.3
+    lo, nom, hi = (np.array(e.data[k]) for k in ("lower", "nominal", "upper"))
+    assert np.all(lo <= nom + 1e-15) and np.all(nom <= hi + 1e-15)
+    assert e.data["evaluations"] == (RUNUP_ORDER + 1) ** 3 + 1
+    assert seen == []  # a new degree is read off the surrogate: no run-ups
+    e.check()
+    assert len(seen) > 10 and seen[-1] == 1.0  # a direct computation: one batch, the bar moved
+
+
+def test_runup_band_widens_with_the_degree(runup):
+    e = runup
+    e.controls["degree"].value = 0.2
+    w2 = np.array(e.data["upper"]) - np.array(e.data["lower"])
+    e.controls["degree"].value = 0.8
+    w8 = np.array(e.data["upper"]) - np.array(e.data["lower"])
+    assert w8.max() > 2 * w2.max()
+
+
+def test_runup_surrogate_within_its_stated_error_of_a_direct_computation(runup):
+    from dataclasses import replace
+
+    from msds.uncertainty import interval_analysis
+
+    e = runup
+    e.controls["degree"].value = 0.45
+    c = e.check()
+    assert e.data["check"] is c and "measured" in e.status.value
+    assert c["error"] <= e.tolerance == w.RUNUP_SURROGATE_TOLERANCE[RUNUP_ORDER]
+    # the direct computation is the library's interval analysis at that degree
+    prob = replace(e.problem(e.values(), 0.45), target="peak")
+    direct = interval_analysis(prob, prob.r, order=RUNUP_ORDER)
+    assert c["lambda_peak"] == pytest.approx(direct.lambda_peak, rel=1e-9)
+    assert abs(c["lambda_peak_surrogate"] - c["lambda_peak"]) <= e.tolerance
