@@ -65,11 +65,13 @@ ANCHOR = 580.0
 #: zlib level of the live PNGs: 1 encodes about 3x faster than matplotlib's 6, for files about 1.3x larger.
 PNG_LEVEL = 1
 
-#: Largest deviation of the run-up surrogate's envelope bounds from a direct computation, as a fraction of
-#: the nominal peak, by expansion order: measured at alpha = 500 rad/s^2, 0-800 rad/s, beta = 0.3 and 0.6
-#: (order 4: 1.6 % and 1.0 %; order 2: 5.6 % and 5.2 %), with a margin.  The explorer states it; the
-#: tests and :meth:`RunUpExplorer.check` measure it.
-RUNUP_SURROGATE_TOLERANCE = {2: 0.08, 4: 0.025}
+#: Stated error of the run-up surrogate against a direct computation, by expansion order: ``bounds``, the
+#: largest difference of the envelope bounds as a fraction of the nominal peak; ``lambda_peak``, of lambda on
+#: the peak (absolute).  Measured on the preset, 0-800 rad/s, alpha = 250, 500, 1000 rad/s^2 and beta = 0.2,
+#: 0.45, 0.7 (Eq. 13 as printed): order 4 up to 4.4 % (alpha = 250; 2.5 % at 500) and 1.5e-4; order 2 up to
+#: 8.5 % and 3.7e-3; the consistent reading 1e-5.  The explorer states these bounds; :meth:`RunUpExplorer.check`
+#: and the tests measure them.
+RUNUP_SURROGATE_TOLERANCE = {2: {"bounds": 0.10, "lambda_peak": 5e-3}, 4: {"bounds": 0.05, "lambda_peak": 1e-3}}
 
 _STYLE = {"description_width": "initial"}
 
@@ -399,7 +401,7 @@ class _Interference(Explorer):
         ax.axhline(0, color="0.5", lw=0.6)
         b = 1e3 * InterferenceFit(delta=1e-5).shaft_outer_radius
         ax.axvline(b, color="0.3", ls="--", lw=0.8)
-        ax.text(b, ax.get_ylim()[1], " interface b", va="top", ha="left", fontsize=FONT, color="0.3")
+        ax.text(b, ax.get_ylim()[0], " interface b", va="bottom", ha="left", fontsize=FONT, color="0.3")
         ax.set_xlabel("radius r (mm)")
         ax.set_ylabel("stress (MPa)")
         ax.set_title("Lamé stresses: shaft (left of b) and sleeve")
@@ -409,7 +411,7 @@ class _Interference(Explorer):
             self.s_lines[key] = (self.dynamic(ax.plot([], [], "-", color=colour, lw=1.5, label=label)[0]),
                                  self.dynamic(ax.plot([], [], "-", color=colour, lw=1.5)[0]))
         self.c_line = self.dynamic(ax.axvline(30, color="tab:green", ls=":", lw=1.2, label="sleeve surface c"))
-        ax.legend(fontsize=FONT, loc="lower right", ncol=3, handlelength=1.2, columnspacing=0.8)
+        ax.legend(fontsize=FONT, loc="lower right", ncol=1, handlelength=1.2, borderaxespad=0.3, labelspacing=0.2)
         _style(ax)
 
     def _curves(self, reading, c):
@@ -593,7 +595,7 @@ class _Campbell(Explorer):
 
     def state(self):
         v = self.values()
-        return (f"kp = {v['kp']:g}, kd = {v['kd_ms']:g} ms, inter-shaft k = {10 ** v['log_kisb']:.2e} N/m, "
+        return (f"kp = {v['kp']:.3g}, kd = {v['kd_ms']:.3g} ms, inter-shaft k = {10 ** v['log_kisb']:.2e} N/m, "
                 f"r_u = {v['ratio']:g}")
 
 
@@ -869,8 +871,9 @@ class RunUpExplorer(Explorer):
 
     @property
     def tolerance(self):
-        """The stated bound on the surrogate's error (fraction of the nominal peak)."""
-        return RUNUP_SURROGATE_TOLERANCE.get(self.order, max(RUNUP_SURROGATE_TOLERANCE.values()))
+        """The stated bounds on the surrogate's error: ``{"bounds": fraction of the nominal peak,
+        "lambda_peak": absolute}`` (:data:`RUNUP_SURROGATE_TOLERANCE`; orders not measured get order 2's)."""
+        return RUNUP_SURROGATE_TOLERANCE.get(self.order, RUNUP_SURROGATE_TOLERANCE[2])
 
     def build(self):
         ax = self.ax = self.fig.add_axes([0.14, 0.5, 0.83, 0.44])
@@ -890,6 +893,8 @@ class RunUpExplorer(Explorer):
         self.dev_band = self.dynamic(dax.add_collection(PolyCollection([np.zeros((0, 2))], facecolor="tab:blue",
                                                                        alpha=0.5, lw=0)))
         self.dev_direct = [self.dynamic(dax.plot([], [], "--", color="tab:red", lw=1.0)[0]) for _ in range(2)]
+        self.dev_note = self.dynamic(dax.text(0.01, 0.95, "", transform=dax.transAxes, ha="left", va="top",
+                                              fontsize=FONT, bbox=dict(facecolor="white", alpha=0.8, lw=0, pad=1)))
         _style(dax)
         ax.grid(alpha=0.3)
         ax.axvline(ANCHOR, color="tab:green", ls="--", lw=0.8)
@@ -995,7 +1000,10 @@ class RunUpExplorer(Explorer):
         if nominal.max() > self.gap:
             self.warnings.append(f"the run-up envelope ({nominal.max() * 1e3:.2f} mm) exceeds the AMB air gap "
                                  f"{self.gap * 1e3:.3f} mm")
-        self.title_text.set_text(f"β = {degree:.0%}, α = {v['alpha']:g} rad/s²: λ on the peak {peak.lambda_peak:.2%}")
+        lam = f"λ on the peak {peak.lambda_peak:.2%}" + (f" ({chk['lambda_peak']:.2%} direct)" if chk else "")
+        self.title_text.set_text(f"β = {degree:.0%}, α = {v['alpha']:g} rad/s²: {lam}")
+        self.dev_note.set_text(f"surrogate vs direct (measured): {chk['error']:.1%} of the peak" if chk else
+                               f"surrogate, stated error ≤ {self.tolerance['bounds']:.0%} of the peak")
         n_eval = (self.order + 1) ** 3 + 1
         self.data = {"speed": w.tolist(), "nominal": nominal.tolist(), "lower": lo.tolist(), "upper": hi.tolist(),
                      "lambda_peak": float(peak.lambda_peak), "lambda_envelope": float(env.lambda_peak),
@@ -1007,11 +1015,13 @@ class RunUpExplorer(Explorer):
                 f"{degree:.0%}; peak {nominal.max() * 1e6:.1f} µm at {self.data['peak_speed']:.0f} rad/s; ")
         if chk is not None:
             note += (f"<b>measured</b> against a direct computation at this β: bounds within {chk['error']:.2%} of "
-                     f"the peak (stated: {self.tolerance:.1%}), λ on the peak {chk['lambda_peak']:.2%} direct")
+                     f"the peak, λ on the peak {chk['lambda_peak']:.2%} direct (stated: "
+                     f"{self.tolerance['bounds']:.0%} and {100 * self.tolerance['lambda_peak']:.1g} points)")
         else:
             done = [c for (k, _), c in self.checks.items() if k == key]
             worst = max(done, key=lambda c: c["error"]) if done else None
-            note += (f"its error is stated as within {self.tolerance:.1%} of the peak"
+            note += (f"its error against a direct computation is stated as within {self.tolerance['bounds']:.0%} "
+                     f"of the peak for the bounds and {100 * self.tolerance['lambda_peak']:.1g} points for λ"
                      + (f" (largest measured here: {worst['error']:.2%} at β = {worst['degree']:.0%})" if worst else "")
                      + "; press the button to measure it at this β")
         return note
@@ -1046,8 +1056,13 @@ class RunUpExplorer(Explorer):
 
     def state(self):
         v = self.values()
-        return (f"uncertain degree {v['degree']:.0%}, α = {v['alpha']:g} rad/s², {v['model']} stiffness, "
-                f"0-{self.speed_end:g} rad/s")
+        out = (f"uncertain degree {v['degree']:.0%}, α = {v['alpha']:g} rad/s², {v['model']} stiffness, "
+               f"0-{self.speed_end:g} rad/s; the band is read off a surrogate of order {self.order}")
+        chk = self.data.get("check")
+        if chk:
+            out += (f", whose bounds differ from a direct computation by at most {chk['error']:.1%} of the peak "
+                    f"(λ on the peak {self.data['lambda_peak']:.2%}, direct {chk['lambda_peak']:.2%})")
+        return out
 
 
 def runup_explorer(*, order=4, degree=0.6):
@@ -1076,8 +1091,8 @@ def runup_explorer(*, order=4, degree=0.6):
     return RunUpExplorer(
         "Run-up with uncertain fits (Sec. 4.2)",
         "Move β: the band is read off a surrogate at once. A new acceleration or stiffness reading runs one batch of "
-        "run-ups first (a few seconds; the bar shows it). Raise α: the resonance peak moves to a higher speed and "
-        "drops. The button computes the band at this β directly and shows the surrogate's error.",
+        "run-ups first (a few seconds; the bar shows it). Raise α: the resonance near 580 rad/s moves to a higher "
+        "speed and drops (the rotor has less time to build up). The button computes the band at this β directly and shows the surrogate's error.",
         "the band is widest at the resonance near the 580 rad/s anchor, where a small change of stiffness moves the "
         "peak; far from it the uncertain fits hardly matter.",
         c, order=order, figsize=(5.5, 5.2)).update()

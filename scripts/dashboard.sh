@@ -7,4 +7,7 @@ source "$ROOT/scripts/env.sh"
 cd "$ROOT"
 PORT="${MSDS_PORT:-8866}"
 echo "msds: the dashboard is at http://127.0.0.1:$PORT/ (Ctrl-C stops it)" >&2
-exec "$VENV/bin/voila" notebooks/07_explorers.ipynb --no-browser --port="$PORT" --Voila.ip=127.0.0.1 "$@"
+# Cells tagged remove-dashboard (the exercises: MyST directives the book renders and Voila would show raw)
+# are left out of the dashboard.
+exec "$VENV/bin/voila" notebooks/07_explorers.ipynb --no-browser --port="$PORT" --Voila.ip=127.0.0.1 \
+  --TagRemovePreprocessor.enabled=True --TagRemovePreprocessor.remove_cell_tags=remove-dashboard "$@"

@@ -23,8 +23,11 @@ def dashboard():
     port = free_port()
     env = {k: v for k, v in os.environ.items() if k != "MPLBACKEND"}
     voila = Path(sys.executable).parent / "voila"
+    # The options of scripts/dashboard.sh (the test cannot exec the script: it sources the environment).
     proc = subprocess.Popen([str(voila), "notebooks/07_explorers.ipynb", "--no-browser", f"--port={port}",
-                             "--Voila.ip=127.0.0.1"], cwd=ROOT, env=env, stdout=subprocess.PIPE,
+                             "--Voila.ip=127.0.0.1", "--TagRemovePreprocessor.enabled=True",
+                             "--TagRemovePreprocessor.remove_cell_tags=remove-dashboard"], cwd=ROOT, env=env,
+                            stdout=subprocess.PIPE,
                             stderr=subprocess.STDOUT, text=True)
     url = f"http://127.0.0.1:{port}/"
     deadline = time.time() + 120
@@ -78,6 +81,11 @@ def test_slider_changes_the_plot(dashboard):
         assert after[0] != before[0]          # the first plot changed
         text = page.inner_text("body")
         assert "Traceback" not in text and "invalid input" not in text and "Error" not in text
+        # The texts of a live page: the explorers say they are live, not pictures; no raw MyST directives.
+        assert "Each explorer below is live" in text and "appears as a picture" not in text
+        assert "The picture shows" not in text  # the static captions stay out of the live page
+        assert "{exercise}" not in text and "{solution}" not in text
+        assert text.count("What to notice") >= 4
         assert js_errors == [], js_errors[:3]
         # Voila's template asks a CDN for the Font Awesome icon stylesheets only (cosmetic); nothing else.
         assert all("fontawesome" in u and u.endswith(".css") for u in blocked), blocked

@@ -270,9 +270,10 @@ def test_runup_surrogate_within_its_stated_error_of_a_direct_computation(runup):
     e.controls["degree"].value = 0.45
     c = e.check()
     assert e.data["check"] is c and "measured" in e.status.value
-    assert c["error"] <= e.tolerance == w.RUNUP_SURROGATE_TOLERANCE[RUNUP_ORDER]
+    assert e.tolerance == w.RUNUP_SURROGATE_TOLERANCE[RUNUP_ORDER]
+    assert c["error"] <= e.tolerance["bounds"]
     # the direct computation is the library's interval analysis at that degree
     prob = replace(e.problem(e.values(), 0.45), target="peak")
     direct = interval_analysis(prob, prob.r, order=RUNUP_ORDER)
     assert c["lambda_peak"] == pytest.approx(direct.lambda_peak, rel=1e-9)
-    assert abs(c["lambda_peak_surrogate"] - c["lambda_peak"]) <= e.tolerance
+    assert abs(c["lambda_peak_surrogate"] - c["lambda_peak"]) <= e.tolerance["lambda_peak"]
