@@ -8,7 +8,8 @@ Campbell and orbit explorers; 200 ms for the run-up explorer, or instant on a su
 
 It also prints each explorer's construction time (the run-up explorer builds its surrogate then) and,
 when the run-up explorer has one, the time of its check against a direct computation.
-``--repeat N`` runs the moves N times over (default 1).
+``--repeat N`` runs the moves N times over (default 1); ``--all`` also moves every other slider of every
+explorer through five values across its range and prints a median per control.
 """
 
 import argparse
@@ -34,6 +35,7 @@ CASES = [
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=1, help="run the moves this many times over")
+    ap.add_argument("--all", action="store_true", help="also time every other slider of every explorer")
     args = ap.parse_args(argv)
     explorers, built = {}, {}
     for name, _, _ in CASES:
@@ -56,11 +58,32 @@ def main(argv=None):
         t = times[name]
         print(f"{name:24s} {control:9s} median {np.median(t):7.1f} ms  (min {min(t):.1f}, max {max(t):.1f}, "
               f"{len(t)} updates; built in {built[name]:.2f} s)")
+    if args.all:
+        every_slider(explorers)
     e = explorers["runup_explorer"]
     if hasattr(e, "check"):
         t0 = time.perf_counter()
         e.check()
         print(f"runup_explorer check against a direct computation: {time.perf_counter() - t0:.2f} s")
+
+
+def every_slider(explorers):
+    """Five values across each slider's range (ends excluded), every explorer in turn; medians per control."""
+    import ipywidgets as W
+
+    for name, main_control, _ in CASES:
+        e = explorers[name]
+        for control, c in e.controls.items():
+            if control == main_control or not isinstance(c, (W.FloatSlider, W.FloatLogSlider)):
+                continue
+            start, lo, hi = c.value, c.min, c.max
+            t = []
+            for f in (0.15, 0.35, 0.55, 0.75, 0.95):
+                x = lo + f * (hi - lo)
+                c.value = c.base ** x if isinstance(c, W.FloatLogSlider) else x
+                t.append(e.last_ms)
+            c.value = start
+            print(f"  {name:22s} {control:12s} median {np.median(t):7.1f} ms  (min {min(t):.1f}, max {max(t):.1f})")
 
 
 if __name__ == "__main__":

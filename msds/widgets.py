@@ -40,7 +40,6 @@ from __future__ import annotations
 
 import base64
 import html
-import io
 import re
 import time
 from collections import OrderedDict
@@ -62,7 +61,7 @@ _UNBALANCE = {"discs 1 and 2 (inner)": ("disc1", "disc2"), "discs 3 and 4 (outer
 FONT = 10
 #: The paper's reference speed (its Fig. 4-5 resonance near 580 rad/s), rad/s.
 ANCHOR = 580.0
-#: zlib level of the live PNGs: 1 encodes about 3x faster than matplotlib's 6, for files about 1.3x larger.
+#: zlib level of the explorers' PNGs (see :func:`_png`).
 PNG_LEVEL = 1
 
 #: Stated error of the run-up surrogate against a direct computation, by expansion order: ``bounds``, the
@@ -104,6 +103,31 @@ def _keep_or_grow(current, needed, *, low=0.4):
     if current and low * current <= needed <= current:
         return current
     return _nice_ceiling(needed)
+
+
+def _png(rgba, dpi):
+    """PNG bytes of an opaque RGBA image (h, w, 4), its dpi recorded (pHYs, which the book's legibility check reads).
+
+    RGB rows without a filter, deflated at :data:`PNG_LEVEL`: about 2 ms for an explorer's figure, against 5 ms
+    for Pillow at level 1 (its adaptive filters cost more than they save on mostly white figures) and 20 ms for
+    matplotlib's savefig, and no larger.
+    """
+    import struct
+    import zlib
+
+    rgb = np.asarray(rgba)[..., :3]
+    h, w = rgb.shape[:2]
+    rows = np.empty((h, 1 + 3 * w), np.uint8)
+    rows[:, 0] = 0  # filter type None
+    rows[:, 1:] = rgb.reshape(h, -1)
+
+    def chunk(kind, body):
+        return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body) & 0xFFFFFFFF)
+
+    ppm = int(round(dpi / 0.0254))
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0))
+            + chunk(b"pHYs", struct.pack(">IIB", ppm, ppm, 1))
+            + chunk(b"IDAT", zlib.compress(rows.tobytes(), PNG_LEVEL)) + chunk(b"IEND", b""))
 
 
 def _plain(text):
@@ -283,8 +307,6 @@ class Explorer:
 
     def render(self):
         """Draw the figure (background once, animated artists every time) and return it as PNG bytes."""
-        from PIL import Image
-
         canvas = self.fig.canvas
         key = self._key()
         if self._background is None or key != self._background_key:
@@ -296,10 +318,7 @@ class Explorer:
         for a in self._animated:
             if a.get_visible():
                 self.fig.draw_artist(a)
-        buf = io.BytesIO()
-        Image.frombuffer("RGBA", canvas.get_width_height(), canvas.buffer_rgba(), "raw", "RGBA", 0, 1).save(
-            buf, format="png", compress_level=PNG_LEVEL, dpi=(self.fig.dpi, self.fig.dpi))
-        return buf.getvalue()
+        return _png(canvas.buffer_rgba(), self.fig.dpi)
 
     def update(self):
         """Recompute and re-render from the current control values."""
@@ -661,12 +680,15 @@ def _orbits(rotor, speeds, unbalances, factors=None, *, disc="disc1", points_per
     return t, x, y, np.max(np.hypot(x, y), axis=-1)
 
 
-def _sleeve_factors(prob, x):
-    """:meth:`msds.uncertainty.RotorProblem.factors` in one vectorised call per sleeve (it loops over samples)."""
+def _sleeve_factors(prob, x, model=None):
+    """:meth:`msds.uncertainty.RotorProblem.factors` in one vectorised call per sleeve (it loops over samples).
+
+    ``model``: ``prob.model()``, if already built (building it reads the preset again).
+    """
     from .fe.assembly import sleeve_stiffness
 
     x = np.atleast_2d(np.asarray(x, dtype=float))
-    m = prob.model()
+    m = prob.model() if model is None else model
     d = prob.delta * (1.0 + prob.degree * (x if prob.variables == "fits" else np.repeat(x, 3, axis=1)))
     opts = dict(prob.stiffness_options)
     ki = sleeve_stiffness(m, prob.stiffness_model, interference=list(d.T), **opts).T
@@ -687,6 +709,10 @@ class _Orbit(Explorer):
         ax1.set_ylabel("y (µm)")
         ax1.set_title("disc 1 orbit")
         ax1.set_aspect("equal", adjustable="box")
+        from matplotlib.ticker import MaxNLocator
+
+        for axis in (ax1.xaxis, ax1.yaxis):
+            axis.set_major_locator(MaxNLocator(nbins=4, symmetric=True))
         self.free_axes(ax1)  # its scale follows the orbit through a resonance: 30x within 100 rad/s
         self.band = [self.dynamic(ax1.plot([], [], "-", color="0.65", lw=0.7)[0]) for _ in range(8)]
         self.nominal = self.dynamic(ax1.plot([], [], "k-", lw=1.2)[0])
@@ -736,49 +762,90 @@ class _Orbit(Explorer):
                             speed_ratio=ratio)
 
     def _setup(self, v):
-        """Rotor, unit-eccentricity unbalances and the response curve: independent of speed, degree and e."""
+        """Problem, model, rotor, unit-eccentricity unbalances and the response curve: independent of speed,
+        degree and eccentricity."""
         prob = self._problem(v, v["ratio"], v["model"], 0.5)
+        model = prob.model()
         rotor = prob.rotor()
         ub = prob.unbalances(rotor)
         _, _, _, Z = _orbits(rotor, self.curve_speeds, ub)
-        return rotor, ub, Z
+        return prob, model, rotor, ub, Z
+
+    def _scan_matrix(self):
+        """The interval method's surrogate of a scalar response, scanned, as one matrix on the collocation values.
+
+        The Chebyshev fit is linear in the values and so is the surrogate at fixed scan points: the
+        scan of :func:`msds.uncertainty.interval_analysis` (``bounds="scan"``, its 5000 points) is
+        ``M @ Y``, ``M`` of shape (n_scan, (order + 1)^3), computed once.
+        """
+        from .uncertainty import fit, scan_points
+
+        m = self.order + 1
+        return fit(np.eye(m ** 3), 3, self.order, m)(scan_points(3, max_points=5000))
+
+    def _bounds(self, Y):
+        """Nominal, lower and upper bound and lambda of a scalar response ``Y`` (collocation values + nominal)."""
+        from .uncertainty.analysis import lambda_metrics
+
+        M = self.cached("scan matrix", self._scan_matrix)
+        z = M @ Y[:-1]
+        nominal = float(Y[-1])
+        lo, hi = min(float(z.min()), nominal), max(float(z.max()), nominal)  # the nominal is a computed point
+        return nominal, lo, hi, lambda_metrics(nominal, lo, hi)[1]
 
     def compute_and_draw(self, v):
-        from .uncertainty import collocation_points, interval_analysis, vertices
+        from dataclasses import replace
+
+        from .uncertainty import collocation_points, intervals, vertices
 
         e = v["eccentricity"]
         if not e > 0:
             raise ParameterError(f"eccentricity must be > 0 m, got {e!r}")
-        rotor, ub, Z_curve = self.cached(("setup", v["ratio"], v["unbalance"], v["model"]), lambda: self._setup(v))
+        intervals.uncertain(1.0, v["degree"])  # validates the degree (ParameterError)
+        prob, model, rotor, ub, Z_curve = self.cached(("setup", v["ratio"], v["unbalance"], v["model"]),
+                                                      lambda: self._setup(v))
         X = np.vstack([collocation_points(3, self.order + 1), np.zeros((1, 3)), vertices(3)])
         F = self.cached(("factors", v["model"], v["degree"]),
-                        lambda: _sleeve_factors(self._problem(v, v["ratio"], v["model"], v["degree"]), X))
+                        lambda: _sleeve_factors(replace(prob, degree=v["degree"]), X, model=model))
         n_c = (self.order + 1) ** 3 + 1
 
         def solve():
             t, x, y, Z = _orbits(rotor, [v["speed"]], ub, F)
-            Y = Z[:n_c, 0]
-            res = interval_analysis(lambda xx: Y if len(xx) == n_c else Y[:-1], 3, order=self.order)
-            return t[0], x[:, 0], y[:, 0], res
+            return t[0], x[:, 0], y[:, 0], self._bounds(Z[:n_c, 0])
 
         t, x, y, res = self.cached(("orbit", v["speed"], v["ratio"], v["unbalance"], v["model"], v["degree"]), solve)
         # Linear in the unbalance: responses at unit eccentricity, scaled.
         nom_x, nom_y = e * x[n_c - 1], e * y[n_c - 1]
-        Zc, Zl, Zu = e * float(res.nominal), e * float(res.lower), e * float(res.upper)
+        Zc, Zl, Zu = (e * z for z in res[:3])
+        lam = res[3]
+        self._orbit_lim = _keep_or_grow(getattr(self, "_orbit_lim", None),
+                                        1.08e6 * max(Zu, e * np.max(np.hypot(x[n_c:], y[n_c:]))))
+        lim_um = self._orbit_lim
+        # Micrometres up to 2 mm, then millimetres: tick labels stay short.
+        k, unit = (1e6, "µm") if lim_um <= 2000 else (1e3, "mm")
+        lim = lim_um * k / 1e6
         for line, i in zip(self.band, range(n_c, n_c + 8)):
-            line.set_data(1e6 * e * x[i], 1e6 * e * y[i])
-        self.nominal.set_data(1e6 * nom_x, 1e6 * nom_y)
-        self.start.set_data([1e6 * nom_x[0]], [1e6 * nom_y[0]])
-        lim = _keep_or_grow(self.orbit_ax.get_xlim()[1], 1.08e6 * max(Zu, e * np.max(np.hypot(x[n_c:], y[n_c:]))))
+            line.set_data(k * e * x[i], k * e * y[i])
+        self.nominal.set_data(k * nom_x, k * nom_y)
+        self.start.set_data([k * nom_x[0]], [k * nom_y[0]])
         self.orbit_ax.set_xlim(-lim, lim)
         self.orbit_ax.set_ylim(-lim, lim)
+        self.orbit_ax.set_xlabel(f"x ({unit})")
+        self.orbit_ax.set_ylabel(f"y ({unit})")
         g = 1e6 * self.gap
-        self.gap_circle.set_visible(g <= lim * 1.4)
-        self.orbit_note.set_text("" if g <= lim * 1.4 else f"air gap {g:.0f} µm:\noff this scale")
+        th = np.linspace(0, 2 * np.pi, 121)
+        self.gap_circle.set_data(k * self.gap * np.cos(th), k * self.gap * np.sin(th))
+        shown = 0.03 * lim_um <= g <= 1.4 * lim_um  # a circle, neither a dot nor outside the view
+        self.gap_circle.set_visible(shown)
+        self.orbit_note.set_text("" if shown else f"air gap {g:.0f} µm:\noff this scale")
         Zs = 1e6 * e * Z_curve
         self.curve.set_data(self.curve_speeds, Zs)
-        top = max(Zs.max(), 1e6 * Zu, g)
-        self.curve_ax.set_ylim(10 ** np.floor(np.log10(min(Zs.min(), 1e6 * Zl))), 10 ** np.ceil(np.log10(top * 1.05)))
+        # Decades that hold the curve at every eccentricity of the slider (and its band, and the gap): a new
+        # eccentricity moves the curve, not the axis.
+        ec = self.controls["eccentricity"]
+        e_lo, e_hi = ec.base ** ec.min, ec.base ** ec.max
+        self.curve_ax.set_ylim(10 ** np.floor(np.log10(0.5e6 * e_lo * Z_curve.min())),
+                               10 ** np.ceil(np.log10(max(2e6 * e_hi * Z_curve.max(), g))))
 
         line, caps, bars = self.here.lines
         line.set_data([v["speed"]], [1e6 * Zc])
@@ -794,11 +861,11 @@ class _Orbit(Explorer):
             self.orbit_note.set_color("tab:red")
         else:
             self.orbit_note.set_color("tab:purple")
-        self.data = {"amplitude": Zc, "lower": Zl, "upper": Zu, "lambda": float(res.lambda_peak),
+        self.data = {"amplitude": Zc, "lower": Zl, "upper": Zu, "lambda": float(lam),
                      "x": nom_x.tolist(), "y": nom_y.tolist(), "air_gap": self.gap, "gap_fraction": Zu / self.gap,
                      "exceeds_air_gap": bool(exceeds), "warnings": list(self.warnings),
                      "curve_speeds": self.curve_speeds.tolist(), "curve_amplitude": (e * Z_curve).tolist()}
-        return (f"Z = {Zc * 1e6:.1f} µm in [{Zl * 1e6:.1f}, {Zu * 1e6:.1f}], λ = {res.lambda_peak:.2%}; "
+        return (f"Z = {Zc * 1e6:.1f} µm in [{Zl * 1e6:.1f}, {Zu * 1e6:.1f}], λ = {lam:.2%}; "
                 f"the orbit uses {Zu / self.gap:.0%} of the AMB air gap ({g:.0f} µm)")
 
     def state(self):
