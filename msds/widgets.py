@@ -175,7 +175,8 @@ def dashboard_intro():
     static = ("<p>On this page each explorer appears as a picture of its initial state, with what to notice "
               "under it. To use their controls, open this notebook in Jupyter (<code>bash scripts/lab.sh</code>) "
               "or start the dashboard on your own machine, no internet needed: "
-              "<code>bash scripts/dashboard.sh</code>, then open http://127.0.0.1:8866/.</p>")
+              "<code>bash scripts/dashboard.sh</code>, then open http://127.0.0.1:8866/. The exercises ask you to "
+              "predict a result first, then to check it with the running explorer.</p>")
     return ContextNote(live, static)
 
 
@@ -204,6 +205,7 @@ class Explorer:
     figsize : (float, float)
         Inches; at most about 5.5 wide, so that 10 pt text stays legible on a phone.
     dpi : float
+        100: a 5.5 in figure is 550 px wide, its 10 pt text 14 px.
     extra : sequence of widgets
         Shown between the figure and the status line.
 
@@ -220,7 +222,7 @@ class Explorer:
         Duration of the last update (compute and render), ms.
     """
 
-    def __init__(self, title, help_html, notice, controls, *, figsize=(5.5, 3.6), dpi=80, extra=()):
+    def __init__(self, title, help_html, notice, controls, *, figsize=(5.5, 3.6), dpi=100, extra=()):
         self.title = title
         self.notice = notice
         self.controls = controls
@@ -526,7 +528,7 @@ class _Campbell(Explorer):
     n_labels = 8
 
     def build(self):
-        ax = self.ax = self.fig.add_axes([0.13, 0.34, 0.84, 0.6])
+        ax = self.ax = self.fig.add_axes([0.13, 0.39, 0.84, 0.57])
         ax.set_xlim(self.speeds[0], self.speeds[-1])
         ax.set_ylim(0, 1600)
         ax.set_xlabel("inner-rotor speed ω_L (rad/s)")
@@ -550,7 +552,7 @@ class _Campbell(Explorer):
                  "critical, backward", f"{ANCHOR:g} rad/s (paper)"]
         self.fig.legend(handles, names, loc="lower center", bbox_to_anchor=(0.5, 0.0), ncol=3, fontsize=FONT,
                         handlelength=1.6, columnspacing=0.9, frameon=False)
-        self.summary = self.dynamic(self.fig.text(0.5, 0.205, "", ha="center", va="top", fontsize=FONT))
+        self.summary = self.dynamic(self.fig.text(0.5, 0.255, "", ha="center", va="top", fontsize=FONT))
         _style(ax)
 
     def _rotor(self, kp, kd, k_isb):
