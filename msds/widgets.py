@@ -21,7 +21,10 @@ An update must feel instant (50 ms, issue 13).  What makes it so:
 * the figure and its artists are built once; an update changes their data.  Artists that change are
   *animated*: the rest of the figure (axes, ticks, labels, legends) is drawn once into a background
   that is reused (blitting) until a limit or a title changes;
-* the PNG is encoded with light compression straight from the canvas buffer;
+* the PNG is written straight from the canvas buffer, lightly compressed (:func:`_png`);
+* an axes whose scale follows the data (the orbit's) draws its ticks with the animated artists
+  (:meth:`Explorer.free_axes`), and other limits snap to a ladder with hysteresis, so most moves
+  keep the background;
 * what does not depend on the moved control is cached on the explorer (models, assemblies,
   sleeve stiffness factors, curves over the whole slider range, responses at unit eccentricity);
 * the run-up explorer shows a Chebyshev surrogate built once per acceleration and reading (the
@@ -51,8 +54,8 @@ from matplotlib.figure import Figure
 
 from ._validate import ParameterError
 
-__all__ = ["Explorer", "RunUpExplorer", "ContextNote", "show", "dashboard_intro", "interference_explorer", "campbell_explorer", "orbit_explorer",
-           "runup_explorer", "RUNUP_SURROGATE_TOLERANCE"]
+__all__ = ["Explorer", "RunUpExplorer", "ContextNote", "show", "dashboard_intro", "interference_explorer",
+           "campbell_explorer", "orbit_explorer", "runup_explorer", "RUNUP_SURROGATE_TOLERANCE"]
 
 _UNBALANCE = {"discs 1 and 2 (inner)": ("disc1", "disc2"), "discs 3 and 4 (outer)": ("disc3", "disc4"),
               "discs 1, 2 and 3": ("disc1", "disc2", "disc3"), "discs 2 and 3 (Fig. 4-5)": ("disc2", "disc3")}
@@ -476,7 +479,8 @@ class _Interference(Explorer):
                                 "sigma_theta_sleeve": s.sigma_theta_sleeve.tolist()}}
         changes = "; ".join(f"{t.split(' (')[0] if t.startswith('consistent') else t}: {x:+.2f} %"
                             for t, x in now.items())
-        return (f"P = {st.contact_pressure / 1e6:.1f} MPa, u_o = {st.u_outer * 1e6:.2f} µm; K_i from δ = 0: {changes}; "
+        return (f"P = {st.contact_pressure / 1e6:.1f} MPa, u_o = {st.u_outer * 1e6:.2f} µm; "
+                f"K_i from δ = 0: {changes}; "
                 f"the shaft-only ({table['shaft']:.0f} N m²) and bonded ({table['bonded']:.0f} N m²) bounds do not "
                 "depend on δ")
 
@@ -1091,7 +1095,8 @@ class RunUpExplorer(Explorer):
             worst = max(done, key=lambda c: c["error"]) if done else None
             note += (f"its error against a direct computation is stated as within {self.tolerance['bounds']:.0%} "
                      f"of the peak for the bounds and {100 * self.tolerance['lambda_peak']:.1g} points for λ"
-                     + (f" (largest measured here: {worst['error']:.2%} at β = {worst['degree']:.0%})" if worst else "")
+                     + (f" (largest measured here: {worst['error']:.2%} at β = {worst['degree']:.0%})"
+                        if worst else "")
                      + "; press the button to measure it at this β")
         return note
 
@@ -1161,7 +1166,8 @@ def runup_explorer(*, order=4, degree=0.6):
         "Run-up with uncertain fits (Sec. 4.2)",
         "Move β: the band is read off a surrogate at once. A new acceleration or stiffness reading runs one batch of "
         "run-ups first (a few seconds; the bar shows it). Raise α: the resonance near 580 rad/s moves to a higher "
-        "speed and drops (the rotor has less time to build up). The button computes the band at this β directly and shows the surrogate's error.",
+        "speed and drops (the rotor has less time to build up). The button computes the band at this β directly "
+        "and shows the surrogate's error.",
         "the band is widest at the resonance near the 580 rad/s anchor, where a small change of stiffness moves the "
         "peak; far from it the uncertain fits hardly matter.",
         c, order=order, figsize=(5.5, 5.2)).update()

@@ -129,7 +129,8 @@ def test_interference_explorer_follows_its_controls():
     assert e.data["contact_pressure"] == pytest.approx(float(fit_state(InterferenceFit(delta=1e-5)).contact_pressure))
     assert e.image.value != png0
     e.controls["reading"].value = "diametral"
-    assert e.data["contact_pressure"] == pytest.approx(float(fit_state(InterferenceFit(delta=1e-5)).contact_pressure) / 2)
+    p = float(fit_state(InterferenceFit(delta=1e-5)).contact_pressure)
+    assert e.data["contact_pressure"] == pytest.approx(p / 2)
     e.controls["sleeve_mm"].value = 25.0
     assert e.data["K_i"]["bonded"] > e.data["K_i"]["shaft"]
 
