@@ -375,4 +375,7 @@ def write_register(values, path=None):
             raise v.ParameterError(f"cannot find the value line of [assumptions.{k}]")
         text = pat.sub(lambda m: m.group(1) + repr(float(f"{x:.6g}")), text)
     path.write_text(text)
+    from .presets import _parsed
+
+    _parsed.cache_clear()  # the parsed register is cached: a rewritten file must be read again
     return text

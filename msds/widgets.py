@@ -667,15 +667,17 @@ def campbell_explorer():
 def _orbits(rotor, speeds, unbalances, factors=None, *, disc="disc1", points_per_rev=64):
     """Disc orbits at several speeds in one batch: x, y of shape (..., n_speeds, n_t) and the amplitudes Z.
 
-    The same window and sampling as :func:`msds.solvers.harmonic.steady_state` (which takes one speed), so
-    that a response curve and the orbit at one of its speeds agree.
+    The same window (the common period of the excited shafts' frequencies), sampling and exact amplitude
+    (the orbit's true largest radius, :func:`msds.solvers.harmonic.orbit_maximum`) as
+    :func:`msds.solvers.harmonic.steady_state`, which takes one speed, so that a response curve and the
+    orbit at one of its speeds agree.
     """
-    from .solvers.harmonic import harmonic_response, orbit_window
+    from .solvers.harmonic import common_period, excitation_ratios, harmonic_response, orbit_maximum
 
     speeds = np.atleast_1d(np.asarray(speeds, dtype=float))
     resp = harmonic_response(rotor, speeds, unbalances, factors)
-    revs = orbit_window(rotor.speed_ratios[1]) if (len(resp) > 1 and rotor.speed_ratios.size > 1) else 1
-    n_t = int(points_per_rev * revs) + 1
+    revs = common_period(excitation_ratios(rotor, unbalances))
+    n_t = int(np.ceil(points_per_rev * revs)) + 1
     t = np.linspace(0.0, 1.0, n_t)[None, :] * (2 * np.pi * revs / speeds)[:, None]  # (S, n_t)
     ix, iy = rotor.disc_dofs[rotor.disc_index(disc)]
     x = y = 0.0
@@ -683,7 +685,12 @@ def _orbits(rotor, speeds, unbalances, factors=None, *, disc="disc1", points_per
         e = np.exp(1j * Om[:, None] * t)
         x = x + np.real(Q[..., ix, None] * e)
         y = y + np.real(Q[..., iy, None] * e)
-    return t, x, y, np.max(np.hypot(x, y), axis=-1)
+    Z = np.empty(np.shape(x)[:-1])
+    for k, w in enumerate(speeds):  # the exact maximum, one speed at a time (vectorised over the samples)
+        X = np.stack([Q[..., k, ix] for _, Q in resp.values()], axis=-1)
+        Y = np.stack([Q[..., k, iy] for _, Q in resp.values()], axis=-1)
+        Z[..., k] = orbit_maximum(X, Y, [float(Om[k]) for Om, _ in resp.values()], 2 * np.pi * revs / w)
+    return t, x, y, Z
 
 
 def _sleeve_factors(prob, x, model=None):

@@ -181,12 +181,14 @@ def test_sleeve_energy_shares_are_the_rayleigh_derivative():
     assert e.sum() == pytest.approx(mb.sleeve_energy_fraction, rel=1e-9)
     assert e.min() > 0
     w0 = mb.frequency
-    for j in range(3):
-        f = np.ones(3)
-        f[j] = 1 + 1e-5
-        m = modes(rotor, 1e-3, factors=f)
-        w = m.natural_frequencies[np.argmin(np.abs(m.natural_frequencies - w0))]
-        assert (w**2 / w0**2 - 1) / 1e-5 == pytest.approx(e[j], rel=1e-3)
+    for j in range(3):  # a central difference of omega^2 in the sleeve's factor (second-order accurate)
+        w2 = []
+        for h in (1e-5, -1e-5):
+            f = np.ones(3)
+            f[j] = 1 + h
+            m = modes(rotor, 1e-3, factors=f)
+            w2.append(m.natural_frequencies[np.argmin(np.abs(m.natural_frequencies - w0))] ** 2)
+        assert (w2[0] - w2[1]) / (2e-5 * w0**2) == pytest.approx(e[j], rel=1e-3)
 
 
 def test_truncated_normal_quadrature_is_converged_by_default():

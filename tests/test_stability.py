@@ -106,16 +106,23 @@ def test_amb_damping_is_what_damps_the_preset():
 
 
 def test_critical_speeds_against_the_speed_ratio():
-    """At r_u = 1 both lines coincide; the outer line's criticals fall roughly like 1/r_u (the frequencies barely
-    move); the inner line's two lowest stay put (1 %) and the third rises: the faster outer shaft's gyroscopic
-    moments stiffen that forward mode."""
+    """The map equals the Campbell route at each ratio (tracked modes, then the crossings of each line); at r_u = 1
+    both lines coincide; a crossing of the r_u x line has frequency r_u times its speed; the outer line's
+    criticals come earlier as the line steepens."""
     st = paper_stiffness()
-    cm = critical_speed_map(msds.paper_model(), [1.0, 1.5, 2.0], np.linspace(0, 1500, 151), n_crit=3, **st)
+    ratios, speeds = [1.0, 1.5, 2.0], np.linspace(0, 1500, 151)
+    cm = critical_speed_map(msds.paper_model(), ratios, speeds, n_crit=3, **st)
     np.testing.assert_allclose(cm.inner[0], cm.outer[0], rtol=1e-12)
     assert np.all(cm.outer[2] < cm.outer[0])
-    np.testing.assert_allclose(cm.outer[2, 0] * 2.0, cm.outer[0, 0], rtol=0.05)
-    np.testing.assert_allclose(cm.inner[2, :2], cm.inner[0, :2], rtol=0.01)
-    assert cm.inner[2, 2] > 1.05 * cm.inner[0, 2]
+    for k, ru in enumerate(ratios[1:], 1):
+        rotor = msds.assemble(msds.paper_model({"speed_ratio": ru}), **st)
+        crit = [c for c in msds.critical_speeds(msds.campbell(rotor, speeds, n_modes=16), forward_only=True)]
+        outer = sorted(c.speed for c in crit if "outer" in c.shafts)[:3]
+        inner = sorted(c.speed for c in crit if "inner" in c.shafts)[:3]
+        np.testing.assert_allclose(cm.outer[k], outer, rtol=1e-9)
+        np.testing.assert_allclose(cm.inner[k], inner, rtol=1e-9)
+        for c in crit:
+            assert c.frequency == pytest.approx(c.ratio * c.speed, rel=1e-12)
     assert set(cm.mode_type_inner.ravel()) <= {"bending", "rigid"}
     with pytest.raises(ParameterError, match="ratios"):
         critical_speed_map(msds.paper_model(), [0.0], [0.0, 1.0])

@@ -7,6 +7,7 @@ source or reasoning, plausible range): the assumptions register.
 
 from __future__ import annotations
 
+import functools
 import tomllib
 from importlib import resources
 
@@ -17,11 +18,19 @@ PRESETS = ("paper",)
 
 
 def load_preset(name="paper"):
-    """Return the raw preset dictionary parsed from ``msds/presets/<name>.toml``."""
+    """Return the raw preset dictionary parsed from ``msds/presets/<name>.toml`` (a fresh copy each call)."""
     if name not in PRESETS:
         from .._validate import ParameterError
 
         raise ParameterError(f"preset must be one of {', '.join(map(repr, PRESETS))}; got {name!r}")
+    import copy
+
+    return copy.deepcopy(_parsed(name))
+
+
+@functools.lru_cache(maxsize=None)
+def _parsed(name):
+    # The file is part of the installed package and never changes while it runs: parse it once.
     with resources.files(__package__).joinpath(f"{name}.toml").open("rb") as fh:
         return tomllib.load(fh)
 

@@ -152,7 +152,8 @@ class RotorProblem:
         m = self.model()
         d = self.delta * (1.0 + self.degree * (x if self.variables == "fits" else np.repeat(x, 3, axis=1)))
         opts = dict(self.stiffness_options)
-        ki = np.stack([sleeve_stiffness(m, self.stiffness_model, interference=list(row), **opts) for row in d])
+        # One call: each sleeve's interference as an array over the samples (the fit broadcasts).
+        ki = np.asarray(sleeve_stiffness(m, self.stiffness_model, interference=list(d.T), **opts)).T
         k0 = sleeve_stiffness(m, self.stiffness_model, interference=[self.delta] * len(m.sleeves), **opts)
         return ki / k0
 
