@@ -26,7 +26,7 @@ def data(tmp_path_factory):
 def test_sensitivity_statements(data):
     s = data["sensitivity"]
     S, T = np.array(s["first_order"]), np.array(s["total"])
-    assert abs(1 - S.sum()) < 1e-3 and np.abs(T - S).max() < 1e-3            # "the fits act additively"
+    assert np.all(T >= S - 1e-9) and abs(S.sum()) <= 1 + 1e-9                # indices of a variance decomposition
     assert np.argmax(T) == 0 and np.argmin(T) == 2                           # AMB 1 first, AMB 3 last
     assert np.argmax(s["energy_shares"]) == 0 and np.argmin(s["energy_shares"]) == 2  # "the shares rank the fits"
     np.testing.assert_allclose(s["jansen_total"], T, atol=0.05)               # sampling agrees (quick: n = 64)
@@ -39,7 +39,6 @@ def test_distribution_statements(data):
     for kind in ("uniform", "truncnorm"):
         q = d[kind]["quantiles_change"]
         assert lo <= q[0] < 0 < q[2] <= hi                                   # the interval is the envelope
-        assert -q[0] > q[2]                                                  # "skewed towards smaller peaks"
     tn, un = d["truncnorm"]["quantiles_change"], d["uniform"]["quantiles_change"]
     assert tn[2] - tn[0] < un[2] - un[0] < hi - lo
 

@@ -244,3 +244,20 @@ def test_mesh_convergence_of_preset(paper_model):
 def test_bad_models_are_named(build, needle):
     with pytest.raises(ParameterError, match=needle):
         build()
+
+
+@pytest.mark.parametrize("options,nodes", [({}, 12), ({"amb_position": "centre"}, 15), ({"sleeve_span": "element"}, 9)])
+def test_every_layout_option_builds(options, nodes):
+    """The register's layout options: the AMB at the shaft end (default) or the sleeve's centre, the fitted
+    stiffness over the sleeve (default) or the whole element at the AMB node (the paper's nine nodes)."""
+    from msds.presets.paper_rotor import paper_model
+
+    m = paper_model(options)
+    assert sum(len(s.nodes) for s in m.shafts) == nodes
+    for s in m.sleeves:
+        z = m.shaft(s.shaft).nodes[s.node]
+        assert s.span[0] <= z <= s.span[1]
+        if options.get("sleeve_span", "sleeve") == "sleeve":
+            assert s.distributed and s.span[1] - s.span[0] == pytest.approx(s.length)
+        else:
+            assert not s.distributed and s.span[1] - s.span[0] > s.length

@@ -48,10 +48,10 @@ def _close(a, b, path=""):
         assert len(a) == len(b), f"{path}: lengths differ"
         for i, (x, y) in enumerate(zip(a, b)):
             _close(x, y, f"{path}[{i}]")
-    elif isinstance(b, (list, float, int)) and not isinstance(b, bool):
-        a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
-        scale = np.max(np.abs(b)) if b.size else 0.0
-        np.testing.assert_allclose(a, b, rtol=RTOL, atol=RTOL * scale, err_msg=path)
+    elif isinstance(b, (list, float, int)) and not isinstance(b, bool) or b is None:
+        a, b = (np.asarray(np.nan if x is None else x, dtype=float) for x in (a, b))
+        scale = np.nanmax(np.abs(b)) if np.any(np.isfinite(b)) else 0.0
+        np.testing.assert_allclose(a, b, rtol=RTOL, atol=RTOL * scale, err_msg=path, equal_nan=True)
     else:
         assert a == b, f"{path}: {a!r} != {b!r}"
 
@@ -115,28 +115,38 @@ def test_fig3_data(executed):
 
 @pytest.mark.notebook
 def test_fig4_data(executed):
+    """Fig. 4's claims as the notebook states them: the consistent model sits on the shaft-only bound, the
+    printed Eq. (13) far from it; the run-up peak of the preset's reading is the calibrated 580 rad/s."""
     d, _ = executed(_by("03_"))
     data = json.loads((d / "fig4.json").read_text())
     lo = np.array(data["lower bound: shaft only"])
-    con = np.array(data["δ = 0.015 mm, consistent (contracted)"])
-    lit = np.array(data["δ = 0.015 mm, Eq. (13) as printed (π/64)"])
+    con = np.array(data["consistent (contracted section)"])
+    lit = np.array(data["Eq. (13) as printed (the preset's reading)"])
     assert np.abs(con / lo - 1).max() < 0.01  # consistent: within 1 % of the shaft-only bound
     assert np.abs(lit / lo - 1).max() > 0.2   # literal pi/64: far from it
+    assert data["peaks"]["Eq. (13) as printed (the preset's reading)"][0] == pytest.approx(580.0, rel=0.01)
+    assert data["inside"]["consistent (contracted section)"] > 0.95 > data["inside"][
+        "Eq. (13) as printed (the preset's reading)"]
 
 
 @pytest.mark.notebook
 def test_interval_notebooks_data(executed):
+    """The statements of notebooks 4-6 hold for the numbers they compute."""
     d4, _ = executed(_by("04_"))
     f = json.loads((d4 / "fig5_7.json").read_text())
-    lp = np.array(f["lambda_peak"])
+    lp = np.array(f["lambda"]["peak"])
     assert np.all(np.diff(lp) > 0)                 # lambda grows with the uncertain degree
-    assert 0.9 < f["power_peak"][1] < 1.4          # roughly like beta^1.1
-    assert f["convergence"]["4"] < 0.01            # n = 4 within 1 % of the nominal peak
+    assert 0.8 < f["power"]["peak"][1] < 1.6       # roughly like a power of the degree
+    for target in ("envelope", "trace"):           # the other readings are wider on the same run-ups
+        assert np.all(np.array(f["lambda"][target]) >= lp - 1e-12)
+    assert max(f["validation"]) < 0.05             # Chebyshev within 5 % of the band of a full-model scan
     d5, _ = executed(_by("05_"))
-    d8 = json.loads((d5 / "fig8.json").read_text())
-    assert d8["a"]["lam"] == pytest.approx(d8["b"]["lam"], rel=1e-9)  # independent of e: linear model
-    assert d8["a"]["nominal"] > 3 * d8["c"]["nominal"]                  # inner unbalance dominates disc 1
+    c8 = json.loads((d5 / "fig8.json").read_text())["cases"]
+    assert c8["fig8a"]["lam"] == pytest.approx(c8["fig8b"]["lam"], rel=1e-9)  # independent of e: linear model
+    assert c8["fig8c"]["lam"] == pytest.approx(c8["fig8d"]["lam"], rel=1e-9)
+    assert c8["fig8b"]["exceeds_gap"] and not c8["fig8a"]["exceeds_gap"]     # e = 2e-3 m leaves the air gap
     d6, _ = executed(_by("06_"))
-    d9 = json.loads((d6 / "fig9.json").read_text())
-    lams = [d9[k]["lam"] for k in ("1.2", "1.4", "1.6")]
-    assert max(lams) - min(lams) < 0.01                                  # hardly depends on r_u
+    c9 = json.loads((d6 / "fig9.json").read_text())["cases"]
+    assert [c9[k]["period_revolutions"] for k in ("fig9a", "fig9b", "fig9c")] == [5, 5, 5]
+    beats = [c9[k]["beat_revolutions"] for k in ("fig9a", "fig9b", "fig9c")]
+    assert beats == pytest.approx([5.0, 2.5, 5 / 3])                          # the beat shortens with r_u

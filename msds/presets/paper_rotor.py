@@ -147,11 +147,14 @@ def paper_model(overrides=None, *, preset="paper"):
     discs = (disc("disc1", 2, t["disc1_inner_radius"]), disc("disc2", 4, t["disc2_inner_radius"]),
              disc("disc3", 7, t["disc3_inner_radius"]), disc("disc4", 8, t["disc4_inner_radius"]))
     sleeve_mat = Material(a["sleeve_E"], a["sleeve_nu"], a["sleeve_density"])
+    # The stiffness spans: each sleeve's own extent, or (the paper's literal reading) the element at its AMB.
+    spans = (((0.0, zi[1]), (zi[-2], Li), (zo[-2], z6)) if span == "element" else
+             ((0.0, Ls), (Li - Ls, Li), (z6 - Ls, z6)))
     delta = a["interference"]
     sleeves = (
-        Sleeve("amb1", "inner", nodes[1][1], Ls, a["sleeve_outer_radius"], sleeve_mat, delta, (0.0, zi[1])),
-        Sleeve("amb2", "inner", nodes[5][1], Ls, a["sleeve_outer_radius"], sleeve_mat, delta, (zi[-2], Li)),
-        Sleeve("amb3", "outer", nodes[6][1], Ls, a["outer_sleeve_outer_radius"], sleeve_mat, delta, (zo[-2], z6)),
+        Sleeve("amb1", "inner", nodes[1][1], Ls, a["sleeve_outer_radius"], sleeve_mat, delta, spans[0]),
+        Sleeve("amb2", "inner", nodes[5][1], Ls, a["sleeve_outer_radius"], sleeve_mat, delta, spans[1]),
+        Sleeve("amb3", "outer", nodes[6][1], Ls, a["outer_sleeve_outer_radius"], sleeve_mat, delta, spans[2]),
     )
     amb = {arg: a[key] for arg, key in AMB_PHYSICS_KEYS.items()}
     bearings = (
