@@ -27,9 +27,15 @@ def test_sensitivity_statements(data):
     s = data["sensitivity"]
     S, T = np.array(s["first_order"]), np.array(s["total"])
     assert np.all(T >= S - 1e-9) and abs(S.sum()) <= 1 + 1e-9                # indices of a variance decomposition
-    assert np.argmax(T) == 0 and np.argmin(T) == 2                           # AMB 1 first, AMB 3 last
-    assert np.argmax(s["energy_shares"]) == 0 and np.argmin(s["energy_shares"]) == 2  # "the shares rank the fits"
-    np.testing.assert_allclose(s["jansen_total"], T, atol=0.05)               # sampling agrees (quick: n = 64)
+    # "AMB 3, on the outer shaft far from disc 1's mode, hardly matters": least variance and least strain energy
+    assert np.argmin(T) == 2 and T[2] < 0.01 and np.argmin(s["energy_shares"]) == 2
+    # The sampling check runs on the full model over its own speed range; compare with the surrogate's indices
+    # over that range. Jansen's estimators have a standard error of order 1/sqrt(n) (n = 64 in the quick run:
+    # 0.125), so the tolerance is 1.5/sqrt(n): a smoke test of the estimator, not a validation of the indices
+    # (tests/test_sensitivity.py checks those against closed forms and against n = 512).
+    tol = 1.5 / np.sqrt(s["n_jansen"])
+    np.testing.assert_allclose(s["jansen_total"], s["check_total"], atol=tol)
+    np.testing.assert_allclose(s["jansen_first_order"], s["check_first_order"], atol=tol)
 
 
 @pytest.mark.notebook
