@@ -107,3 +107,88 @@ def test_legible_width_of_a_figure():
     assert layout.legible_width(1000, None) == 648       # no dpi recorded: matplotlib's 100
     assert layout.legible_width(560, 80.0) == 454
     assert layout.legible_width(300, 40.0) == 300         # never wider than the image itself
+
+
+# ---- figures: every figure of notebooks 01-09 has a number, a caption and a reference from the text
+
+FIGURE_NOTEBOOKS = sorted((ROOT / "notebooks").glob("0[1-9]_*.ipynb"))
+#: A code cell shows a figure when it opens a matplotlib figure or builds an explorer (whose static picture
+#: is a PNG).  The notebooks are stored without outputs, so the criterion reads the source;
+#: test_the_figure_criterion_matches_the_last_build checks it against the executed notebooks of a build.
+FIGURE_CALL = re.compile(r"\bplt\.(?:subplots|figure|subplot_mosaic)\(|\w_explorer\(")
+NUMREF = re.compile(r"\{numref\}`(?:[^`<]*<)?([^`<>]+)>?`")
+
+
+def _notebook(path):
+    return json.loads(path.read_text(encoding="utf-8"))
+
+
+def _code(cell):
+    """A code cell's source without its comments (enough for matching calls)."""
+    return re.sub(r"#.*", "", "".join(cell["source"]))
+
+
+def _figure_cells(nb):
+    return [c for c in nb["cells"] if c["cell_type"] == "code" and FIGURE_CALL.search(_code(c))]
+
+
+def test_every_figure_has_a_label_and_a_caption():
+    names = []
+    for path in FIGURE_NOTEBOOKS:
+        nb = _notebook(path)
+        figures = _figure_cells(nb)
+        for c in nb["cells"]:
+            fig = c.get("metadata", {}).get("mystnb", {}).get("figure")
+            where = f"{path.name}, cell {c.get('id')}"
+            if c not in figures:
+                assert fig is None, f"{where}: a figure caption on a cell that draws no figure"
+                continue
+            assert fig, f"{where} draws a figure without mystnb.figure metadata (name and caption)"
+            assert str(fig.get("name", "")).startswith("fig-"), f"{where}: the figure's name must start with 'fig-'"
+            caption = str(fig.get("caption", "")).strip()
+            assert caption, f"{where}: the figure has no caption"
+            # A caption states the case's inputs, never a computed result (those are glued into the prose).
+            assert "{glue" not in caption, f"{where}: a glued (computed) value in a caption"
+            # myst-nb wraps every display output of the cell in the figure: one figure per cell, and an
+            # explorer displayed alone (msds.widgets.show would add its static caption as a second output).
+            assert len(FIGURE_CALL.findall(_code(c))) == 1, f"{where}: more than one figure in one cell"
+            assert not re.search(r"(?<![.\w])show\(", _code(c)), f"{where}: show() displays two outputs"
+            names.append(fig["name"])
+        assert figures, f"{path.name} has no figure"
+    assert len(names) == len(set(names)), sorted(n for n in names if names.count(n) > 1)
+
+
+def test_every_figure_is_referenced_from_the_text_of_its_notebook():
+    for path in FIGURE_NOTEBOOKS:
+        nb = _notebook(path)
+        refs = {r for c in nb["cells"] if c["cell_type"] == "markdown" for r in NUMREF.findall("".join(c["source"]))}
+        for c in _figure_cells(nb):
+            name = c["metadata"].get("mystnb", {}).get("figure", {}).get("name")
+            assert name in refs, f"{path.name}: no {{numref}} of figure {name!r} in its markdown"
+
+
+def test_figures_are_numbered():
+    """Jupyter Book numbers figures (Sphinx numfig) unless the configuration turns it off."""
+    config = yaml.safe_load((ROOT / "_config.yml").read_text())
+    assert (config.get("sphinx", {}).get("config") or {}).get("numfig", True) is True
+
+
+def test_the_figure_criterion_matches_the_last_build():
+    """In the executed notebooks of the last book build (where their code is the current code), the cells
+    with a PNG output are exactly the cells the source criterion calls figures."""
+    built = ROOT / "_build" / "jupyter_execute" / "notebooks"
+    checked = 0
+    for path in FIGURE_NOTEBOOKS:
+        ex = built / path.name
+        if not ex.is_file():
+            continue
+        src, exe = _notebook(path), _notebook(ex)
+        code = [c for c in src["cells"] if c["cell_type"] == "code"]
+        ran = [c for c in exe["cells"] if c["cell_type"] == "code"]
+        if ["".join(c["source"]) for c in code] != ["".join(c["source"]) for c in ran]:
+            continue  # built from other code
+        with_png = [c.get("id") for c in ran if any("image/png" in o.get("data", {}) for o in c.get("outputs", []))]
+        assert with_png == [c.get("id") for c in _figure_cells(src)], path.name
+        checked += 1
+    if not checked:
+        pytest.skip("no current build in _build/jupyter_execute (bash scripts/book.sh)")
