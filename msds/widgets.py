@@ -951,8 +951,8 @@ class RunUpExplorer(Explorer):
 
     @property
     def tolerance(self):
-        """The stated bounds on the surrogate's error: ``{"bounds": fraction of the nominal peak,
-        "lambda_peak": absolute}`` (:data:`RUNUP_SURROGATE_TOLERANCE`; orders not measured get order 2's)."""
+        """The stated bounds on the surrogate's error, a dict with ``bounds`` (a fraction of the nominal peak) and
+        ``lambda_peak`` (absolute), from :data:`RUNUP_SURROGATE_TOLERANCE` (orders not measured get order 2's)."""
         return RUNUP_SURROGATE_TOLERANCE.get(self.order, RUNUP_SURROGATE_TOLERANCE[2])
 
     def build(self):
