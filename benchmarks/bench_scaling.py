@@ -1,6 +1,6 @@
 """Benchmark: how the cost of the interval run-up grows (samples, Ritz basis, mesh, interval order and variables).
 
-    OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/bench_scaling.py            # about 3 minutes here
+    OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/bench_scaling.py            # 3-5 minutes here
     OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/bench_scaling.py --quick    # a smoke run, seconds
 
 writes ``book/data/benchmarks.json`` (``--out`` another path), which the book's benchmarks page

@@ -22,6 +22,7 @@ parts:
       - file: book/model_files
       - file: book/errata
       - file: book/architecture
+      - file: notebooks/10_benchmarks
       - file: book/api
       - file: book/notation
       - file: book/glossary
