@@ -56,7 +56,8 @@ FULL = dict(speed_end=1500.0, samples=(1, 8, 27, 64, 126), basis=(12, 20, 28, 36
             mesh_fit_from=328, interval_r=(1, 2, 3, 4, 5, 6),
             orders=(2, 3, 4, 5, 6), levels=(1, 2, 3, 4), max_tensor=20000, rotor_r=(1, 3))
 QUICK = dict(speed_end=300.0, samples=(1, 4, 9), basis=(12, 20), basis_samples=4, subdivisions=(1, 2, 4),
-             runup_subdivisions=(1, 2), mesh_samples=2, mesh_fit_from=48, interval_r=(1, 2), orders=(2, 3), levels=(1, 2), max_tensor=20000,
+             runup_subdivisions=(1, 2), mesh_samples=2, mesh_fit_from=48, interval_r=(1, 2), orders=(2, 3),
+             levels=(1, 2), max_tensor=20000,
              rotor_r=(3,))
 ALPHA = 500.0
 DEGREE = 0.9
@@ -138,7 +139,8 @@ def bench_samples(prob, red, ub, cfg, repeats):
     times, res = series(cases, repeats, "samples")
     med = medians(times)
     a, b = np.polyfit(np.array(cfg["samples"], float), med, 1)[::-1]  # t = a + b N
-    out = {"n_samples": list(cfg["samples"]), "steps": int(steps), "dt_s": float(dt), "n_modes": int(red.basis.shape[1]),
+    out = {"n_samples": list(cfg["samples"]), "steps": int(steps), "dt_s": float(dt),
+           "n_modes": int(red.basis.shape[1]),
            "times_s": times, "median_s": med, "exponent": slope(cfg["samples"], med),
            "fixed_s": float(a), "per_sample_s": float(b)}
     assert all(r.t.size == steps + 1 for r in res)
@@ -284,7 +286,8 @@ def main(argv=None):
     interval = bench_interval(cfg, repeats, samples)
     info["load_average_end"] = [round(x, 2) for x in os.getloadavg()]
     out = {"schema": SCHEMA, "quick": bool(a.quick),
-           "command": "OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/bench_scaling.py" + (" --quick" if a.quick else ""),
+           "command": ("OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/bench_scaling.py"
+                       + (" --quick" if a.quick else "")),
            "taken_utc": taken.strftime("%Y-%m-%dT%H:%M:%SZ"), "machine": info, "repeats": repeats,
            "runup": {"preset": "paper (calibrated)", "response": "run-up peak of disc1", "degree": DEGREE,
                      "speed_start": prob.speed_start, "speed_end": cfg["speed_end"], "alpha": ALPHA,
