@@ -58,3 +58,5 @@ sphinx:
     # Exercises (sphinx-exercise): every solution is a dropdown, closed until the reader opens it,
     # whether or not its author wrote `:class: dropdown`.
     togglebutton_selector: ".toggle, .admonition.dropdown, .solution"
+    # The book's own figures are "Figure N"; "Fig. N" always means the paper's figure N.
+    numfig_format: {figure: "Figure %s", table: "Table %s", code-block: "Listing %s", section: "Section %s"}
