@@ -69,8 +69,11 @@ ETD_DEVIATION = 0.25
 #: (chosen by convergence: see the book's page on the run-up solver).
 ETD_STEPS_PER_PERIOD = 12
 
-__all__ = ["N_MODES", "ETD_DEVIATION", "ETD_STEPS_PER_PERIOD", "RunUp", "Envelope", "ReducedRotor", "reduce",
-           "time_grid", "stable_step", "etd_growth", "window_centres", "runup", "transient", "envelope"]
+#: The time-march methods of :func:`transient`.
+METHODS = ("etd", "rk4", "etd-bands")
+
+__all__ = ["N_MODES", "ETD_DEVIATION", "ETD_STEPS_PER_PERIOD", "ETD_BANDS", "METHODS", "RunUp", "Envelope", "ReducedRotor", "reduce",
+           "time_grid", "speed_bands", "stable_step", "etd_growth", "window_centres", "runup", "transient", "envelope"]
 
 
 @dataclass(frozen=True)
@@ -459,11 +462,13 @@ def _phi_functions(A, k_max=3):
     return [E[:, i * n:(i + 1) * n] for i in range(k_max + 1)]
 
 
-def _etd_matrices(red, h):
-    """The constant matrices of one Krogstad ETD4 step of size ``h`` (row-vector form)."""
+def _etd_matrices(red, h, L=None):
+    """The constant matrices of one Krogstad ETD4 step of size ``h`` (row-vector form); ``L``, the linear part,
+    defaults to the nominal non-rotating ``[[0, I], [-K(1), -C]]``."""
     r = red.basis.shape[1]
-    K1 = red.K_base + red.K_sleeves.sum(axis=0)
-    L = np.block([[np.zeros((r, r)), np.eye(r)], [-K1, -red.C]])
+    if L is None:
+        K1 = red.K_base + red.K_sleeves.sum(axis=0)
+        L = np.block([[np.zeros((r, r)), np.eye(r)], [-K1, -red.C]])
     e_h, p1, p2, p3 = _phi_functions(h * L)
     e_2, q1, q2, _ = _phi_functions(0.5 * h * L)
     # u @ M.T applies M; N has a zero upper half, so only the lower-half columns of the phi matrices act on it.
@@ -539,10 +544,226 @@ def _march_etd(red, low_rank, F, wh, z, out, h, n_steps, progress):
     return xy, z
 
 
+# ---- the banded exponential integrator (method="etd-bands"): steps that follow the excitation frequency
+
+#: Output samples per period of the largest excitation frequency of ``method="etd-bands"`` (its trace is
+#: interpolated between the steps, see :func:`_dense_output`).
+ETD_OUTPUT_PER_PERIOD = 20
+
+#: Default number of speed bands of ``method="etd-bands"`` (equal widths in speed, hence in time).
+ETD_BANDS = 16
+
+
+def _phi_scalar(z, k_max=3):
+    """``[exp(z), phi_1(z), .., phi_k(z)]`` element-wise for complex ``z``: the recurrence
+    :math:`\\varphi_{k+1}(z) = (\\varphi_k(z) - 1/k!)/z` for ``|z| >= 1``, the Taylor series below (no cancellation)."""
+    z = np.asarray(z, dtype=complex)
+    small = np.abs(z) < 1.0
+    zs = np.where(small, 1.0, z)
+    out = [np.exp(z)]
+    fact = 1.0  # (k - 1)!
+    for k in range(1, k_max + 1):
+        rec = (out[-1] - 1.0 / fact) / zs
+        fact *= k
+        ser = np.zeros_like(z)
+        term = np.full_like(z, 1.0 / fact)  # z^n / (n + k)!, n = 0
+        for n in range(1, 30):
+            ser += term
+            term = term * z / (n + k)
+        out.append(np.where(small, ser, rec))
+    return out
+
+
+def _etd_matrices_eig(red, h, speed=0.0):
+    """:func:`_etd_matrices` for the linear part ``L = [[0, I], [-K(1), -(C + speed G)]]`` through one
+    eigendecomposition of ``L`` (about 20x cheaper than the augmented exponentials); falls back to those when
+    the eigenvectors are ill-conditioned."""
+    r = red.basis.shape[1]
+    K1 = red.K_base + red.K_sleeves.sum(axis=0)
+    L = np.block([[np.zeros((r, r)), np.eye(r)], [-K1, -(red.C + speed * red.G)]])
+    lam, V = np.linalg.eig(L)
+    if np.linalg.cond(V) > 1e8:
+        return _etd_matrices(red, h, L=L)
+    Vi = np.linalg.inv(V)
+    Vl = Vi[:, r:]  # N has a zero upper half: only these columns act on it
+    e_h, p1, p2, p3 = _phi_scalar(h * lam)
+    e_2, q1, q2, _ = _phi_scalar(0.5 * h * lam)
+
+    def mat(d, w=Vi):
+        return np.real((V * d) @ w).T
+
+    return {"E": mat(e_h), "E2": mat(e_2), "A1": mat(0.5 * h * q1, Vl), "B2": mat(h * q2, Vl),
+            "C1": mat(h * p1, Vl), "C2": mat(2 * h * p2, Vl), "b1": mat(h * (p1 - 3 * p2 + 4 * p3), Vl),
+            "b2": mat(h * (2 * p2 - 4 * p3), Vl), "b4": mat(h * (4 * p3 - p2), Vl)}
+
+
+def speed_bands(red: ReducedRotor, *, speed_start, alpha, t_end, factors=None, steps_per_period=None,
+                n_bands=None):
+    """The time grid of ``method="etd-bands"``: ``(t, bands)``.
+
+    The run is cut into ``n_bands`` (default :data:`ETD_BANDS`) equal intervals of time (equal widths in
+    speed).  Band ``b`` integrates the gyroscopic term at its middle speed ``w_b`` exactly (in the linear part
+    ``L_b = [[0, I], [-K(1), -(C + w_b G)]]``) and only the remainder ``(w - w_b) G`` explicitly, with a constant
+    step giving the largest excitation frequency at the band's top speed ``steps_per_period`` steps (default
+    :data:`ETD_STEPS_PER_PERIOD`), shortened until the free one-step map is stable (:func:`etd_growth`) at the
+    band's two end speeds for the corners of the factor box (widened as in :func:`time_grid`).  The step count
+    thus follows the accumulated phase of the excitation instead of ``w_max * t_end``.  The slowest band's
+    reference frequency is at least the lowest natural frequency of the basis.
+
+    Returns ``t`` (n_steps + 1,), the step times, and ``bands``, one dict per band with its first step
+    index ``k0``, step count ``n``, step ``h``, linearisation speed ``w`` and ETD matrices ``m``.
+    """
+    rotor = red.rotor
+    fb = np.ones((1, len(rotor.sleeve_names))) if factors is None else np.atleast_2d(np.asarray(factors, float))
+    spp = ETD_STEPS_PER_PERIOD if steps_per_period is None else steps_per_period
+    v.positive("steps_per_period", spp)
+    n_bands = ETD_BANDS if n_bands is None else v.integer("n_bands", n_bands, 1)
+    if alpha == 0:
+        n_bands = 1
+    corners = np.vstack([np.minimum(fb.min(axis=0), 1 - ETD_DEVIATION),
+                         np.maximum(fb.max(axis=0), 1 + ETD_DEVIATION)])
+    ratio = max(rotor.speed_ratios.max(), 1.0)
+    w_floor = max(float(red.frequencies.min()), 1.0)
+    edges = np.linspace(0.0, t_end, n_bands + 1)
+    ts, bands, k0 = [np.zeros(1)], [], 0
+    for b in range(n_bands):
+        ta, tb = edges[b], edges[b + 1]
+        wa, wb = speed_start + alpha * ta, speed_start + alpha * tb
+        w_lin = 0.5 * (wa + wb)
+        w_ref = max(wb * ratio, w_floor)
+        n = int(np.ceil((tb - ta) * w_ref * spp / (2 * np.pi) - 1e-9))
+        # The free map's instabilities come in narrow windows of the step (resonances of the explicit sleeve
+        # term with the stiff modes) and at high speed: shorten the step by small increments.
+        for _ in range(60):
+            m = _etd_matrices_eig(red, (tb - ta) / n, w_lin)
+            if _etd_growth_m(red, m, corners, (wa, wb), w_lin) <= 1 + 1e-9:
+                break
+            n = int(np.ceil(n * 1.03))
+        else:
+            raise v.ParameterError("no stable step found for the exponential integrator (60 reductions)")
+        h = (tb - ta) / n
+        bands.append({"k0": k0, "n": n, "h": h, "w": w_lin, "m": m})
+        ts.append(ta + h * np.arange(1, n + 1))
+        ts[-1][-1] = tb
+        k0 += n
+    return np.concatenate(ts), bands
+
+
+def _etd_growth_m(red, m, factors, speeds, w_lin=0.0):
+    """:func:`etd_growth` with given step matrices ``m`` whose linear part holds the gyroscopic term at ``w_lin``."""
+    r = red.basis.shape[1]
+    rho = 0.0
+    for row in np.atleast_2d(factors):
+        low = _sleeve_low_rank(red, np.repeat(row[None, :], 2 * r, axis=0))
+        for w in np.atleast_1d(speeds):
+            nl = _etd_explicit(red, low, np.zeros((3, r)), np.full(3, float(w) - w_lin))
+            T = _etd_step(m, nl, np.eye(2 * r), 0)
+            rho = max(rho, float(np.max(np.abs(np.linalg.eigvals(T)))))
+    return rho
+
+
+def _march_etd_bands(red, low_rank, F, wh, z, out, bands, progress):
+    """Krogstad ETD4 (as :func:`_march_etd`) band by band, the matrix products fused: per step one product of
+    the state with ``[E2 | E | W]`` (``W``: the explicit part's inputs and the output disc's displacement,
+    velocity and acceleration less its explicit part), one of the first stage's explicit part with
+    ``[A1 | C1 | b1 + 2 b2 | out]``, and one each of the stage differences with ``[B2 | b2]``, ``[C2 | b2]``.
+    ``F`` and ``wh`` are on the half-step grid of the nonuniform steps.
+
+    Returns the output disc's displacement, velocity and acceleration ``(n_steps + 1, B, 6)`` at the steps
+    (for :func:`_dense_output`) and the final state."""
+    r = red.basis.shape[1]
+    U_all, V_all, f_cols = low_rank
+    nu = U_all.shape[1]
+    fm1 = f_cols - 1.0
+    B = z.shape[0]
+    n_steps = bands[-1]["k0"] + bands[-1]["n"]
+    K1 = red.K_base + red.K_sleeves.sum(axis=0)
+    Gt = np.ascontiguousarray(red.G.T)
+    pva = np.empty((n_steps + 1, B, 6))
+    every = max(1, n_steps // 50)
+    g0 = r + nu  # first output column of z @ Z[:, 4r:]
+    for band in bands:
+        m, w_lin = band["m"], band["w"]
+        # u @ W = [v G^T, eta U, eta out, v out, (-K(1) eta - (C + w_lin G) v) out].
+        W = np.zeros((2 * r, r + nu + 6))
+        W[r:, :r] = red.G.T
+        W[:r, r:r + nu] = U_all
+        W[:r, g0:g0 + 2] = out
+        W[r:, g0 + 2:g0 + 4] = out
+        W[:r, g0 + 4:] = -K1.T @ out
+        W[r:, g0 + 4:] = -(red.C + w_lin * red.G).T @ out
+        Z = np.concatenate([m["E2"], m["E"], W], axis=1)
+        Pu = np.concatenate([m["A1"], m["C1"], m["b1"] + 2 * m["b2"], out], axis=1)
+        Pa = np.concatenate([m["B2"], m["b2"]], axis=1)
+        Pb = np.concatenate([m["C2"], m["b2"]], axis=1)
+        b4 = m["b4"]
+        dl = wh - w_lin
+
+        def nl(j, p):
+            """The explicit part from ``p = u @ W`` (its first r + nu columns)."""
+            g = F[j] - dl[j] * p[:, :r]
+            if nu:
+                g -= (p[:, r:r + nu] * fm1) @ V_all
+            return g
+
+        def nls(j, u):
+            """The explicit part of a stage ``u``; two products, as W is block anti-diagonal there."""
+            g = F[j] - (u[:, r:] @ Gt) * dl[j]
+            if nu:
+                g -= ((u[:, :r] @ U_all) * fm1) @ V_all
+            return g
+
+        for k in range(band["k0"], band["k0"] + band["n"]):
+            if progress is not None and k % every == 0:
+                progress(k / n_steps)
+            j = 2 * k
+            q = z @ Z
+            zE = q[:, 2 * r:4 * r]
+            Nu = nl(j, q[:, 4 * r:])
+            t = Nu @ Pu
+            pva[k, :, :4] = q[:, 4 * r + g0:4 * r + g0 + 4]
+            pva[k, :, 4:] = q[:, 4 * r + g0 + 4:] + t[:, 6 * r:]
+            a = q[:, :2 * r] + t[:, :2 * r]
+            Da = nls(j + 1, a) - Nu
+            s = Da @ Pa
+            b = a + s[:, :2 * r]
+            Db = nls(j + 1, b) - Nu
+            w = Db @ Pb
+            c = zE + t[:, 2 * r:4 * r] + w[:, :2 * r]
+            Nc = nls(j + 2, c)
+            z = zE + t[:, 4 * r:6 * r] + s[:, 2 * r:] + w[:, 2 * r:] + Nc @ b4
+    q = z @ W
+    pva[n_steps, :, :4] = q[:, g0:g0 + 4]
+    pva[n_steps, :, 4:] = q[:, g0 + 4:] + nl(2 * n_steps, q) @ out
+    return pva, z
+
+
+def _dense_output(t, bands, pva, dt_out):
+    """The output disc's trace between the steps: quintic Hermite interpolation of the displacement, velocity
+    and acceleration at each step's ends (error of order (h omega)^6), ``m_b = ceil(h_b / dt_out)`` points per
+    step of band ``b``.  Returns the output times and the (n_out + 1, B, 2) trace."""
+    ts, xs = [t[:1]], [pva[:1, :, :2]]
+    for band in bands:
+        k0, n, h = band["k0"], band["n"], band["h"]
+        mb = max(1, int(np.ceil(h / dt_out - 1e-9)))
+        th = np.arange(1, mb + 1) / mb
+        H = np.array([1 - 10 * th**3 + 15 * th**4 - 6 * th**5, h * (th - 6 * th**3 + 8 * th**4 - 3 * th**5),
+                      h * h * (th**2 / 2 - 1.5 * th**3 + 1.5 * th**4 - th**5 / 2),
+                      h * h * (th**3 / 2 - th**4 + th**5 / 2), h * (-4 * th**3 + 7 * th**4 - 3 * th**5),
+                      10 * th**3 - 15 * th**4 + 6 * th**5])  # (6, mb)
+        a, b = pva[k0:k0 + n], pva[k0 + 1:k0 + n + 1]  # (n, B, 6): each step's start and end
+        # The six coefficients of each step (n, 6, B, 2): p0, v0, a0, a1, v1, p1.
+        C = np.stack([a[..., :2], a[..., 2:4], a[..., 4:], b[..., 4:], b[..., 2:4], b[..., :2]], axis=1)
+        xs.append(np.einsum("cm,ncbx->nmbx", H, C).reshape(n * mb, *C.shape[2:]))
+        tt = t[k0:k0 + n, None] + (t[k0 + 1:k0 + n + 1] - t[k0:k0 + n])[:, None] * th[None, :]
+        ts.append(tt.reshape(-1))
+    return np.concatenate(ts), np.concatenate(xs, axis=0)
+
+
 def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0, t_end=None, speed_end=None,
               factors=None, disc=None, forcing="exact", initial="rest", steps_per_period=None, cutoff=1.5,
               n_modes=N_MODES, reduced=None, dt=None, static_correction=None, initial_state=None, progress=None,
-              max_steps=2_000_000, max_memory=2 * 2**30, method="etd"):
+              max_steps=2_000_000, max_memory=2 * 2**30, method="etd", n_bands=None):
     r"""Integrate :math:`M\ddot q + (C + \omega_L(t) G_\Sigma)\dot q + K q = F(t)` for a batch of samples.
 
     Parameters
@@ -568,10 +789,15 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
         (projected mass-orthogonally on the basis).
     progress : callable, optional
         Called as ``progress(fraction)`` about 50 times during the march (0 < fraction <= 1).
-    method : {"etd", "rk4"}
+    method : {"etd", "rk4", "etd-bands"}
         ``"etd"`` (default): exponential fourth-order Runge-Kutta (Krogstad), the nominal linear part
         exact, so damping and stiff modes do not limit the step.  ``"rk4"``: classical RK4 with a step
-        inside its stability region (:func:`stable_step`), the reference method.
+        inside its stability region (:func:`stable_step`), the reference method.  ``"etd-bands"`` (opt-in,
+        faster): the same scheme with a step that follows the excitation frequency, constant in each of
+        ``n_bands`` speed bands, the gyroscopic term at each band's middle speed in the exact linear part
+        (:func:`speed_bands`); its result's ``t`` is nonuniform and ``dt`` is the largest step.
+    n_bands : int, optional
+        Speed bands of ``method="etd-bands"`` (default :data:`ETD_BANDS`); only with that method.
     max_steps, max_memory : int
         Refuse (ParameterError, with the estimate) a march of more time steps or whose traces
         need more bytes than these.
@@ -608,7 +834,15 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
     v.choice("forcing", forcing, ("exact", "paper"))
     v.choice("initial", initial, ("rest", "steady"))
     v.choice("static_correction", static_correction, ("basis", None))
-    v.choice("method", method, ("etd", "rk4"))
+    v.choice("method", method, METHODS)
+    if n_bands is not None:
+        if method != "etd-bands":
+            raise v.ParameterError(f"n_bands is used only with method='etd-bands', got n_bands={n_bands!r} with "
+                                   f"method={method!r}")
+        v.integer("n_bands", n_bands, 1)
+    if method == "etd-bands" and dt is not None:
+        raise v.ParameterError(f"dt cannot be set with method='etd-bands' (its steps follow the speed; use "
+                               f"steps_per_period), got dt={dt!r}")
     if steps_per_period is not None:
         v.positive("steps_per_period", steps_per_period)
     if not (isinstance(cutoff, (int, float)) and cutoff > 0):  # numpy.inf allowed: keep every mode
@@ -640,17 +874,31 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
         v.positive("factors", f)
     batch = () if f is None else f.shape[:-1]
     fb = np.ones((1, len(rotor.sleeve_names))) if f is None else f.reshape(-1, f.shape[-1])
-    dt, n_steps = time_grid(red, speed_start=speed_start, alpha=alpha, t_end=t_end, factors=fb, method=method,
-                            steps_per_period=steps_per_period, dt=dt)
+    if method == "etd-bands":
+        t, bands = speed_bands(red, speed_start=speed_start, alpha=alpha, t_end=t_end, factors=fb,
+                               steps_per_period=steps_per_period, n_bands=n_bands)
+        n_steps, dt = t.size - 1, max(b["h"] for b in bands)
+        dt_out = 2 * np.pi / (w_max * ETD_OUTPUT_PER_PERIOD)
+        n_points = sum(b["n"] * max(1, int(np.ceil(b["h"] / dt_out - 1e-9))) for b in bands)  # of the trace
+    else:
+        dt, n_steps = time_grid(red, speed_start=speed_start, alpha=alpha, t_end=t_end, factors=fb, method=method,
+                                steps_per_period=steps_per_period, dt=dt)
+        t = np.linspace(0.0, t_end, n_steps + 1)
+        n_points = n_steps
     B = fb.shape[0]
-    need = 16 * B * (n_steps + 1)  # the x, y traces of every sample, bytes
+    need = 16 * B * (n_points + 1)  # the x, y traces of every sample, bytes
     if n_steps > max_steps or need > max_memory:
         raise v.ParameterError(
             f"the run-up needs {n_steps} time steps and {need / 2**30:.2f} GiB for {B} traces (limits: max_steps="
             f"{max_steps}, max_memory={max_memory / 2**30:.2f} GiB); shorten it, raise alpha, or raise the limits")
     r = red.basis.shape[1]
     low_rank = _sleeve_low_rank(red, fb)
-    th = np.linspace(0.0, t_end, 2 * n_steps + 1)  # half-step grid
+    if method == "etd-bands":
+        th = np.empty(2 * n_steps + 1)  # half-step grid: the steps' ends and midpoints
+        th[0::2] = t
+        th[1::2] = 0.5 * (t[:-1] + t[1:])
+    else:
+        th = np.linspace(0.0, t_end, 2 * n_steps + 1)  # half-step grid
     wh = speed_start + alpha * th
     coefs, patterns = _load_history(rotor, unbalances, th, speed_start, alpha, forcing)
     F = coefs @ (patterns.T @ red.basis)  # modal forcing on the half-step grid (n_half, r)
@@ -673,15 +921,19 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
         Mphi = rotor.M @ red.basis
         z[:, :r] = q0 @ Mphi
         z[:, r:] = v0 @ Mphi
-    march = _march_rk4 if method == "rk4" else _march_etd
-    xy, z = march(red, low_rank, F, wh, z, red.basis[rows].T, dt, n_steps, progress)
+    if method == "etd-bands":
+        pva, z = _march_etd_bands(red, low_rank, F, wh, z, red.basis[rows].T, bands, progress)
+        t, xy = _dense_output(t, bands, pva, dt_out)
+        n_steps = t.size - 1
+    else:
+        march = _march_rk4 if method == "rk4" else _march_etd
+        xy, z = march(red, low_rank, F, wh, z, red.basis[rows].T, dt, n_steps, progress)
     if progress is not None:
         progress(1.0)
     xs = np.ascontiguousarray(xy[:, :, 0].T)
     ys = np.ascontiguousarray(xy[:, :, 1].T)
     if not (np.all(np.isfinite(xs)) and np.all(np.isfinite(ys))):
         raise FloatingPointError("the transient diverged; use a smaller dt or more steps_per_period")
-    t = np.linspace(0.0, t_end, n_steps + 1)
     shape = batch + (n_steps + 1,)
     return RunUp(t, speed_start + alpha * t, xs.reshape(shape), ys.reshape(shape), float(dt), int(r), disc,
                  z.reshape(batch + (2 * r,)), speed_start * t + 0.5 * alpha * t * t)
