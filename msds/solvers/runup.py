@@ -662,53 +662,37 @@ def _etd_growth_m(red, m, factors, speeds, w_lin=0.0):
     return rho
 
 
-def _march_etd_bands(red, low_rank, F, wh, z, out, bands, progress):
-    """Krogstad ETD4 (as :func:`_march_etd`) band by band, the matrix products fused: per step one product of
-    the state with ``[E2 | E | W]`` (``W``: the explicit part's inputs and the output disc's displacement,
-    velocity and acceleration less its explicit part), one of the first stage's explicit part with
-    ``[A1 | C1 | b1 + 2 b2 | out]``, and one each of the stage differences with ``[B2 | b2]``, ``[C2 | b2]``.
-    ``F`` and ``wh`` are on the half-step grid of the nonuniform steps.
+def _march_etd_bands(red, low_rank, F, wh, z, out, bands, progress, dtype=np.float64):
+    """Krogstad ETD4 (the stages of :func:`_etd_step`) band by band, each band with its own step and matrices.
 
-    Returns the output disc's displacement, velocity and acceleration ``(n_steps + 1, B, 6)`` at the steps
-    (for :func:`_dense_output`) and the final state."""
+    ``F`` and ``wh`` are on the half-step grid of the nonuniform steps.  The explicit part of a band is
+    ``F - (w - w_b) G v - sum_j (f_j - 1) K_j eta`` (``w_b`` in the band's linear part); the output disc's
+    displacement and velocity come with the products of the explicit part, its acceleration from the linear
+    part and the explicit part at the step's start.  Returns them as ``(n_steps + 1, 3, B, 2)`` (for
+    :func:`_dense_output`) and the final state.  ``dtype=numpy.float32`` marches in single precision."""
     r = red.basis.shape[1]
     U_all, V_all, f_cols = low_rank
     nu = U_all.shape[1]
-    fm1 = f_cols - 1.0
     B = z.shape[0]
+    cast = lambda a: np.ascontiguousarray(a, dtype=dtype)  # noqa: E731
+    fm1, U_all, V_all, F, z = cast(f_cols - 1.0), cast(U_all), cast(V_all), cast(F), cast(z)
     n_steps = bands[-1]["k0"] + bands[-1]["n"]
     K1 = red.K_base + red.K_sleeves.sum(axis=0)
-    Gt = np.ascontiguousarray(red.G.T)
-    pva = np.empty((n_steps + 1, B, 6))
+    Gt = cast(red.G.T)
+    Gto = cast(np.concatenate([red.G.T, out], axis=1))  # v @ Gto = [v G^T, v out]
+    Uo = cast(np.concatenate([U_all, out], axis=1))  # eta @ Uo = [eta U, eta out]
+    out_c = cast(out)
+    pva = np.empty((n_steps + 1, 3, B, 2), dtype=dtype)
     every = max(1, n_steps // 50)
-    g0 = r + nu  # first output column of z @ Z[:, 4r:]
     for band in bands:
         m, w_lin = band["m"], band["w"]
-        # u @ W = [v G^T, eta U, eta out, v out, (-K(1) eta - (C + w_lin G) v) out].
-        W = np.zeros((2 * r, r + nu + 6))
-        W[r:, :r] = red.G.T
-        W[:r, r:r + nu] = U_all
-        W[:r, g0:g0 + 2] = out
-        W[r:, g0 + 2:g0 + 4] = out
-        W[:r, g0 + 4:] = -K1.T @ out
-        W[r:, g0 + 4:] = -(red.C + w_lin * red.G).T @ out
-        Z = np.concatenate([m["E2"], m["E"], W], axis=1)
-        Pu = np.concatenate([m["A1"], m["C1"], m["b1"] + 2 * m["b2"], out], axis=1)
-        Pa = np.concatenate([m["B2"], m["b2"]], axis=1)
-        Pb = np.concatenate([m["C2"], m["b2"]], axis=1)
-        b4 = m["b4"]
+        E, E2, A1, B2, C1, C2, b1, b2, b4 = (cast(m[key]) for key in ("E", "E2", "A1", "B2", "C1", "C2", "b1", "b2",
+                                                                      "b4"))
+        Acc = cast(np.vstack([-K1.T @ out, -(red.C + w_lin * red.G).T @ out]))  # z @ Acc: the linear part's
         dl = wh - w_lin
 
-        def nl(j, p):
-            """The explicit part from ``p = u @ W`` (its first r + nu columns)."""
-            g = F[j] - dl[j] * p[:, :r]
-            if nu:
-                g -= (p[:, r:r + nu] * fm1) @ V_all
-            return g
-
-        def nls(j, u):
-            """The explicit part of a stage ``u``; two products, as W is block anti-diagonal there."""
-            g = F[j] - (u[:, r:] @ Gt) * dl[j]
+        def nl(j, u):
+            g = F[j] - (u[:, r:] @ Gt) * dtype(dl[j])
             if nu:
                 g -= ((u[:, :r] @ U_all) * fm1) @ V_all
             return g
@@ -717,44 +701,46 @@ def _march_etd_bands(red, low_rank, F, wh, z, out, bands, progress):
             if progress is not None and k % every == 0:
                 progress(k / n_steps)
             j = 2 * k
-            q = z @ Z
-            zE = q[:, 2 * r:4 * r]
-            Nu = nl(j, q[:, 4 * r:])
-            t = Nu @ Pu
-            pva[k, :, :4] = q[:, 4 * r + g0:4 * r + g0 + 4]
-            pva[k, :, 4:] = q[:, 4 * r + g0 + 4:] + t[:, 6 * r:]
-            a = q[:, :2 * r] + t[:, :2 * r]
-            Da = nls(j + 1, a) - Nu
-            s = Da @ Pa
-            b = a + s[:, :2 * r]
-            Db = nls(j + 1, b) - Nu
-            w = Db @ Pb
-            c = zE + t[:, 2 * r:4 * r] + w[:, :2 * r]
-            Nc = nls(j + 2, c)
-            z = zE + t[:, 4 * r:6 * r] + s[:, 2 * r:] + w[:, 2 * r:] + Nc @ b4
-    q = z @ W
-    pva[n_steps, :, :4] = q[:, g0:g0 + 4]
-    pva[n_steps, :, 4:] = q[:, g0 + 4:] + nl(2 * n_steps, q) @ out
-    return pva, z
+            pv = z[:, r:] @ Gto
+            pu = z[:, :r] @ Uo
+            Nu = F[j] - pv[:, :r] * dtype(dl[j])
+            if nu:
+                Nu -= (pu[:, :nu] * fm1) @ V_all
+            pva[k, 0] = pu[:, nu:]
+            pva[k, 1] = pv[:, r:]
+            pva[k, 2] = z @ Acc + Nu @ out_c
+            a = z @ E2 + Nu @ A1
+            Na = nl(j + 1, a)
+            b = a + (Na - Nu) @ B2
+            Nb = nl(j + 1, b)
+            zE = z @ E
+            c = zE + Nu @ C1 + (Nb - Nu) @ C2
+            Nc = nl(j + 2, c)
+            z = zE + Nu @ b1 + (Na + Nb) @ b2 + Nc @ b4
+    pva[n_steps, 0] = z[:, :r] @ out_c
+    pva[n_steps, 1] = z[:, r:] @ out_c
+    pva[n_steps, 2] = z @ Acc + nl(2 * n_steps, z) @ out_c
+    return pva, z.astype(np.float64)
 
 
 def _dense_output(t, bands, pva, dt_out):
     """The output disc's trace between the steps: quintic Hermite interpolation of the displacement, velocity
     and acceleration at each step's ends (error of order (h omega)^6), ``m_b = ceil(h_b / dt_out)`` points per
     step of band ``b``.  Returns the output times and the (n_out + 1, B, 2) trace."""
-    ts, xs = [t[:1]], [pva[:1, :, :2]]
+    n1, _, B, _ = pva.shape
+    P = pva.reshape(n1, 3, 2 * B)
+    ts, xs = [t[:1]], [pva[:1, 0].astype(np.float64)]
     for band in bands:
         k0, n, h = band["k0"], band["n"], band["h"]
         mb = max(1, int(np.ceil(h / dt_out - 1e-9)))
         th = np.arange(1, mb + 1) / mb
-        H = np.array([1 - 10 * th**3 + 15 * th**4 - 6 * th**5, h * (th - 6 * th**3 + 8 * th**4 - 3 * th**5),
-                      h * h * (th**2 / 2 - 1.5 * th**3 + 1.5 * th**4 - th**5 / 2),
-                      h * h * (th**3 / 2 - th**4 + th**5 / 2), h * (-4 * th**3 + 7 * th**4 - 3 * th**5),
-                      10 * th**3 - 15 * th**4 + 6 * th**5])  # (6, mb)
-        a, b = pva[k0:k0 + n], pva[k0 + 1:k0 + n + 1]  # (n, B, 6): each step's start and end
-        # The six coefficients of each step (n, 6, B, 2): p0, v0, a0, a1, v1, p1.
-        C = np.stack([a[..., :2], a[..., 2:4], a[..., 4:], b[..., 4:], b[..., 2:4], b[..., :2]], axis=1)
-        xs.append(np.einsum("cm,ncbx->nmbx", H, C).reshape(n * mb, *C.shape[2:]))
+        # Weights of [p0, v0, a0] and [p1, v1, a1] at the fractions th of a step.
+        Hs = np.array([1 - 10 * th**3 + 15 * th**4 - 6 * th**5, h * (th - 6 * th**3 + 8 * th**4 - 3 * th**5),
+                       h * h * (th**2 / 2 - 1.5 * th**3 + 1.5 * th**4 - th**5 / 2)]).T
+        He = np.array([10 * th**3 - 15 * th**4 + 6 * th**5, h * (-4 * th**3 + 7 * th**4 - 3 * th**5),
+                       h * h * (th**3 / 2 - th**4 + th**5 / 2)]).T
+        x = np.matmul(Hs, P[k0:k0 + n]) + np.matmul(He, P[k0 + 1:k0 + n + 1])  # (n, mb, 2B)
+        xs.append(x.reshape(n * mb, B, 2))
         tt = t[k0:k0 + n, None] + (t[k0 + 1:k0 + n + 1] - t[k0:k0 + n])[:, None] * th[None, :]
         ts.append(tt.reshape(-1))
     return np.concatenate(ts), np.concatenate(xs, axis=0)
