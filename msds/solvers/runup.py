@@ -72,8 +72,9 @@ ETD_STEPS_PER_PERIOD = 12
 #: The time-march methods of :func:`transient`.
 METHODS = ("etd", "rk4", "etd-bands")
 
-__all__ = ["N_MODES", "ETD_DEVIATION", "ETD_STEPS_PER_PERIOD", "ETD_BANDS", "METHODS", "RunUp", "Envelope", "ReducedRotor", "reduce",
-           "time_grid", "speed_bands", "stable_step", "etd_growth", "window_centres", "runup", "transient", "envelope"]
+__all__ = ["N_MODES", "ETD_DEVIATION", "ETD_STEPS_PER_PERIOD", "ETD_BANDS", "ETD_BANDS_STEPS_PER_PERIOD",
+           "ETD_OUTPUT_PER_PERIOD", "METHODS", "RunUp", "Envelope", "ReducedRotor", "reduce", "time_grid",
+           "speed_bands", "stable_step", "etd_growth", "window_centres", "runup", "transient", "envelope"]
 
 
 @dataclass(frozen=True)
@@ -553,6 +554,11 @@ ETD_OUTPUT_PER_PERIOD = 20
 #: Default number of speed bands of ``method="etd-bands"`` (equal widths in speed, hence in time).
 ETD_BANDS = 16
 
+#: Default steps per period of the largest excitation frequency at each band's top speed for
+#: ``method="etd-bands"`` (chosen on the interval run-up of the calibrated preset, benchmarks/bench_runup.py:
+#: lambda of the peak within 4e-4 of the same basis with a fine step, the trace within 3e-4 of its peak).
+ETD_BANDS_STEPS_PER_PERIOD = 10
+
 
 def _phi_scalar(z, k_max=3):
     """``[exp(z), phi_1(z), .., phi_k(z)]`` element-wise for complex ``z``: the recurrence
@@ -605,7 +611,7 @@ def speed_bands(red: ReducedRotor, *, speed_start, alpha, t_end, factors=None, s
     speed).  Band ``b`` integrates the gyroscopic term at its middle speed ``w_b`` exactly (in the linear part
     ``L_b = [[0, I], [-K(1), -(C + w_b G)]]``) and only the remainder ``(w - w_b) G`` explicitly, with a constant
     step giving the largest excitation frequency at the band's top speed ``steps_per_period`` steps (default
-    :data:`ETD_STEPS_PER_PERIOD`), shortened until the free one-step map is stable (:func:`etd_growth`) at the
+    :data:`ETD_BANDS_STEPS_PER_PERIOD`), shortened until the free one-step map is stable (:func:`etd_growth`) at the
     band's two end speeds for the corners of the factor box (widened as in :func:`time_grid`).  The step count
     thus follows the accumulated phase of the excitation instead of ``w_max * t_end``.  The slowest band's
     reference frequency is at least the lowest natural frequency of the basis.
@@ -615,13 +621,14 @@ def speed_bands(red: ReducedRotor, *, speed_start, alpha, t_end, factors=None, s
     """
     rotor = red.rotor
     fb = np.ones((1, len(rotor.sleeve_names))) if factors is None else np.atleast_2d(np.asarray(factors, float))
-    spp = ETD_STEPS_PER_PERIOD if steps_per_period is None else steps_per_period
+    spp = ETD_BANDS_STEPS_PER_PERIOD if steps_per_period is None else steps_per_period
     v.positive("steps_per_period", spp)
     n_bands = ETD_BANDS if n_bands is None else v.integer("n_bands", n_bands, 1)
     if alpha == 0:
         n_bands = 1
     corners = np.vstack([np.minimum(fb.min(axis=0), 1 - ETD_DEVIATION),
                          np.maximum(fb.max(axis=0), 1 + ETD_DEVIATION)])
+    corner_low = [_sleeve_low_rank(red, np.repeat(row[None, :], 2 * red.basis.shape[1], axis=0)) for row in corners]
     ratio = max(rotor.speed_ratios.max(), 1.0)
     w_floor = max(float(red.frequencies.min()), 1.0)
     edges = np.linspace(0.0, t_end, n_bands + 1)
@@ -636,7 +643,7 @@ def speed_bands(red: ReducedRotor, *, speed_start, alpha, t_end, factors=None, s
         # term with the stiff modes) and at high speed: shorten the step by small increments.
         for _ in range(60):
             m = _etd_matrices_eig(red, (tb - ta) / n, w_lin)
-            if _etd_growth_m(red, m, corners, (wa, wb), w_lin) <= 1 + 1e-9:
+            if _etd_growth_m(red, m, corner_low, (wa, wb), w_lin) <= 1 + 1e-9:
                 break
             n = int(np.ceil(n * 1.03))
         else:
@@ -649,12 +656,12 @@ def speed_bands(red: ReducedRotor, *, speed_start, alpha, t_end, factors=None, s
     return np.concatenate(ts), bands
 
 
-def _etd_growth_m(red, m, factors, speeds, w_lin=0.0):
-    """:func:`etd_growth` with given step matrices ``m`` whose linear part holds the gyroscopic term at ``w_lin``."""
+def _etd_growth_m(red, m, lows, speeds, w_lin=0.0):
+    """:func:`etd_growth` with given step matrices ``m`` whose linear part holds the gyroscopic term at ``w_lin``,
+    for the factor rows given by their low-rank sleeve terms ``lows`` (:func:`_sleeve_low_rank` of ``2r`` rows)."""
     r = red.basis.shape[1]
     rho = 0.0
-    for row in np.atleast_2d(factors):
-        low = _sleeve_low_rank(red, np.repeat(row[None, :], 2 * r, axis=0))
+    for low in lows:
         for w in np.atleast_1d(speeds):
             nl = _etd_explicit(red, low, np.zeros((3, r)), np.full(3, float(w) - w_lin))
             T = _etd_step(m, nl, np.eye(2 * r), 0)
@@ -749,7 +756,7 @@ def _dense_output(t, bands, pva, dt_out):
 def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0, t_end=None, speed_end=None,
               factors=None, disc=None, forcing="exact", initial="rest", steps_per_period=None, cutoff=1.5,
               n_modes=N_MODES, reduced=None, dt=None, static_correction=None, initial_state=None, progress=None,
-              max_steps=2_000_000, max_memory=2 * 2**30, method="etd", n_bands=None):
+              max_steps=2_000_000, max_memory=2 * 2**30, method="etd", n_bands=None, precision="double"):
     r"""Integrate :math:`M\ddot q + (C + \omega_L(t) G_\Sigma)\dot q + K q = F(t)` for a batch of samples.
 
     Parameters
@@ -784,12 +791,16 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
         (:func:`speed_bands`); its result's ``t`` is nonuniform and ``dt`` is the largest step.
     n_bands : int, optional
         Speed bands of ``method="etd-bands"`` (default :data:`ETD_BANDS`); only with that method.
+    precision : {"double", "single"}
+        Arithmetic of the ``"etd-bands"`` march (the matrices are computed in double precision either way);
+        ``"single"`` is about 1.5x faster and changes lambda of the preset's run-up peak by about 1e-6.
     max_steps, max_memory : int
         Refuse (ParameterError, with the estimate) a march of more time steps or whose traces
         need more bytes than these.
     steps_per_period : float, optional
         Time steps per period of the largest excitation frequency (default
-        :data:`ETD_STEPS_PER_PERIOD` for ``"etd"``, 20 for ``"rk4"``).
+        :data:`ETD_STEPS_PER_PERIOD` for ``"etd"``, 20 for ``"rk4"``; for ``"etd-bands"`` per period of
+        the largest excitation frequency at each band's top speed, default :data:`ETD_BANDS_STEPS_PER_PERIOD`).
     cutoff : float
         Keep Ritz modes up to ``cutoff`` times the largest excitation frequency
         (``numpy.inf`` keeps all: exact).
@@ -826,6 +837,10 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
             raise v.ParameterError(f"n_bands is used only with method='etd-bands', got n_bands={n_bands!r} with "
                                    f"method={method!r}")
         v.integer("n_bands", n_bands, 1)
+    v.choice("precision", precision, ("double", "single"))
+    if precision != "double" and method != "etd-bands":
+        raise v.ParameterError(f"precision is used only with method='etd-bands', got precision={precision!r} with "
+                               f"method={method!r}")
     if method == "etd-bands" and dt is not None:
         raise v.ParameterError(f"dt cannot be set with method='etd-bands' (its steps follow the speed; use "
                                f"steps_per_period), got dt={dt!r}")
@@ -908,7 +923,8 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
         z[:, :r] = q0 @ Mphi
         z[:, r:] = v0 @ Mphi
     if method == "etd-bands":
-        pva, z = _march_etd_bands(red, low_rank, F, wh, z, red.basis[rows].T, bands, progress)
+        pva, z = _march_etd_bands(red, low_rank, F, wh, z, red.basis[rows].T, bands, progress,
+                                  np.float32 if precision == "single" else np.float64)
         t, xy = _dense_output(t, bands, pva, dt_out)
         n_steps = t.size - 1
     else:

@@ -1,0 +1,175 @@
+"""The opt-in banded exponential integrator (``method="etd-bands"``) against the default solver.
+
+Timings are never asserted here (benchmarks/bench_runup.py measures them); these tests check the grid, the
+agreement with the default solver and with converged references, the order, and the validation.
+"""
+
+import numpy as np
+import pytest
+from scipy.interpolate import CubicSpline
+
+from msds._validate import ParameterError
+from msds.solvers.harmonic import unbalance_set
+from msds.solvers.runup import (ETD_BANDS, ETD_BANDS_STEPS_PER_PERIOD, _dense_output, reduce, runup, speed_bands,
+                                time_grid, transient)
+from msds.uncertainty import RotorProblem, collocation_points, interval_analysis
+
+
+@pytest.fixture(scope="module")
+def preset():
+    """The calibrated preset of the interval run-up (benchmarks/bench_runup.py), its basis, unbalances and
+    factors at 9 of the 126 points (the nominal, and the corners of the 3x3x3 Chebyshev sub-grid)."""
+    prob = RotorProblem(response="runup", target="peak", degree=0.9)
+    red = prob.reduced()
+    X = np.vstack([np.zeros((1, 3)), collocation_points(3, 2)])
+    return red, prob.unbalances(red.rotor), prob.factors(X)
+
+
+@pytest.fixture(scope="module")
+def ub(paper_rotor):
+    return unbalance_set(paper_rotor, ("disc2", "disc3"), 2e-5)
+
+
+def _on(res, t):
+    """The trace of ``res`` (fine steps) at the times ``t`` (cubic spline: negligible error at its step)."""
+    x = CubicSpline(res.t, res.x, axis=-1)(t)
+    y = CubicSpline(res.t, res.y, axis=-1)(t)
+    return np.hypot(x, y), x, y
+
+
+def test_steps_follow_the_phase(preset):
+    """The step count follows the accumulated phase of the top excitation, not w_max * t_end: within 12 % of
+    the phase count at ETD_BANDS_STEPS_PER_PERIOD and well under the default grid's; the grid tiles the run."""
+    red, _, f = preset
+    kw = dict(speed_start=0.0, alpha=500.0, t_end=3.0, factors=f)
+    t, bands = speed_bands(red, **kw)
+    _, n_default = time_grid(red, **kw)
+    ratio = max(red.rotor.speed_ratios.max(), 1.0)
+    phase_count = ETD_BANDS_STEPS_PER_PERIOD * ratio * (0.5 * 500.0 * 3.0**2) / (2 * np.pi)
+    n = t.size - 1
+    assert len(bands) == ETD_BANDS
+    assert phase_count <= n < 1.12 * phase_count
+    assert n < 0.35 * n_default
+    assert t[0] == 0.0 and t[-1] == 3.0 and np.all(np.diff(t) > 0)
+    edges = np.linspace(0.0, 3.0, ETD_BANDS + 1)
+    for b, band in enumerate(bands):
+        steps = np.diff(t[band["k0"]:band["k0"] + band["n"] + 1])
+        np.testing.assert_allclose(steps, band["h"], rtol=1e-9)  # each band's matrices are for its step
+        assert t[band["k0"]] == pytest.approx(edges[b], abs=1e-12)
+        # The step gives the band's top excitation at least the requested steps per period.
+        w_top = 500.0 * edges[b + 1] * ratio
+        assert band["h"] <= 2 * np.pi / (ETD_BANDS_STEPS_PER_PERIOD * w_top) * (1 + 1e-9)
+
+
+def test_agrees_with_the_default_and_a_fine_step(preset):
+    """Through the 577 rad/s peak (0-800 rad/s, 9 samples): the banded integrator against the default solver
+    at its own step and against it with a 4x finer step (same basis): trace and peak."""
+    red, ub, f = preset
+    kw = dict(speed_start=0.0, speed_end=800.0, alpha=500.0, factors=f, disc="disc1", reduced=red)
+    fast = runup(red.rotor, ub, method="etd-bands", **kw)
+    default = runup(red.rotor, ub, **kw)
+    fine = runup(red.rotor, ub, steps_per_period=48, **kw)
+    r_fine, _, _ = _on(fine, fast.t)
+    peak = r_fine.max()
+    assert np.abs(fast.radius - r_fine).max() < 5e-4 * peak  # measured 2.4e-4 on the full run-up
+    np.testing.assert_allclose(fast.peak_amplitude, fine.peak_amplitude, rtol=5e-4)
+    np.testing.assert_allclose(fast.peak_amplitude, default.peak_amplitude, rtol=5e-4)
+    np.testing.assert_allclose(fast.peak_speed, default.peak_speed, atol=0.5)
+    assert 540 < fast.peak_speed.min() and fast.peak_speed.max() < 620
+    # The default solver itself is this close to the fine step.
+    assert np.abs(_on(default, fast.t)[0] - r_fine).max() < 5e-4 * peak
+
+
+def test_single_precision_agrees_with_double(preset):
+    red, ub, f = preset
+    kw = dict(speed_start=400.0, speed_end=700.0, alpha=500.0, factors=f, disc="disc1", reduced=red,
+              method="etd-bands")
+    a = runup(red.rotor, ub, **kw)
+    b = runup(red.rotor, ub, precision="single", **kw)
+    assert b.x.dtype == np.float64 and np.array_equal(a.t, b.t)
+    assert np.abs(b.radius - a.radius).max() < 2e-5 * a.radius.max()
+    np.testing.assert_allclose(b.peak_amplitude, a.peak_amplitude, rtol=2e-5)
+
+
+def test_order_four(paper_rotor, ub):
+    """Observed order: halving every band's step (doubling steps_per_period) divides the error by about 16,
+    at the end of the run and along the interpolated trace (plain truncation, no stiff Ritz vectors)."""
+    red = reduce(paper_rotor, max_frequency=1500.0)
+    kw = dict(speed_start=500.0, speed_end=560.0, alpha=500.0, reduced=red, initial="steady", method="etd-bands",
+              n_bands=3, factors=[[1.0, 1.0, 1.0], [0.85, 1.1, 0.95]])
+    ref = runup(paper_rotor, ub, steps_per_period=192, **kw)
+    end, trace = [], []
+    for spp in (12, 24, 48):
+        res = runup(paper_rotor, ub, steps_per_period=spp, **kw)
+        end.append(np.abs(res.x[..., -1] - ref.x[..., -1]) + np.abs(res.y[..., -1] - ref.y[..., -1]))
+        trace.append(np.abs(_on(ref, res.t)[1] - res.x).max())
+    for errs in (np.array(end), np.array(trace)[:, None]):
+        rates = np.log2(errs[:-1] / errs[1:])
+        assert np.all(rates > 3.5), rates
+
+
+def test_dense_output_is_sixth_order():
+    """The quintic Hermite interpolation between steps (displacement, velocity, acceleration at the ends)."""
+    w = 3.0
+    errs = []
+    for n in (8, 16, 32):
+        t = np.linspace(0.0, 2.0, n + 1)
+        pva = np.stack([np.sin(w * t), w * np.cos(w * t), -w * w * np.sin(w * t)], axis=1)[:, :, None, None]
+        pva = np.repeat(pva, 2, axis=3)
+        bands = [{"k0": 0, "n": n, "h": 2.0 / n}]
+        tt, x = _dense_output(t, bands, pva, 0.01)
+        errs.append(np.abs(x[:, 0, 0] - np.sin(w * tt)).max())
+        assert np.all(np.diff(tt) > 0) and tt[-1] == 2.0
+    rates = np.log2(np.array(errs[:-1]) / np.array(errs[1:]))
+    assert np.all(rates > 5.5), rates
+
+
+def test_lambda_of_the_peak_against_every_mode(preset):
+    """lambda of the peak over the 126 collocation points, 0-800 rad/s (through the peak), against every mode of
+    the model with the default solver at 3x its steps: within 1e-3 (the full 0-1500 rad/s run-up is in
+    benchmarks/bench_runup.py)."""
+    red, ub, _ = preset
+    prob = RotorProblem(response="runup", target="peak", degree=0.9)
+    f = prob.factors(np.vstack([collocation_points(3, 5), np.zeros((1, 3))]))
+    kw = dict(speed_start=0.0, speed_end=800.0, alpha=500.0, factors=f, disc="disc1")
+    fast = runup(red.rotor, ub, reduced=red, method="etd-bands", precision="single", **kw)
+    ref = runup(red.rotor, ub, reduced=reduce(red.rotor, max_frequency=np.inf), steps_per_period=36, **kw)
+
+    def lam(p):
+        return interval_analysis(lambda x: p if len(x) == len(p) else p[:-1], 3).lambda_peak
+
+    assert abs(lam(fast.peak_amplitude) - lam(ref.peak_amplitude)) < 1e-3
+    np.testing.assert_allclose(fast.peak_amplitude, ref.peak_amplitude, rtol=1e-3)
+
+
+def test_sample_independent_of_batch(preset):
+    red, ub, f = preset
+    kw = dict(speed_start=400.0, speed_end=600.0, alpha=500.0, disc="disc1", reduced=red, method="etd-bands")
+    batch = runup(red.rotor, ub, factors=f[:4], **kw)
+    one = runup(red.rotor, ub, factors=f[2], **kw)
+    np.testing.assert_array_equal(batch.t, one.t)
+    np.testing.assert_allclose(batch.x[2], one.x, rtol=0, atol=1e-12 * np.abs(one.x).max())
+
+
+def test_constant_speed_matches_the_default(paper_rotor, ub):
+    """alpha = 0: one band, the gyroscopic term wholly in the exact linear part."""
+    kw = dict(speed_start=580.0, alpha=0.0, t_end=0.05, initial="steady")
+    fast = transient(paper_rotor, ub, method="etd-bands", **kw)
+    default = transient(paper_rotor, ub, steps_per_period=48, **kw)
+    r, _, _ = _on(default, fast.t)
+    assert np.abs(fast.radius - r).max() < 2e-4 * r.max()
+
+
+@pytest.mark.parametrize("kw,needle", [
+    (dict(method="etd-fast"), "method must be one of 'etd', 'rk4', 'etd-bands'; got 'etd-fast'"),
+    (dict(n_bands=4), "n_bands is used only with method='etd-bands'"),
+    (dict(method="etd-bands", n_bands=0), "n_bands must be an integer in \\[1, inf\\], got 0"),
+    (dict(method="etd-bands", n_bands=2.5), "n_bands must be an integer"),
+    (dict(method="etd-bands", precision="half"), "precision must be one of 'double', 'single'; got 'half'"),
+    (dict(precision="single"), "precision is used only with method='etd-bands'"),
+    (dict(method="etd-bands", dt=1e-4), "dt cannot be set with method='etd-bands'"),
+    (dict(method="etd-bands", steps_per_period=0), "steps_per_period must be > 0"),
+])
+def test_bad_input(paper_rotor, ub, kw, needle):
+    with pytest.raises(ParameterError, match=needle):
+        runup(paper_rotor, ub, speed_end=100.0, **kw)
