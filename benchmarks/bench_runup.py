@@ -6,9 +6,14 @@ Prints, from one run (this machine is noisy: read medians and ratios, not single
 
 * the median time of the 125 + 1 run-ups at the Chebyshev points (the default solver: exponential
   integrator, ``N_MODES`` Ritz modes), and the classical-RK4 reference solver on the same basis;
+* the opt-in banded integrator (``method="etd-bands"``, double and single precision), timed in the same
+  loop as the default (alternating, medians, the load average), its step count and speed ratio;
 * their accuracy against a converged reference (every mode of the model, a 10x smaller step):
-  lambda of the peak amplitude, the peak, and the largest envelope error relative to the peak;
-* the arithmetic of a step (multiply-adds per sample) and the rate achieved;
+  lambda of the peak amplitude, the peak, and the largest envelope error relative to the peak (on each
+  solver's own grid, and with the reference interpolated onto that grid, which leaves out the windows'
+  sampling); and against RK4 on the same basis (the time-step error alone);
+* the arithmetic of a step (multiply-adds per sample), the rate achieved, and the rate of one GEMM of
+  the step's shape measured in the same run (the limit of this formulation on this machine);
 * 125 two-frequency steady states at 580 rad/s.
 """
 
@@ -21,13 +26,35 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 import numpy as np  # noqa: E402
 
 from msds.solvers.harmonic import harmonic_response  # noqa: E402
-from msds.solvers.runup import envelope, reduce, runup  # noqa: E402
+from msds.solvers.runup import ETD_BANDS, RunUp, envelope, reduce, runup, speed_bands  # noqa: E402
 from msds.uncertainty import RotorProblem, collocation_points, interval_analysis  # noqa: E402
 
 
 def lambda_of(peaks):
     """lambda of the peak amplitude from the 125 collocation values and the nominal (last)."""
     return interval_analysis(lambda x: peaks if len(x) == len(peaks) else peaks[:-1], 3).lambda_peak
+
+
+def on_grid(t_ref, x_ref, t):
+    """``x_ref`` (n, n_t) sampled at uniform ``t_ref``, at the times ``t``: 4-point Lagrange (error ~ (h w)^4)."""
+    h = t_ref[1] - t_ref[0]
+    i = np.clip(np.floor(t / h).astype(np.int64) - 1, 0, t_ref.size - 4)
+    s = t / h - i
+    w = [-(s - 1) * (s - 2) * (s - 3) / 6, s * (s - 2) * (s - 3) / 2,
+         -s * (s - 1) * (s - 3) / 2, s * (s - 1) * (s - 2) / 6]
+    return sum(wk * x_ref[:, i + k] for k, wk in enumerate(w))
+
+
+def gemm_rate(B, r, dtype, repeats=2000):
+    """Multiply-adds per second of one (B x 2r) @ (2r x 2r) product, the step's largest, median of 5."""
+    a, b = np.ones((B, 2 * r), dtype), np.ones((2 * r, 2 * r), dtype)
+    ts = []
+    for _ in range(5):
+        t0 = time.perf_counter()
+        for _ in range(repeats):
+            a @ b
+        ts.append((time.perf_counter() - t0) / repeats)
+    return B * (2 * r) ** 2 / float(np.median(ts))
 
 
 def main():
@@ -41,11 +68,17 @@ def main():
     red = prob.reduced()
     rotor, ub = red.rotor, prob.unbalances(red.rotor)
     kw = dict(speed_end=1500.0, alpha=500.0, factors=f, disc="disc1")
-    times = []
-    for _ in range(ns.repeats):
+    times, fast_times = [], {"double": [], "single": []}
+    for _ in range(ns.repeats):  # the default and the fast path alternate, so they see the same load
         t0 = time.perf_counter()
         res = runup(rotor, ub, reduced=red, **kw)
         times.append(time.perf_counter() - t0)
+        fast = {}
+        for prec in fast_times:
+            t0 = time.perf_counter()
+            fast[prec] = runup(rotor, ub, reduced=red, method="etd-bands", precision=prec, **kw)
+            fast_times[prec].append(time.perf_counter() - t0)
+    load = os.getloadavg()
     t_etd = float(np.median(times))
     r = red.basis.shape[1]
     steps = res.t.size - 1
@@ -56,8 +89,23 @@ def main():
     nu = sum(np.linalg.matrix_rank(k) for k in red.K_sleeves)
     macs = 2 * (2 * r) ** 2 + 7 * r * 2 * r + 4 * (r * r + 2 * r * nu) + 2 * r
     rate = macs * steps * len(X) / t_etd
+    g64, g32 = gemm_rate(len(X), r, np.float64), gemm_rate(len(X), r, np.float32)
     print(f"  arithmetic: {macs:,} multiply-adds per sample and step, {macs * steps / 3.0:.3g} per sample per "
-          f"simulated second; achieved {rate / 1e9:.2f} G multiply-adds/s")
+          f"simulated second; achieved {rate / 1e9:.2f} G multiply-adds/s ({rate / g64:.0%} of one "
+          f"{len(X)}x{2 * r} @ {2 * r}x{2 * r} GEMM here, {g64 / 1e9:.1f} G/s; float32 {g32 / 1e9:.1f} G/s)")
+    # The fast path: the same stages plus the output disc's displacement, velocity and acceleration per step.
+    fsteps = sum(b["n"] for b in speed_bands(red, speed_start=0.0, alpha=500.0, t_end=3.0, factors=f)[1])
+    fmacs = macs + 2 * r * 2 * 2 + 2 * r * 2 + r * 2
+    print(f"fast path (method='etd-bands', {fsteps} steps in {ETD_BANDS} speed bands, {fsteps / steps:.2f}x the "
+          f"default's; {fmacs * fsteps / 3.0:.3g} multiply-adds per sample per simulated second), load average "
+          f"{load[0]:.2f}:")
+    for prec, ts in fast_times.items():
+        tf = float(np.median(ts))
+        g = g64 if prec == "double" else g32
+        frate = fmacs * fsteps * len(X) / tf
+        print(f"  {prec}: median {tf:.2f} s of {ns.repeats} ({', '.join(f'{x:.2f}' for x in ts)}), "
+              f"{tf / t_etd:.3f}x the default's time (default {', '.join(f'{x:.2f}' for x in times)}); "
+              f"{frate / 1e9:.2f} G multiply-adds/s, {frate / g:.0%} of the GEMM rate")
     t0 = time.perf_counter()
     rk = runup(rotor, ub, reduced=red, method="rk4", **kw)
     t_rk4 = time.perf_counter() - t0
@@ -68,14 +116,31 @@ def main():
     t0 = time.perf_counter()
     ref = runup(rotor, ub, reduced=full, dt=res.dt / 10, max_steps=10**7, **kw)
     t_ref = time.perf_counter() - t0
-    lam, lam_rk, lam_ref = (lambda_of(x.peak_amplitude) for x in (res, rk, ref))
-    e, e0 = envelope(res).amplitude, envelope(ref).amplitude
+    lam_ref, lam_rk = lambda_of(ref.peak_amplitude), lambda_of(rk.peak_amplitude)
+    e0 = envelope(ref).amplitude
     print(f"converged reference ({full.basis.shape[1]} modes, dt/10; {t_ref:.0f} s): lambda {lam_ref:.4%}")
-    for name, x, lm in (("default", res, lam), ("RK4", rk, lam_rk)):
+    for name, x in (("default", res), ("RK4", rk), ("bands", fast["double"]), ("bands32", fast["single"])):
+        lm = lambda_of(x.peak_amplitude)
         pk = x.peak_amplitude[-1] / ref.peak_amplitude[-1] - 1
-        print(f"  {name:8s}: lambda {lm:.4%} ({lm - lam_ref:+.2e}), nominal peak {pk:+.2e}, peak speed "
-              f"{x.peak_speed[-1]:.2f} vs {ref.peak_speed[-1]:.2f} rad/s")
-    print(f"  default: largest envelope error over the 126 samples {np.abs(e - e0).max() / e0.max():.2e} of the peak")
+        pks = np.abs(x.peak_amplitude / ref.peak_amplitude - 1).max()
+        e = envelope(x).amplitude
+        n = min(e.shape[-1], e0.shape[-1])
+        own = np.abs(e[:, :n] - e0[:, :n]).max() / e0.max()
+        # The reference on this solver's grid: the same windows, so only the solvers differ.
+        xr, yr = on_grid(ref.t, ref.x, x.t), on_grid(ref.t, ref.y, x.t)
+        er = envelope(RunUp(x.t, x.speed, xr, yr, x.dt, ref.n_modes, x.disc, phase=x.phase)).amplitude
+        common = np.abs(e - er).max() / er.max()
+        trace = np.abs(x.radius - np.hypot(xr, yr)).max() / er.max()
+        print(f"  {name:8s}: lambda {lm:.4%} ({lm - lam_ref:+.2e}; {lm - lam_rk:+.2e} vs RK4 on its basis), nominal "
+              f"peak {pk:+.2e}, largest peak error {pks:.2e}, peak speed {x.peak_speed[-1]:.2f} vs "
+              f"{ref.peak_speed[-1]:.2f} rad/s;")
+        print(f"            largest envelope error over the 126 samples {own:.2e} of the peak (own grid), {common:.2e} "
+              f"(reference on the same grid); trace {trace:.2e}")
+    # The time-step error alone: the fast path against RK4 (its stable step, 3.5x the default's steps) on one basis.
+    for name, x in (("default", res), ("bands", fast["double"])):
+        rr = np.hypot(on_grid(rk.t, rk.x, x.t), on_grid(rk.t, rk.y, x.t))
+        print(f"  {name} vs RK4 on the same basis: trace {np.abs(x.radius - rr).max() / rr.max():.2e} of the peak, "
+              f"largest peak error {np.abs(x.peak_amplitude / rk.peak_amplitude - 1).max():.2e}")
     st = []
     for _ in range(max(ns.repeats, 5)):
         t0 = time.perf_counter()

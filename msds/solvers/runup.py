@@ -588,9 +588,9 @@ def _etd_matrices_eig(red, h, speed=0.0):
     K1 = red.K_base + red.K_sleeves.sum(axis=0)
     L = np.block([[np.zeros((r, r)), np.eye(r)], [-K1, -(red.C + speed * red.G)]])
     lam, V = np.linalg.eig(L)
-    if np.linalg.cond(V) > 1e8:
-        return _etd_matrices(red, h, L=L)
     Vi = np.linalg.inv(V)
+    if np.linalg.norm(V, 1) * np.linalg.norm(Vi, 1) > 1e8:  # ill-conditioned eigenvectors
+        return _etd_matrices(red, h, L=L)
     Vl = Vi[:, r:]  # N has a zero upper half: only these columns act on it
     e_h, p1, p2, p3 = _phi_scalar(h * lam)
     e_2, q1, q2, _ = _phi_scalar(0.5 * h * lam)
@@ -693,9 +693,12 @@ def _march_etd_bands(red, low_rank, F, wh, z, out, bands, progress, dtype=np.flo
     every = max(1, n_steps // 50)
     for band in bands:
         m, w_lin = band["m"], band["w"]
-        E, E2, A1, B2, C1, C2, b1, b2, b4 = (cast(m[key]) for key in ("E", "E2", "A1", "B2", "C1", "C2", "b1", "b2",
-                                                                      "b4"))
-        Acc = cast(np.vstack([-K1.T @ out, -(red.C + w_lin * red.G).T @ out]))  # z @ Acc: the linear part's
+        E, B2, C1, C2, b1, b2, b4 = (cast(m[key]) for key in ("E", "B2", "C1", "C2", "b1", "b2", "b4"))
+        # z @ Acc + N @ out: the output disc's acceleration (the linear part's and the explicit part's); it comes
+        # with the first stage's products, z @ [E2 | Acc] + Nu @ [A1 | out].
+        Acc = np.vstack([-K1.T @ out, -(red.C + w_lin * red.G).T @ out])
+        E2a = cast(np.concatenate([m["E2"], Acc], axis=1))
+        A1o = cast(np.concatenate([m["A1"], out], axis=1))
         dl = wh - w_lin
 
         def nl(j, u):
@@ -715,8 +718,9 @@ def _march_etd_bands(red, low_rank, F, wh, z, out, bands, progress, dtype=np.flo
                 Nu -= (pu[:, :nu] * fm1) @ V_all
             pva[k, 0] = pu[:, nu:]
             pva[k, 1] = pv[:, r:]
-            pva[k, 2] = z @ Acc + Nu @ out_c
-            a = z @ E2 + Nu @ A1
+            a2 = z @ E2a + Nu @ A1o
+            pva[k, 2] = a2[:, 2 * r:]
+            a = a2[:, :2 * r]
             Na = nl(j + 1, a)
             b = a + (Na - Nu) @ B2
             Nb = nl(j + 1, b)
@@ -726,7 +730,7 @@ def _march_etd_bands(red, low_rank, F, wh, z, out, bands, progress, dtype=np.flo
             z = zE + Nu @ b1 + (Na + Nb) @ b2 + Nc @ b4
     pva[n_steps, 0] = z[:, :r] @ out_c
     pva[n_steps, 1] = z[:, r:] @ out_c
-    pva[n_steps, 2] = z @ Acc + nl(2 * n_steps, z) @ out_c
+    pva[n_steps, 2] = z @ cast(Acc) + nl(2 * n_steps, z) @ out_c
     return pva, z.astype(np.float64)
 
 
