@@ -41,6 +41,17 @@ eigenvalue of the reduced, damped, spinning system (:func:`stable_step`).  Every
 stage is a handful of matrix products over the whole batch of samples; both
 methods' observed order is 4 (a test checks it).
 
+*Banded steps (opt-in).* ``method="etd-bands"`` (:func:`speed_bands`) runs the same scheme with a step
+that follows the excitation frequency: the run is cut into speed bands, each with a constant step set by
+its top speed (:data:`ETD_BANDS_STEPS_PER_PERIOD` steps per period) and its own matrices, computed from
+one eigendecomposition of a linear part that also holds the gyroscopic term at the band's middle speed
+(so only the small remainder is explicit and the high-speed stability limit goes away).  The step count
+follows the accumulated phase instead of the top speed times the duration: on the preset's 0-1500 rad/s
+run-up 0.29x the default's steps.  The trace between the steps is the quintic Hermite interpolant of the
+output disc's displacement, velocity and acceleration (:func:`_dense_output`), so the peak and the
+envelope are read on a grid about as fine as the default's.  ``precision="single"`` marches it in float32.
+The default method, step and basis are unchanged.
+
 *Envelope and peak.* The result is the time trace of the output disc.  Its
 peak (:attr:`RunUp.peak_speed`, :attr:`RunUp.peak_amplitude`) is the largest
 radius of the trace and the reference speed at that instant; its envelope
