@@ -118,7 +118,7 @@ def test_dense_output_is_sixth_order():
         pva = np.repeat(pva, 2, axis=3)
         bands = [{"k0": 0, "n": n, "h": 2.0 / n}]
         tt, x = _dense_output(t, bands, pva, 0.01)
-        errs.append(np.abs(x[:, 0, 0] - np.sin(w * tt)).max())
+        errs.append(np.abs(x[0, 0] - np.sin(w * tt)).max())
         assert np.all(np.diff(tt) > 0) and tt[-1] == 2.0
     rates = np.log2(np.array(errs[:-1]) / np.array(errs[1:]))
     assert np.all(rates > 5.5), rates

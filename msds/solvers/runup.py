@@ -748,13 +748,15 @@ def _march_etd_bands(red, low_rank, F, wh, z, out, bands, progress, dtype=np.flo
 def _dense_output(t, bands, pva, dt_out):
     """The output disc's trace between the steps: quintic Hermite interpolation of the displacement, velocity
     and acceleration at each step's ends (error of order (h omega)^6), ``m_b = ceil(h_b / dt_out)`` points per
-    step of band ``b``.  Returns the output times and the (n_out + 1, B, 2) trace."""
+    step of band ``b``.  Returns the output times and the trace, ``(2, B, n_out + 1)``: x and y of each sample."""
     n1, _, B, _ = pva.shape
     P = pva.reshape(n1, 3, 2 * B)
-    ts, xs = [t[:1]], [pva[:1, 0].astype(np.float64)]
-    for band in bands:
+    mbs = [max(1, int(np.ceil(band["h"] / dt_out - 1e-9))) for band in bands]
+    xy = np.empty((2, B, 1 + sum(band["n"] * mb for band, mb in zip(bands, mbs))))
+    xy[:, :, 0] = pva[0, 0].T
+    ts, i = [t[:1]], 1
+    for band, mb in zip(bands, mbs):
         k0, n, h = band["k0"], band["n"], band["h"]
-        mb = max(1, int(np.ceil(h / dt_out - 1e-9)))
         th = np.arange(1, mb + 1) / mb
         # Weights of [p0, v0, a0] and [p1, v1, a1] at the fractions th of a step.
         Hs = np.array([1 - 10 * th**3 + 15 * th**4 - 6 * th**5, h * (th - 6 * th**3 + 8 * th**4 - 3 * th**5),
@@ -762,10 +764,11 @@ def _dense_output(t, bands, pva, dt_out):
         He = np.array([10 * th**3 - 15 * th**4 + 6 * th**5, h * (-4 * th**3 + 7 * th**4 - 3 * th**5),
                        h * h * (th**3 / 2 - th**4 + th**5 / 2)]).T
         x = np.matmul(Hs, P[k0:k0 + n]) + np.matmul(He, P[k0 + 1:k0 + n + 1])  # (n, mb, 2B)
-        xs.append(x.reshape(n * mb, B, 2))
+        xy[:, :, i:i + n * mb] = x.reshape(n * mb, B, 2).transpose(2, 1, 0)
+        i += n * mb
         tt = t[k0:k0 + n, None] + (t[k0 + 1:k0 + n + 1] - t[k0:k0 + n])[:, None] * th[None, :]
         ts.append(tt.reshape(-1))
-    return np.concatenate(ts), np.concatenate(xs, axis=0)
+    return np.concatenate(ts), xy
 
 
 def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0, t_end=None, speed_end=None,
@@ -940,15 +943,15 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
     if method == "etd-bands":
         pva, z = _march_etd_bands(red, low_rank, F, wh, z, red.basis[rows].T, bands, progress,
                                   np.float32 if precision == "single" else np.float64)
-        t, xy = _dense_output(t, bands, pva, dt_out)
+        t, (xs, ys) = _dense_output(t, bands, pva, dt_out)
         n_steps = t.size - 1
     else:
         march = _march_rk4 if method == "rk4" else _march_etd
         xy, z = march(red, low_rank, F, wh, z, red.basis[rows].T, dt, n_steps, progress)
+        xs = np.ascontiguousarray(xy[:, :, 0].T)
+        ys = np.ascontiguousarray(xy[:, :, 1].T)
     if progress is not None:
         progress(1.0)
-    xs = np.ascontiguousarray(xy[:, :, 0].T)
-    ys = np.ascontiguousarray(xy[:, :, 1].T)
     if not (np.all(np.isfinite(xs)) and np.all(np.isfinite(ys))):
         raise FloatingPointError("the transient diverged; use a smaller dt or more steps_per_period")
     shape = batch + (n_steps + 1,)
