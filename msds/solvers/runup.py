@@ -41,6 +41,17 @@ eigenvalue of the reduced, damped, spinning system (:func:`stable_step`).  Every
 stage is a handful of matrix products over the whole batch of samples; both
 methods' observed order is 4 (a test checks it).
 
+*Banded steps (opt-in).* ``method="etd-bands"`` (:func:`speed_bands`) runs the same scheme with a step
+that follows the excitation frequency: the run is cut into speed bands, each with a constant step set by
+its top speed (:data:`ETD_BANDS_STEPS_PER_PERIOD` steps per period) and its own matrices, computed from
+one eigendecomposition of a linear part that also holds the gyroscopic term at the band's middle speed
+(so only the small remainder is explicit and the high-speed stability limit goes away).  The step count
+follows the accumulated phase instead of the top speed times the duration: on the preset's 0-1500 rad/s
+run-up 0.29x the default's steps.  The trace between the steps is the quintic Hermite interpolant of the
+output disc's displacement, velocity and acceleration (:func:`_dense_output`), so the peak and the
+envelope are read on a grid about as fine as the default's.  ``precision="single"`` marches it in float32.
+The default method, step and basis are unchanged.
+
 *Envelope and peak.* The result is the time trace of the output disc.  Its
 peak (:attr:`RunUp.peak_speed`, :attr:`RunUp.peak_amplitude`) is the largest
 radius of the trace and the reference speed at that instant; its envelope
@@ -69,8 +80,12 @@ ETD_DEVIATION = 0.25
 #: (chosen by convergence: see the book's page on the run-up solver).
 ETD_STEPS_PER_PERIOD = 12
 
-__all__ = ["N_MODES", "ETD_DEVIATION", "ETD_STEPS_PER_PERIOD", "RunUp", "Envelope", "ReducedRotor", "reduce",
-           "time_grid", "stable_step", "etd_growth", "window_centres", "runup", "transient", "envelope"]
+#: The time-march methods of :func:`transient`.
+METHODS = ("etd", "rk4", "etd-bands")
+
+__all__ = ["N_MODES", "ETD_DEVIATION", "ETD_STEPS_PER_PERIOD", "ETD_BANDS", "ETD_BANDS_STEPS_PER_PERIOD",
+           "ETD_OUTPUT_PER_PERIOD", "METHODS", "RunUp", "Envelope", "ReducedRotor", "reduce", "time_grid",
+           "speed_bands", "stable_step", "etd_growth", "window_centres", "runup", "transient", "envelope"]
 
 
 @dataclass(frozen=True)
@@ -459,11 +474,13 @@ def _phi_functions(A, k_max=3):
     return [E[:, i * n:(i + 1) * n] for i in range(k_max + 1)]
 
 
-def _etd_matrices(red, h):
-    """The constant matrices of one Krogstad ETD4 step of size ``h`` (row-vector form)."""
+def _etd_matrices(red, h, L=None):
+    """The constant matrices of one Krogstad ETD4 step of size ``h`` (row-vector form); ``L``, the linear part,
+    defaults to the nominal non-rotating ``[[0, I], [-K(1), -C]]``."""
     r = red.basis.shape[1]
-    K1 = red.K_base + red.K_sleeves.sum(axis=0)
-    L = np.block([[np.zeros((r, r)), np.eye(r)], [-K1, -red.C]])
+    if L is None:
+        K1 = red.K_base + red.K_sleeves.sum(axis=0)
+        L = np.block([[np.zeros((r, r)), np.eye(r)], [-K1, -red.C]])
     e_h, p1, p2, p3 = _phi_functions(h * L)
     e_2, q1, q2, _ = _phi_functions(0.5 * h * L)
     # u @ M.T applies M; N has a zero upper half, so only the lower-half columns of the phi matrices act on it.
@@ -539,10 +556,225 @@ def _march_etd(red, low_rank, F, wh, z, out, h, n_steps, progress):
     return xy, z
 
 
+# ---- the banded exponential integrator (method="etd-bands"): steps that follow the excitation frequency
+
+#: Output samples per period of the largest excitation frequency of ``method="etd-bands"`` (its trace is
+#: interpolated between the steps, see :func:`_dense_output`).
+ETD_OUTPUT_PER_PERIOD = 20
+
+#: Default number of speed bands of ``method="etd-bands"`` (equal widths in speed, hence in time).
+ETD_BANDS = 16
+
+#: Default steps per period of the largest excitation frequency at each band's top speed for
+#: ``method="etd-bands"`` (chosen on the interval run-up of the calibrated preset, benchmarks/bench_runup.py:
+#: lambda of the peak within 4e-4 of the same basis with a fine step, the trace within 3e-4 of its peak).
+ETD_BANDS_STEPS_PER_PERIOD = 10
+
+
+def _phi_scalar(z, k_max=3):
+    """``[exp(z), phi_1(z), .., phi_k(z)]`` element-wise for complex ``z``: the recurrence
+    :math:`\\varphi_{k+1}(z) = (\\varphi_k(z) - 1/k!)/z` for ``|z| >= 1``, the Taylor series below (no cancellation)."""
+    z = np.asarray(z, dtype=complex)
+    small = np.abs(z) < 1.0
+    zs = np.where(small, 1.0, z)
+    out = [np.exp(z)]
+    fact = 1.0  # (k - 1)!
+    for k in range(1, k_max + 1):
+        rec = (out[-1] - 1.0 / fact) / zs
+        fact *= k
+        ser = np.zeros_like(z)
+        term = np.full_like(z, 1.0 / fact)  # z^n / (n + k)!, n = 0
+        for n in range(1, 30):
+            ser += term
+            term = term * z / (n + k)
+        out.append(np.where(small, ser, rec))
+    return out
+
+
+def _etd_matrices_eig(red, h, speed=0.0):
+    """:func:`_etd_matrices` for the linear part ``L = [[0, I], [-K(1), -(C + speed G)]]`` through one
+    eigendecomposition of ``L`` (about 20x cheaper than the augmented exponentials); falls back to those when
+    the eigenvectors are ill-conditioned."""
+    r = red.basis.shape[1]
+    K1 = red.K_base + red.K_sleeves.sum(axis=0)
+    L = np.block([[np.zeros((r, r)), np.eye(r)], [-K1, -(red.C + speed * red.G)]])
+    lam, V = np.linalg.eig(L)
+    Vi = np.linalg.inv(V)
+    if np.linalg.norm(V, 1) * np.linalg.norm(Vi, 1) > 1e8:  # ill-conditioned eigenvectors
+        return _etd_matrices(red, h, L=L)
+    Vl = Vi[:, r:]  # N has a zero upper half: only these columns act on it
+    e_h, p1, p2, p3 = _phi_scalar(h * lam)
+    e_2, q1, q2, _ = _phi_scalar(0.5 * h * lam)
+
+    def mat(d, w=Vi):
+        return np.real((V * d) @ w).T
+
+    return {"E": mat(e_h), "E2": mat(e_2), "A1": mat(0.5 * h * q1, Vl), "B2": mat(h * q2, Vl),
+            "C1": mat(h * p1, Vl), "C2": mat(2 * h * p2, Vl), "b1": mat(h * (p1 - 3 * p2 + 4 * p3), Vl),
+            "b2": mat(h * (2 * p2 - 4 * p3), Vl), "b4": mat(h * (4 * p3 - p2), Vl)}
+
+
+def speed_bands(red: ReducedRotor, *, speed_start, alpha, t_end, factors=None, steps_per_period=None,
+                n_bands=None):
+    """The time grid of ``method="etd-bands"``: ``(t, bands)``.
+
+    The run is cut into ``n_bands`` (default :data:`ETD_BANDS`) equal intervals of time (equal widths in
+    speed).  Band ``b`` integrates the gyroscopic term at its middle speed ``w_b`` exactly (in the linear part
+    ``L_b = [[0, I], [-K(1), -(C + w_b G)]]``) and only the remainder ``(w - w_b) G`` explicitly, with a constant
+    step giving the largest excitation frequency at the band's top speed ``steps_per_period`` steps (default
+    :data:`ETD_BANDS_STEPS_PER_PERIOD`), shortened until the free one-step map is stable (:func:`etd_growth`) at the
+    band's two end speeds for the corners of the factor box (widened as in :func:`time_grid`).  The step count
+    thus follows the accumulated phase of the excitation instead of ``w_max * t_end``.  The slowest band's
+    reference frequency is at least the lowest natural frequency of the basis.
+
+    Returns ``t`` (n_steps + 1,), the step times, and ``bands``, one dict per band with its first step
+    index ``k0``, step count ``n``, step ``h``, linearisation speed ``w`` and ETD matrices ``m``.
+    """
+    rotor = red.rotor
+    fb = np.ones((1, len(rotor.sleeve_names))) if factors is None else np.atleast_2d(np.asarray(factors, float))
+    spp = ETD_BANDS_STEPS_PER_PERIOD if steps_per_period is None else steps_per_period
+    v.positive("steps_per_period", spp)
+    n_bands = ETD_BANDS if n_bands is None else v.integer("n_bands", n_bands, 1)
+    if alpha == 0:
+        n_bands = 1
+    corners = np.vstack([np.minimum(fb.min(axis=0), 1 - ETD_DEVIATION),
+                         np.maximum(fb.max(axis=0), 1 + ETD_DEVIATION)])
+    corner_low = [_sleeve_low_rank(red, np.repeat(row[None, :], 2 * red.basis.shape[1], axis=0)) for row in corners]
+    ratio = max(rotor.speed_ratios.max(), 1.0)
+    w_floor = max(float(red.frequencies.min()), 1.0)
+    edges = np.linspace(0.0, t_end, n_bands + 1)
+    ts, bands, k0 = [np.zeros(1)], [], 0
+    for b in range(n_bands):
+        ta, tb = edges[b], edges[b + 1]
+        wa, wb = speed_start + alpha * ta, speed_start + alpha * tb
+        w_lin = 0.5 * (wa + wb)
+        w_ref = max(wb * ratio, w_floor)
+        n = int(np.ceil((tb - ta) * w_ref * spp / (2 * np.pi) - 1e-9))
+        # The free map's instabilities come in narrow windows of the step (resonances of the explicit sleeve
+        # term with the stiff modes) and at high speed: shorten the step by small increments.
+        for _ in range(60):
+            m = _etd_matrices_eig(red, (tb - ta) / n, w_lin)
+            if _etd_growth_m(red, m, corner_low, (wa, wb), w_lin) <= 1 + 1e-9:
+                break
+            n = int(np.ceil(n * 1.03))
+        else:
+            raise v.ParameterError("no stable step found for the exponential integrator (60 reductions)")
+        h = (tb - ta) / n
+        bands.append({"k0": k0, "n": n, "h": h, "w": w_lin, "m": m})
+        ts.append(ta + h * np.arange(1, n + 1))
+        ts[-1][-1] = tb
+        k0 += n
+    return np.concatenate(ts), bands
+
+
+def _etd_growth_m(red, m, lows, speeds, w_lin=0.0):
+    """:func:`etd_growth` with given step matrices ``m`` whose linear part holds the gyroscopic term at ``w_lin``,
+    for the factor rows given by their low-rank sleeve terms ``lows`` (:func:`_sleeve_low_rank` of ``2r`` rows)."""
+    r = red.basis.shape[1]
+    rho = 0.0
+    for low in lows:
+        for w in np.atleast_1d(speeds):
+            nl = _etd_explicit(red, low, np.zeros((3, r)), np.full(3, float(w) - w_lin))
+            T = _etd_step(m, nl, np.eye(2 * r), 0)
+            rho = max(rho, float(np.max(np.abs(np.linalg.eigvals(T)))))
+    return rho
+
+
+def _march_etd_bands(red, low_rank, F, wh, z, out, bands, progress, dtype=np.float64):
+    """Krogstad ETD4 (the stages of :func:`_etd_step`) band by band, each band with its own step and matrices.
+
+    ``F`` and ``wh`` are on the half-step grid of the nonuniform steps.  The explicit part of a band is
+    ``F - (w - w_b) G v - sum_j (f_j - 1) K_j eta`` (``w_b`` in the band's linear part); the output disc's
+    displacement and velocity come with the products of the explicit part, its acceleration from the linear
+    part and the explicit part at the step's start.  Returns them as ``(n_steps + 1, 3, B, 2)`` (for
+    :func:`_dense_output`) and the final state.  ``dtype=numpy.float32`` marches in single precision."""
+    r = red.basis.shape[1]
+    U_all, V_all, f_cols = low_rank
+    nu = U_all.shape[1]
+    B = z.shape[0]
+    cast = lambda a: np.ascontiguousarray(a, dtype=dtype)  # noqa: E731
+    fm1, U_all, V_all, F, z = cast(f_cols - 1.0), cast(U_all), cast(V_all), cast(F), cast(z)
+    n_steps = bands[-1]["k0"] + bands[-1]["n"]
+    K1 = red.K_base + red.K_sleeves.sum(axis=0)
+    Gt = cast(red.G.T)
+    Gto = cast(np.concatenate([red.G.T, out], axis=1))  # v @ Gto = [v G^T, v out]
+    Uo = cast(np.concatenate([U_all, out], axis=1))  # eta @ Uo = [eta U, eta out]
+    out_c = cast(out)
+    pva = np.empty((n_steps + 1, 3, B, 2), dtype=dtype)
+    every = max(1, n_steps // 50)
+    for band in bands:
+        m, w_lin = band["m"], band["w"]
+        E, B2, C1, C2, b1, b2, b4 = (cast(m[key]) for key in ("E", "B2", "C1", "C2", "b1", "b2", "b4"))
+        # z @ Acc + N @ out: the output disc's acceleration (the linear part's and the explicit part's); it comes
+        # with the first stage's products, z @ [E2 | Acc] + Nu @ [A1 | out].
+        Acc = np.vstack([-K1.T @ out, -(red.C + w_lin * red.G).T @ out])
+        E2a = cast(np.concatenate([m["E2"], Acc], axis=1))
+        A1o = cast(np.concatenate([m["A1"], out], axis=1))
+        dl = wh - w_lin
+
+        def nl(j, u):
+            g = F[j] - (u[:, r:] @ Gt) * dtype(dl[j])
+            if nu:
+                g -= ((u[:, :r] @ U_all) * fm1) @ V_all
+            return g
+
+        for k in range(band["k0"], band["k0"] + band["n"]):
+            if progress is not None and k % every == 0:
+                progress(k / n_steps)
+            j = 2 * k
+            pv = z[:, r:] @ Gto
+            pu = z[:, :r] @ Uo
+            Nu = F[j] - pv[:, :r] * dtype(dl[j])
+            if nu:
+                Nu -= (pu[:, :nu] * fm1) @ V_all
+            pva[k, 0] = pu[:, nu:]
+            pva[k, 1] = pv[:, r:]
+            a2 = z @ E2a + Nu @ A1o
+            pva[k, 2] = a2[:, 2 * r:]
+            a = a2[:, :2 * r]
+            Na = nl(j + 1, a)
+            b = a + (Na - Nu) @ B2
+            Nb = nl(j + 1, b)
+            zE = z @ E
+            c = zE + Nu @ C1 + (Nb - Nu) @ C2
+            Nc = nl(j + 2, c)
+            z = zE + Nu @ b1 + (Na + Nb) @ b2 + Nc @ b4
+    pva[n_steps, 0] = z[:, :r] @ out_c
+    pva[n_steps, 1] = z[:, r:] @ out_c
+    pva[n_steps, 2] = z @ cast(Acc) + nl(2 * n_steps, z) @ out_c
+    return pva, z.astype(np.float64)
+
+
+def _dense_output(t, bands, pva, dt_out):
+    """The output disc's trace between the steps: quintic Hermite interpolation of the displacement, velocity
+    and acceleration at each step's ends (error of order (h omega)^6), ``m_b = ceil(h_b / dt_out)`` points per
+    step of band ``b``.  Returns the output times and the trace, ``(2, B, n_out + 1)``: x and y of each sample."""
+    n1, _, B, _ = pva.shape
+    P = pva.reshape(n1, 3, 2 * B)
+    mbs = [max(1, int(np.ceil(band["h"] / dt_out - 1e-9))) for band in bands]
+    xy = np.empty((2, B, 1 + sum(band["n"] * mb for band, mb in zip(bands, mbs))))
+    xy[:, :, 0] = pva[0, 0].T
+    ts, i = [t[:1]], 1
+    for band, mb in zip(bands, mbs):
+        k0, n, h = band["k0"], band["n"], band["h"]
+        th = np.arange(1, mb + 1) / mb
+        # Weights of [p0, v0, a0] and [p1, v1, a1] at the fractions th of a step.
+        Hs = np.array([1 - 10 * th**3 + 15 * th**4 - 6 * th**5, h * (th - 6 * th**3 + 8 * th**4 - 3 * th**5),
+                       h * h * (th**2 / 2 - 1.5 * th**3 + 1.5 * th**4 - th**5 / 2)]).T
+        He = np.array([10 * th**3 - 15 * th**4 + 6 * th**5, h * (-4 * th**3 + 7 * th**4 - 3 * th**5),
+                       h * h * (th**3 / 2 - th**4 + th**5 / 2)]).T
+        x = np.matmul(Hs, P[k0:k0 + n]) + np.matmul(He, P[k0 + 1:k0 + n + 1])  # (n, mb, 2B)
+        xy[:, :, i:i + n * mb] = x.reshape(n * mb, B, 2).transpose(2, 1, 0)
+        i += n * mb
+        tt = t[k0:k0 + n, None] + (t[k0 + 1:k0 + n + 1] - t[k0:k0 + n])[:, None] * th[None, :]
+        ts.append(tt.reshape(-1))
+    return np.concatenate(ts), xy
+
+
 def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0, t_end=None, speed_end=None,
               factors=None, disc=None, forcing="exact", initial="rest", steps_per_period=None, cutoff=1.5,
               n_modes=N_MODES, reduced=None, dt=None, static_correction=None, initial_state=None, progress=None,
-              max_steps=2_000_000, max_memory=2 * 2**30, method="etd"):
+              max_steps=2_000_000, max_memory=2 * 2**30, method="etd", n_bands=None, precision="double"):
     r"""Integrate :math:`M\ddot q + (C + \omega_L(t) G_\Sigma)\dot q + K q = F(t)` for a batch of samples.
 
     Parameters
@@ -568,16 +800,25 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
         (projected mass-orthogonally on the basis).
     progress : callable, optional
         Called as ``progress(fraction)`` about 50 times during the march (0 < fraction <= 1).
-    method : {"etd", "rk4"}
+    method : {"etd", "rk4", "etd-bands"}
         ``"etd"`` (default): exponential fourth-order Runge-Kutta (Krogstad), the nominal linear part
         exact, so damping and stiff modes do not limit the step.  ``"rk4"``: classical RK4 with a step
-        inside its stability region (:func:`stable_step`), the reference method.
+        inside its stability region (:func:`stable_step`), the reference method.  ``"etd-bands"`` (opt-in,
+        faster): the same scheme with a step that follows the excitation frequency, constant in each of
+        ``n_bands`` speed bands, the gyroscopic term at each band's middle speed in the exact linear part
+        (:func:`speed_bands`); its result's ``t`` is nonuniform and ``dt`` is the largest step.
+    n_bands : int, optional
+        Speed bands of ``method="etd-bands"`` (default :data:`ETD_BANDS`); only with that method.
+    precision : {"double", "single"}
+        Arithmetic of the ``"etd-bands"`` march (the matrices are computed in double precision either way);
+        ``"single"`` is about 1.5x faster and changes lambda of the preset's run-up peak by about 1e-6.
     max_steps, max_memory : int
         Refuse (ParameterError, with the estimate) a march of more time steps or whose traces
         need more bytes than these.
     steps_per_period : float, optional
         Time steps per period of the largest excitation frequency (default
-        :data:`ETD_STEPS_PER_PERIOD` for ``"etd"``, 20 for ``"rk4"``).
+        :data:`ETD_STEPS_PER_PERIOD` for ``"etd"``, 20 for ``"rk4"``; for ``"etd-bands"`` per period of
+        the largest excitation frequency at each band's top speed, default :data:`ETD_BANDS_STEPS_PER_PERIOD`).
     cutoff : float
         Keep Ritz modes up to ``cutoff`` times the largest excitation frequency
         (``numpy.inf`` keeps all: exact).
@@ -608,7 +849,19 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
     v.choice("forcing", forcing, ("exact", "paper"))
     v.choice("initial", initial, ("rest", "steady"))
     v.choice("static_correction", static_correction, ("basis", None))
-    v.choice("method", method, ("etd", "rk4"))
+    v.choice("method", method, METHODS)
+    if n_bands is not None:
+        if method != "etd-bands":
+            raise v.ParameterError(f"n_bands is used only with method='etd-bands', got n_bands={n_bands!r} with "
+                                   f"method={method!r}")
+        v.integer("n_bands", n_bands, 1)
+    v.choice("precision", precision, ("double", "single"))
+    if precision != "double" and method != "etd-bands":
+        raise v.ParameterError(f"precision is used only with method='etd-bands', got precision={precision!r} with "
+                               f"method={method!r}")
+    if method == "etd-bands" and dt is not None:
+        raise v.ParameterError(f"dt cannot be set with method='etd-bands' (its steps follow the speed; use "
+                               f"steps_per_period), got dt={dt!r}")
     if steps_per_period is not None:
         v.positive("steps_per_period", steps_per_period)
     if not (isinstance(cutoff, (int, float)) and cutoff > 0):  # numpy.inf allowed: keep every mode
@@ -640,17 +893,31 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
         v.positive("factors", f)
     batch = () if f is None else f.shape[:-1]
     fb = np.ones((1, len(rotor.sleeve_names))) if f is None else f.reshape(-1, f.shape[-1])
-    dt, n_steps = time_grid(red, speed_start=speed_start, alpha=alpha, t_end=t_end, factors=fb, method=method,
-                            steps_per_period=steps_per_period, dt=dt)
+    if method == "etd-bands":
+        t, bands = speed_bands(red, speed_start=speed_start, alpha=alpha, t_end=t_end, factors=fb,
+                               steps_per_period=steps_per_period, n_bands=n_bands)
+        n_steps, dt = t.size - 1, max(b["h"] for b in bands)
+        dt_out = 2 * np.pi / (w_max * ETD_OUTPUT_PER_PERIOD)
+        n_points = sum(b["n"] * max(1, int(np.ceil(b["h"] / dt_out - 1e-9))) for b in bands)  # of the trace
+    else:
+        dt, n_steps = time_grid(red, speed_start=speed_start, alpha=alpha, t_end=t_end, factors=fb, method=method,
+                                steps_per_period=steps_per_period, dt=dt)
+        t = np.linspace(0.0, t_end, n_steps + 1)
+        n_points = n_steps
     B = fb.shape[0]
-    need = 16 * B * (n_steps + 1)  # the x, y traces of every sample, bytes
+    need = 16 * B * (n_points + 1)  # the x, y traces of every sample, bytes
     if n_steps > max_steps or need > max_memory:
         raise v.ParameterError(
             f"the run-up needs {n_steps} time steps and {need / 2**30:.2f} GiB for {B} traces (limits: max_steps="
             f"{max_steps}, max_memory={max_memory / 2**30:.2f} GiB); shorten it, raise alpha, or raise the limits")
     r = red.basis.shape[1]
     low_rank = _sleeve_low_rank(red, fb)
-    th = np.linspace(0.0, t_end, 2 * n_steps + 1)  # half-step grid
+    if method == "etd-bands":
+        th = np.empty(2 * n_steps + 1)  # half-step grid: the steps' ends and midpoints
+        th[0::2] = t
+        th[1::2] = 0.5 * (t[:-1] + t[1:])
+    else:
+        th = np.linspace(0.0, t_end, 2 * n_steps + 1)  # half-step grid
     wh = speed_start + alpha * th
     coefs, patterns = _load_history(rotor, unbalances, th, speed_start, alpha, forcing)
     F = coefs @ (patterns.T @ red.basis)  # modal forcing on the half-step grid (n_half, r)
@@ -673,15 +940,20 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
         Mphi = rotor.M @ red.basis
         z[:, :r] = q0 @ Mphi
         z[:, r:] = v0 @ Mphi
-    march = _march_rk4 if method == "rk4" else _march_etd
-    xy, z = march(red, low_rank, F, wh, z, red.basis[rows].T, dt, n_steps, progress)
+    if method == "etd-bands":
+        pva, z = _march_etd_bands(red, low_rank, F, wh, z, red.basis[rows].T, bands, progress,
+                                  np.float32 if precision == "single" else np.float64)
+        t, (xs, ys) = _dense_output(t, bands, pva, dt_out)
+        n_steps = t.size - 1
+    else:
+        march = _march_rk4 if method == "rk4" else _march_etd
+        xy, z = march(red, low_rank, F, wh, z, red.basis[rows].T, dt, n_steps, progress)
+        xs = np.ascontiguousarray(xy[:, :, 0].T)
+        ys = np.ascontiguousarray(xy[:, :, 1].T)
     if progress is not None:
         progress(1.0)
-    xs = np.ascontiguousarray(xy[:, :, 0].T)
-    ys = np.ascontiguousarray(xy[:, :, 1].T)
     if not (np.all(np.isfinite(xs)) and np.all(np.isfinite(ys))):
         raise FloatingPointError("the transient diverged; use a smaller dt or more steps_per_period")
-    t = np.linspace(0.0, t_end, n_steps + 1)
     shape = batch + (n_steps + 1,)
     return RunUp(t, speed_start + alpha * t, xs.reshape(shape), ys.reshape(shape), float(dt), int(r), disc,
                  z.reshape(batch + (2 * r,)), speed_start * t + 0.5 * alpha * t * t)
