@@ -653,6 +653,24 @@ def _response_setup(ns):
     return model, rotor, ub, factors
 
 
+def _add_march_options(p):
+    """--method and --precision of a run-up's time march (msds.solvers.runup.transient)."""
+    p.add_argument("--method", choices=("etd", "rk4", "etd-bands"), default="etd",
+                   help="time march: exponential RK4 on uniform steps (default), classical RK4 (the reference), or "
+                   "the opt-in etd-bands whose steps follow the speed (about 4x faster; its trace is a dense output)")
+    p.add_argument("--precision", choices=("double", "single"), default="double",
+                   help="arithmetic of the etd-bands march (single: only with --method etd-bands)")
+
+
+def _march_kw(ns):
+    """transient() keywords of --method/--precision, with the one-line error of a bad combination."""
+    from . import _validate as v
+
+    if ns.precision != "double" and ns.method != "etd-bands":
+        raise v.ParameterError(f"--precision {ns.precision} needs --method etd-bands, got --method {ns.method}")
+    return {"method": ns.method, **({"precision": ns.precision} if ns.method == "etd-bands" else {})}
+
+
 def _add_runup(sub):
     p = sub.add_parser("runup", help="run-up transient of disc 1: its peak, envelope and (optionally) time trace",
                        description="Run-up from --speed-start to --speed-end at --alpha (Sec. 4.1, Fig. 4). "
@@ -670,6 +688,7 @@ def _add_runup(sub):
                    "shaft, 1 for the paper's rotor; 5 = the common period at r_u = 1.2)")
     p.add_argument("--n-modes", type=int, default=None, help="Ritz modes (default: msds.solvers.runup.N_MODES)")
     p.add_argument("--trace", action="store_true", help="include the time trace t, speed, x, y in the JSON")
+    _add_march_options(p)
     _add_response_options(p)
     _work_options(p, steps=True)
     p.set_defaults(run=_run_runup)
@@ -700,23 +719,26 @@ def _run_runup(ns):
     disc = _disc(ns, rotor)
     ratios = excitation_ratios(rotor, ub)
     revolutions = 1.0 / min(ratios) if ns.revolutions is None else ns.revolutions
+    march = _march_kw(ns)
     _guard_runup(ns, rotor, 1, n_modes=n_modes, factors=factors)
     res = runup(rotor, ub, speed_start=ns.speed_start, speed_end=ns.speed_end, alpha=ns.alpha, factors=factors,
-                forcing=ns.forcing, n_modes=n_modes, cutoff=1e-9, disc=disc)
+                forcing=ns.forcing, n_modes=n_modes, cutoff=1e-9, disc=disc, **march)
     env = envelope(res, revolutions=revolutions)
     amp, at = (env.amplitude, env.speed_at_max) if factors is None else (env.amplitude[0], env.speed_at_max[0])
     peak_speed, peak_amp = float(np.ravel(res.peak_speed)[0]), float(np.ravel(res.peak_amplitude)[0])
     payload = {"peak_speed": peak_speed, "peak_amplitude": peak_amp, "speed": env.speed, "amplitude": amp,
                "speed_at_max": at, "revolutions": revolutions, "excitation_ratios": list(ratios), "disc": disc,
                **ns.stiffness,
-               "forcing": ns.forcing, "dt": res.dt, "steps": int(res.t.size - 1), "ritz_modes": res.n_modes}
+               "forcing": ns.forcing, "method": ns.method, "precision": ns.precision, "dt": res.dt,
+               "steps": int(res.steps), "time_points": int(res.t.size), "ritz_modes": res.n_modes}
     if ns.trace:
         payload["trace"] = {"t": res.t, "speed": res.speed, "x": np.ravel(res.x), "y": np.ravel(res.y)}
     payload["warnings"] = _air_gap_warnings(rotor, peak_amp, f"{disc}'s run-up")
     for w in payload["warnings"]:
         print(f"warning: {w}", file=sys.stderr)
     _emit(payload, ns.json, f"run-up {ns.speed_start:g}-{ns.speed_end:g} rad/s at {ns.alpha:g} rad/s^2: peak "
-          f"{peak_amp * 1e6:.3f} um at {peak_speed:.1f} rad/s ({res.t.size - 1} steps of {res.dt:.3g} s, "
+          f"{peak_amp * 1e6:.3f} um at {peak_speed:.1f} rad/s ({res.steps} steps of "
+          f"{'at most ' if ns.method == 'etd-bands' else ''}{res.dt:.3g} s, "
           f"{res.n_modes} Ritz modes; stiffness {_reading_label(ns.stiffness)})")
 
 
@@ -890,6 +912,7 @@ def _add_interval(sub):
                            help="what Eq. (17) expands: the envelope (default), x(t) itself, or the peak alone")
             q.add_argument("--revolutions", type=float, default=1.0, help="envelope window, inner revolutions")
             q.add_argument("--n-modes", type=int, default=None, help="Ritz modes (default N_MODES)")
+            _add_march_options(q)
         else:
             q.add_argument("--speed", type=float, default=580.0, help="rad/s, in (0, 1e5]")
         q.add_argument("--sensitivity", action="store_true",
@@ -944,7 +967,7 @@ def _run_interval(ns):
         _check_runup_speeds(ns)
         v.positive("--revolutions", ns.revolutions)
         kw.update(alpha=ns.alpha, speed_start=ns.speed_start, speed_end=ns.speed_end, target=ns.target,
-                  revolutions=ns.revolutions, n_modes=N_MODES if ns.n_modes is None else ns.n_modes)
+                  revolutions=ns.revolutions, n_modes=N_MODES if ns.n_modes is None else ns.n_modes, **_march_kw(ns))
     else:
         _range("--speed", ns.speed, 0.0, _SPEED_MAX, low_open=True, unit="rad/s")
         kw.update(speed=ns.speed)
@@ -981,6 +1004,8 @@ def _run_interval(ns):
     st = {"stiffness_model": prob.stiffness_model, **dict(prob.stiffness_options)}
     base = {"variables": ns.variables, "uncertainty": ns.uncertainty, **st, "delta": prob.delta, "disc": disc,
             "method": res.method, "evaluations": res.evaluations, "bounds": ns.bounds, "lambda_by_bounds": by}
+    if ns.kind == "runup":
+        base["time_march"] = {"method": ns.method, "precision": ns.precision}
     others = ", ".join(f"{k} {x:.4%}" for k, x in by.items())
     if ns.kind == "steady":
         payload = {"nominal": float(res.nominal), "lower": float(res.lower), "upper": float(res.upper),

@@ -173,3 +173,53 @@ def test_constant_speed_matches_the_default(paper_rotor, ub):
 def test_bad_input(paper_rotor, ub, kw, needle):
     with pytest.raises(ParameterError, match=needle):
         runup(paper_rotor, ub, speed_end=100.0, **kw)
+
+
+# ---- the banded march through the interval problem and the command line
+
+
+def test_rotor_problem_passes_the_march_on():
+    """RotorProblem(method="etd-bands") runs the banded march: its time axis is the dense output's, the
+    envelope target follows it, and the peak's lambda agrees with the default march's within 1e-3."""
+    from msds.uncertainty import RotorProblem, interval_analysis
+
+    kw = dict(response="runup", target="peak", degree=0.9, speed_end=800.0)
+    fast = RotorProblem(method="etd-bands", precision="single", **kw)
+    slow = RotorProblem(**kw)
+    lam_fast = interval_analysis(fast, 3).lambda_peak
+    lam_slow = interval_analysis(slow, 3).lambda_peak
+    assert abs(lam_fast - lam_slow) < 1e-3, (lam_fast, lam_slow)
+    t, speed = fast.time()
+    res = fast.run(np.zeros((1, 3)))
+    assert np.array_equal(t, res.t) and res.steps < t.size - 1  # dense output: more points than steps
+    env = RotorProblem(method="etd-bands", response="runup", degree=0.9, speed_end=400.0)
+    assert env(np.zeros((2, 3))).shape[-1] == env.axis().size
+
+
+@pytest.mark.parametrize("kw, needle", [({"method": "newmark"}, "method"),
+                                        ({"precision": "half", "method": "etd-bands"}, "precision"),
+                                        ({"precision": "single"}, "precision")])
+def test_rotor_problem_rejects_a_bad_march(kw, needle):
+    from msds.uncertainty import RotorProblem
+
+    with pytest.raises(ValueError, match=needle):
+        RotorProblem(response="runup", **kw)
+
+
+def test_cli_method_option():
+    import json
+
+    from cli_helpers import assert_usage_error, run
+
+    r = run("runup", "--method", "etd-bands", "--speed-end", "600", "--json")
+    assert r.returncode == 0, r.stderr
+    d = json.loads(r.stdout)
+    assert d["method"] == "etd-bands" and d["steps"] < d["time_points"] - 1
+    ref = json.loads(run("runup", "--speed-end", "600", "--json").stdout)
+    assert ref["steps"] == ref["time_points"] - 1
+    assert d["peak_amplitude"] == pytest.approx(ref["peak_amplitude"], rel=5e-4)
+    assert_usage_error(run("runup", "--precision", "single"), "--precision")
+    r = run("interval", "runup", "--uncertainty", "0.3", "--speed-end", "400", "--target", "peak",
+            "--method", "etd-bands", "--json")
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["time_march"] == {"method": "etd-bands", "precision": "double"}

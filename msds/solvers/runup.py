@@ -269,6 +269,9 @@ class RunUp:
     disc : str
     state : ndarray (..., 2 n_modes)
         Final modal state [eta, eta_dot].
+    steps : int
+        Time steps of the march (for ``method="etd-bands"`` fewer than the trace's ``t.size - 1`` points,
+        which are its dense output).
     """
 
     t: np.ndarray
@@ -280,6 +283,7 @@ class RunUp:
     disc: str
     state: np.ndarray = None
     phase: np.ndarray = None
+    steps: int = None
 
     @property
     def radius(self):
@@ -944,10 +948,11 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
         pva, z = _march_etd_bands(red, low_rank, F, wh, z, red.basis[rows].T, bands, progress,
                                   np.float32 if precision == "single" else np.float64)
         t, (xs, ys) = _dense_output(t, bands, pva, dt_out)
-        n_steps = t.size - 1
+        march_steps, n_steps = n_steps, t.size - 1
     else:
         march = _march_rk4 if method == "rk4" else _march_etd
         xy, z = march(red, low_rank, F, wh, z, red.basis[rows].T, dt, n_steps, progress)
+        march_steps = n_steps
         xs = np.ascontiguousarray(xy[:, :, 0].T)
         ys = np.ascontiguousarray(xy[:, :, 1].T)
     if progress is not None:
@@ -956,7 +961,7 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
         raise FloatingPointError("the transient diverged; use a smaller dt or more steps_per_period")
     shape = batch + (n_steps + 1,)
     return RunUp(t, speed_start + alpha * t, xs.reshape(shape), ys.reshape(shape), float(dt), int(r), disc,
-                 z.reshape(batch + (2 * r,)), speed_start * t + 0.5 * alpha * t * t)
+                 z.reshape(batch + (2 * r,)), speed_start * t + 0.5 * alpha * t * t, int(march_steps))
 
 
 def runup(rotor: AssembledRotor, unbalances, *, speed_start=0.0, speed_end=1500.0, alpha=500.0, **kw):

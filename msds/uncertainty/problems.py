@@ -35,7 +35,7 @@ from ..fe.assembly import sleeve_stiffness
 from ..fit import STIFFNESS_MODELS
 from ..presets.paper_rotor import paper_model, paper_stiffness
 from ..solvers.harmonic import steady_state, unbalance_set
-from ..solvers.runup import N_MODES, envelope, reduce, runup, time_grid, window_centres
+from ..solvers.runup import METHODS, N_MODES, envelope, reduce, runup, time_grid, window_centres
 from .intervals import uncertain, vertices
 
 __all__ = ["VARIABLES", "TARGETS", "RotorProblem", "runup_bands"]
@@ -74,6 +74,12 @@ class RotorProblem:
         Envelope window in reference revolutions (``target="envelope"``).
     n_modes : int
         Ritz modes of the run-up basis.
+    method : {"etd", "rk4", "etd-bands"}
+        Time march of the run-ups (:func:`msds.solvers.runup.transient`; default ``"etd"``, uniform steps).
+        ``"etd-bands"`` is the opt-in faster march whose steps follow the speed (its trace is a dense output on
+        a non-uniform time grid).
+    precision : {"double", "single"}
+        Arithmetic of the ``"etd-bands"`` march (``"single"`` only with that method).
     speed : float
         Steady-state inner speed, rad/s.
     overrides : tuple of (name, value)
@@ -95,6 +101,8 @@ class RotorProblem:
     target: str = "envelope"
     revolutions: float = 1.0
     n_modes: int = N_MODES
+    method: str = "etd"
+    precision: str = "double"
     disc: str = None
     speed: float = 580.0
     overrides: tuple = field(default=())
@@ -123,6 +131,11 @@ class RotorProblem:
                 raise v.ParameterError(f"speed_end must be > speed_start={self.speed_start!r}, got {self.speed_end!r}")
             v.positive("revolutions", self.revolutions)
             v.in_range("n_modes", self.n_modes, 1, 10000)
+            v.choice("method", self.method, METHODS)
+            v.choice("precision", self.precision, ("double", "single"))
+            if self.precision != "double" and self.method != "etd-bands":
+                raise v.ParameterError(f"precision={self.precision!r} needs method='etd-bands', got "
+                                       f"method={self.method!r}")
         else:
             v.positive("speed", self.speed)
 
@@ -173,14 +186,21 @@ class RotorProblem:
         """The run-ups (:class:`~msds.solvers.runup.RunUp`) at normalised samples ``x`` (N, r)."""
         red = self.reduced()
         return runup(red.rotor, self.unbalances(red.rotor), speed_start=self.speed_start, speed_end=self.speed_end,
-                     alpha=self.alpha, factors=self.factors(x), disc=self.disc, reduced=red, progress=progress)
+                     alpha=self.alpha, factors=self.factors(x), disc=self.disc, reduced=red, progress=progress,
+                     method=self.method, **({"precision": self.precision} if self.method == "etd-bands" else {}))
 
     def time(self):
-        """Time steps (s) and reference speeds (rad/s) of the run-ups, as :func:`run` computes them."""
+        """Time steps (s) and reference speeds (rad/s) of the run-ups, as :func:`run` computes them.
+
+        With ``method="etd-bands"`` the grid is the dense output's, which this reads from one nominal run."""
+        if self.method == "etd-bands":
+            res = self.run(np.zeros((1, self.r)))
+            return res.t, res.speed
         red = self.reduced()
         t_end = (self.speed_end - self.speed_start) / self.alpha
         box = self.factors(vertices(self.r))
-        dt, n = time_grid(red, speed_start=self.speed_start, alpha=self.alpha, t_end=t_end, factors=box)
+        dt, n = time_grid(red, speed_start=self.speed_start, alpha=self.alpha, t_end=t_end, factors=box,
+                          method=self.method)
         t = np.linspace(0.0, t_end, n + 1)
         return t, self.speed_start + self.alpha * t
 
