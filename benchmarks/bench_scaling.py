@@ -16,6 +16,10 @@ b. ``basis``: the run-up of 27 samples on 12 ... 48 Ritz modes (each basis with 
 c. ``mesh``: every shaft element split into 1 ... 48 (``RotorModel.subdivided``): assembly, the
    Ritz reduction (a dense generalised eigen-solve of the whole model) and an 8-sample run-up on
    ``N_MODES`` modes (on some of the meshes) -> slopes against the DOFs (fitted from ``mesh_fit_from`` DOFs);
+e. ``march``: the full batch of (a) with each time march, the default ``"etd"`` (uniform steps),
+   the opt-in ``"etd-bands"`` (steps that follow the speed) in double and in single precision, their
+   steps and the lambda of the peak each gives, against a converged reference (every mode of the
+   model, a tenth of the default's step; computed once, not timed as a series);
 d. ``interval``: the deterministic solves of a tensor grid (order n) and of a sparse grid (level L) in
    r variables (``msds.uncertainty.n_evaluations``), the wall time of ``interval_analysis`` (fit and
    bounds) of a cheap analytic function and its surrogate's largest error, and for the rotor the
@@ -48,7 +52,7 @@ from msds.uncertainty import RotorProblem, collocation_points, interval_analysis
 ROOT = Path(__file__).resolve().parent.parent
 DEFAULT_OUT = ROOT / "book" / "data" / "benchmarks.json"
 #: Version of the file's layout (the book page and tests/test_bench_scaling.py read it).
-SCHEMA = 1
+SCHEMA = 2
 
 #: The sizes of each series: full run and --quick.
 FULL = dict(speed_end=1500.0, samples=(1, 8, 27, 64, 126), basis=(12, 20, 28, 36, 48), basis_samples=27,
@@ -220,6 +224,37 @@ def bench_mesh(prob, cfg, repeats):
     return out
 
 
+def lambda_of(peaks):
+    """lambda of the peak from the 125 tensor-grid values and the nominal (last): Eq. (17)'s reading."""
+    return float(interval_analysis(lambda x: peaks if len(x) == len(peaks) else peaks[:-1], 3).lambda_peak)
+
+
+def bench_march(prob, red, ub, cfg, repeats):
+    """(e) The full batch with each time march, the repeats alternating so they see the same load."""
+    X = np.vstack([collocation_points(3, 5), np.zeros((1, 3))])
+    f = prob.factors(X)
+    kw = dict(reduced=red, speed_start=prob.speed_start, speed_end=cfg["speed_end"], alpha=ALPHA, disc="disc1",
+              factors=f)
+    marches = (("etd", {}), ("etd-bands", {"method": "etd-bands"}),
+               ("etd-bands single", {"method": "etd-bands", "precision": "single"}))
+    cases = [(name, lambda m=m: runup(red.rotor, ub, **kw, **m)) for name, m in marches]
+    times, res = series(cases, repeats, "march")
+    med = medians(times)
+    full = reduce(red.rotor, max_frequency=np.inf)
+    t_ref, ref = timed(lambda: runup(red.rotor, ub, **{**kw, "reduced": full}, dt=res[0].dt / 10, max_steps=10**7))
+    lam_ref = lambda_of(ref.peak_amplitude)
+    out = {"methods": [name for name, _ in marches], "n_samples": len(X), "times_s": times, "median_s": med,
+           "ratio_to_default": [m / med[0] for m in med], "steps": [int(r.steps) for r in res],
+           "lambda_peak": [lambda_of(r.peak_amplitude) for r in res],
+           "reference": {"n_modes": int(full.basis.shape[1]), "dt_s": float(ref.dt), "steps": int(ref.steps),
+                         "lambda_peak": lam_ref, "time_s": float(t_ref)}}
+    out["lambda_error"] = [x - lam_ref for x in out["lambda_peak"]]
+    log("(e) march: " + ", ".join(f"{n} {m:.3g} s ({k} steps, lambda {x:.4%}, {x - lam_ref:+.1e})" for n, m, k, x in
+                                  zip(out["methods"], med, out["steps"], out["lambda_peak"]))
+        + f"; reference {lam_ref:.4%} ({full.basis.shape[1]} modes, dt/10, {t_ref:.0f} s)")
+    return out
+
+
 def bench_interval(cfg, repeats, samples):
     """(d) Tensor against sparse grids: solves, wall time of interval_analysis on a cheap function, its error."""
     rng = np.random.default_rng(0)
@@ -283,6 +318,7 @@ def main(argv=None):
     samples = bench_samples(prob, red, ub, cfg, repeats)
     basis = bench_basis(prob, ub, cfg, repeats)
     mesh = bench_mesh(prob, cfg, repeats)
+    march = bench_march(prob, red, ub, cfg, repeats)
     interval = bench_interval(cfg, repeats, samples)
     info["load_average_end"] = [round(x, 2) for x in os.getloadavg()]
     out = {"schema": SCHEMA, "quick": bool(a.quick),
@@ -292,7 +328,7 @@ def main(argv=None):
            "runup": {"preset": "paper (calibrated)", "response": "run-up peak of disc1", "degree": DEGREE,
                      "speed_start": prob.speed_start, "speed_end": cfg["speed_end"], "alpha": ALPHA,
                      "method": "etd", "n_dof": int(red.rotor.n_dof), "n_modes": int(red.basis.shape[1])},
-           "samples": samples, "basis": basis, "mesh": mesh, "interval": interval,
+           "samples": samples, "basis": basis, "mesh": mesh, "march": march, "interval": interval,
            "duration_s": round(time.perf_counter() - start, 1)}
     a.out.parent.mkdir(parents=True, exist_ok=True)
     a.out.write_text(json.dumps(out, indent=1) + "\n")

@@ -40,7 +40,7 @@ def _series(s, sizes_key, repeats, path):
 
 def check(d):
     """Every field the book page reads, with consistent shapes; returns the file for further checks."""
-    assert d["schema"] == 1
+    assert d["schema"] == 2
     assert isinstance(d["quick"], bool)
     assert d["command"].startswith("OPENBLAS_NUM_THREADS=1 ") and "benchmarks/bench_scaling.py" in d["command"]
     taken = datetime.datetime.strptime(d["taken_utc"], "%Y-%m-%dT%H:%M:%SZ")
@@ -82,6 +82,19 @@ def check(d):
         assert math.isfinite(p["exponent"]), part
     assert len(ru_mesh["steps"]) == len(ru_mesh["median_per_step_s"]) == len(ru_mesh["n_dof"])
 
+    ma = d["march"]
+    assert ma["methods"] == ["etd", "etd-bands", "etd-bands single"] and ma["n_samples"] == 126
+    assert len(ma["times_s"]) == len(ma["median_s"]) == len(ma["steps"]) == len(ma["lambda_peak"]) == 3
+    for k, (t, med) in enumerate(zip(ma["times_s"], ma["median_s"])):
+        _timed({"times_s": t, "median_s": med}, reps, f"march[{k}]")
+    assert ma["ratio_to_default"] == pytest.approx([m / ma["median_s"][0] for m in ma["median_s"]])
+    assert ma["steps"][0] == s["steps"]  # the default march is (a)'s
+    assert ma["steps"][1] == ma["steps"][2] < ma["steps"][0]  # the banded march: fewer steps, either precision
+    ref = ma["reference"]
+    assert ref["n_modes"] > ru["n_modes"] and ref["steps"] >= 10 * ma["steps"][0] - 1
+    assert ma["lambda_error"] == pytest.approx([x - ref["lambda_peak"] for x in ma["lambda_peak"]], abs=1e-15)
+    assert all(0 < x < 1 for x in ma["lambda_peak"] + [ref["lambda_peak"]])
+
     iv = d["interval"]
     assert iv["test_function"] and iv["analytic"] and iv["rotor"]
     grids = {x["grid"] for x in iv["analytic"]}
@@ -114,5 +127,5 @@ def test_a_quick_run_writes_a_valid_file(tmp_path):
     # The stored file and a quick run share one layout.
     stored = json.loads(STORED.read_text())
     assert set(d) == set(stored) and set(d["machine"]) == set(stored["machine"])
-    for part in ("samples", "basis", "mesh", "interval"):
+    for part in ("samples", "basis", "mesh", "march", "interval"):
         assert set(d[part]) == set(stored[part]), part
