@@ -27,12 +27,12 @@ import numpy as np  # noqa: E402
 
 from msds.solvers.harmonic import harmonic_response  # noqa: E402
 from msds.solvers.runup import ETD_BANDS, RunUp, envelope, reduce, runup, speed_bands  # noqa: E402
-from msds.uncertainty import RotorProblem, collocation_points, interval_analysis  # noqa: E402
+from msds.uncertainty import RotorProblem, interval_from_values, interval_points  # noqa: E402
 
 
 def lambda_of(peaks):
     """lambda of the peak amplitude from the 125 collocation values and the nominal (last)."""
-    return interval_analysis(lambda x: peaks if len(x) == len(peaks) else peaks[:-1], 3).lambda_peak
+    return interval_from_values(peaks, 3).lambda_peak
 
 
 def on_grid(t_ref, x_ref, t):
@@ -63,7 +63,7 @@ def main():
     ap.add_argument("--degree", type=float, default=0.9)
     ns = ap.parse_args()
     prob = RotorProblem(response="runup", target="peak", degree=ns.degree)
-    X = np.vstack([collocation_points(3, 5), np.zeros((1, 3))])
+    X = interval_points(3)
     f = prob.factors(X)
     red = prob.reduced()
     rotor, ub = red.rotor, prob.unbalances(red.rotor)

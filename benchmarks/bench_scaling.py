@@ -47,7 +47,8 @@ import scipy  # noqa: E402
 
 from msds.fe import assemble  # noqa: E402
 from msds.solvers.runup import N_MODES, reduce, runup, time_grid  # noqa: E402
-from msds.uncertainty import RotorProblem, collocation_points, interval_analysis, n_evaluations  # noqa: E402
+from msds.uncertainty import (RotorProblem, collocation_points, interval_analysis, interval_from_values,  # noqa: E402
+                              interval_points, n_evaluations)
 
 ROOT = Path(__file__).resolve().parent.parent
 DEFAULT_OUT = ROOT / "book" / "data" / "benchmarks.json"
@@ -129,7 +130,7 @@ def machine():
 
 def bench_samples(prob, red, ub, cfg, repeats):
     """(a) Run-up cost against the batch size, one common time step (the full 126-sample batch's)."""
-    X = np.vstack([collocation_points(3, 5), np.zeros((1, 3))])
+    X = interval_points(3)
     f_all = prob.factors(X)
     t_end = (cfg["speed_end"] - prob.speed_start) / ALPHA
     dt, steps = time_grid(red, speed_start=prob.speed_start, alpha=ALPHA, t_end=t_end, factors=f_all)
@@ -226,12 +227,12 @@ def bench_mesh(prob, cfg, repeats):
 
 def lambda_of(peaks):
     """lambda of the peak from the 125 tensor-grid values and the nominal (last): Eq. (17)'s reading."""
-    return float(interval_analysis(lambda x: peaks if len(x) == len(peaks) else peaks[:-1], 3).lambda_peak)
+    return float(interval_from_values(peaks, 3).lambda_peak)
 
 
 def bench_march(prob, red, ub, cfg, repeats):
     """(e) The full batch with each time march, the repeats alternating so they see the same load."""
-    X = np.vstack([collocation_points(3, 5), np.zeros((1, 3))])
+    X = interval_points(3)
     f = prob.factors(X)
     kw = dict(reduced=red, speed_start=prob.speed_start, speed_end=cfg["speed_end"], alpha=ALPHA, disc="disc1",
               factors=f)

@@ -668,7 +668,7 @@ def _march_kw(ns):
 
     if ns.precision != "double" and ns.method != "etd-bands":
         raise v.ParameterError(f"--precision {ns.precision} needs --method etd-bands, got --method {ns.method}")
-    return {"method": ns.method, **({"precision": ns.precision} if ns.method == "etd-bands" else {})}
+    return {"method": ns.method, "precision": ns.precision}
 
 
 def _add_runup(sub):

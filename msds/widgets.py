@@ -1009,16 +1009,16 @@ class RunUpExplorer(Explorer):
     def _bands(self, prob):
         """Interval results of the envelope and the peak from one batch (with the progress bar moving)."""
         from .solvers.runup import envelope
-        from .uncertainty import collocation_points, interval_analysis
+        from .uncertainty import interval_from_values, interval_points
 
-        X = np.vstack([collocation_points(prob.r, self.order + 1), np.zeros((1, prob.r))])
+        X = interval_points(prob.r, order=self.order)
         self.progress.value = 0.0
         res = prob.run(X, progress=lambda f: setattr(self.progress, "value", f))
         self.progress.value = 1.0
         env = envelope(res, revolutions=prob.revolutions)
         out = {}
         for name, y in (("envelope", env.amplitude), ("peak", res.peak_amplitude)):
-            out[name] = interval_analysis(lambda x, y=y: y if len(x) == len(X) else y[:-1], prob.r, order=self.order)
+            out[name] = interval_from_values(y, prob.r, order=self.order)
         out["speed"] = env.speed
         out["trace_speed"] = res.speed
         out["trace"] = res.x[-1]

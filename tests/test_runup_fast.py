@@ -12,7 +12,7 @@ from msds._validate import ParameterError
 from msds.solvers.harmonic import unbalance_set
 from msds.solvers.runup import (ETD_BANDS, ETD_BANDS_STEPS_PER_PERIOD, _dense_output, reduce, runup, speed_bands,
                                 time_grid, transient)
-from msds.uncertainty import RotorProblem, collocation_points, interval_analysis
+from msds.uncertainty import RotorProblem, collocation_points, interval_from_values, interval_points
 
 
 @pytest.fixture(scope="module")
@@ -130,13 +130,13 @@ def test_lambda_of_the_peak_against_every_mode(preset):
     benchmarks/bench_runup.py)."""
     red, ub, _ = preset
     prob = RotorProblem(response="runup", target="peak", degree=0.9)
-    f = prob.factors(np.vstack([collocation_points(3, 5), np.zeros((1, 3))]))
+    f = prob.factors(interval_points(3))
     kw = dict(speed_start=0.0, speed_end=800.0, alpha=500.0, factors=f, disc="disc1")
     fast = runup(red.rotor, ub, reduced=red, method="etd-bands", precision="single", **kw)
     ref = runup(red.rotor, ub, reduced=reduce(red.rotor, max_frequency=np.inf), steps_per_period=36, **kw)
 
     def lam(p):
-        return interval_analysis(lambda x: p if len(x) == len(p) else p[:-1], 3).lambda_peak
+        return interval_from_values(p, 3).lambda_peak
 
     assert abs(lam(fast.peak_amplitude) - lam(ref.peak_amplitude)) < 1e-3
     np.testing.assert_allclose(fast.peak_amplitude, ref.peak_amplitude, rtol=1e-3)

@@ -205,3 +205,22 @@ def test_lambda_of_a_signed_signal():
     assert peak == pytest.approx(0.5, rel=1e-12)
     _, unsigned = lambda_metrics(np.abs(x), np.abs(x), np.abs(x) * 1.05)
     assert unsigned == pytest.approx(0.05, rel=1e-12)
+
+
+def test_interval_from_values_is_interval_analysis_of_the_same_solves():
+    """Responses computed once at interval_points give interval_analysis's result exactly (tensor and sparse),
+    and a batch of the wrong length is refused by name."""
+    from msds.uncertainty import interval_from_values, interval_points
+
+    def f(x):
+        return (np.exp(0.3 * x[:, 0]) * np.cos(x[:, 1] - 0.2 * x[:, 2]))[:, None] * np.arange(1, 4)
+
+    for kw in ({"order": 4}, {"order": 3, "points": 6}, {"grid": "sparse", "level": 3}):
+        X = interval_points(3, **kw)
+        a, b = interval_analysis(f, 3, **kw), interval_from_values(f(X), 3, **kw)
+        assert a.method == b.method and a.evaluations == b.evaluations == len(X)
+        for name in ("nominal", "lower", "upper", "lambda_pointwise"):
+            np.testing.assert_array_equal(getattr(a, name), getattr(b, name))
+        assert a.lambda_peak == b.lambda_peak
+    with pytest.raises(ValueError, match="values must have 126 rows"):
+        interval_from_values(np.ones(125), 3)

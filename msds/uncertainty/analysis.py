@@ -25,7 +25,7 @@ from .chebyshev import collocation_points, fit, scan_points
 from .intervals import vertices
 from .sparse import fit_sparse, sparse_points
 
-__all__ = ["IntervalResult", "evaluate", "interval_analysis", "scan_model", "monte_carlo", "lambda_metrics",
+__all__ = ["IntervalResult", "evaluate", "interval_analysis", "interval_points", "interval_from_values", "scan_model", "monte_carlo", "lambda_metrics",
            "surrogate_bounds", "narrower", "n_evaluations", "MAX_EVALUATIONS"]
 
 #: Default ceiling on the deterministic solves of one interval study (order 11 in three variables is 1729).
@@ -169,6 +169,19 @@ def interval_analysis(f, r, *, order=4, points=None, grid="tensor", level=None, 
         Refuse a study that needs more deterministic solves than this (:func:`n_evaluations`; default
         :data:`MAX_EVALUATIONS`), before any is made: ``order=20`` in three variables is 9262 solves.
     """
+    X = interval_points(r, order=order, points=points, grid=grid, level=level, bounds=bounds,
+                        max_evaluations=max_evaluations)
+    Y = evaluate(f, X, executor, progress=progress)
+    return _analyse(Y, X[:-1], r, order, points, grid, level, bounds, scan_max_points, signed)
+
+
+def interval_points(r, *, order=4, points=None, grid="tensor", level=None, bounds="scan",
+                    max_evaluations=MAX_EVALUATIONS):
+    """The points :func:`interval_analysis` evaluates the model at, shape (n, r): the collocation grid of
+    ``order``/``points`` (or the sparse grid of ``level``) and, last, the nominal (the origin).
+
+    Solve the model there in one batch and pass the responses to :func:`interval_from_values`; the
+    arguments are checked as :func:`interval_analysis` checks them."""
     v.in_range("r", r, 1, 20)
     v.choice("grid", grid, ("tensor", "sparse"))
     v.choice("bounds", bounds, ("scan", "inclusion"))
@@ -182,18 +195,38 @@ def interval_analysis(f, r, *, order=4, points=None, grid="tensor", level=None, 
             raise v.ParameterError(f"points (m) must be >= order + 1 = {order + 1}, got {points}")
         X = collocation_points(r, points)
     else:
-        level = 2 if level is None else level
-        X = sparse_points(r, level)
-    Y = evaluate(f, np.vstack([X, np.zeros((1, r))]), executor, progress=progress)
+        X = sparse_points(r, 2 if level is None else level)
+    if bounds == "inclusion" and grid != "tensor":
+        raise v.ParameterError("bounds='inclusion' needs grid='tensor'")
+    return np.vstack([X, np.zeros((1, r))])
+
+
+def interval_from_values(values, r, *, order=4, points=None, grid="tensor", level=None, bounds="scan",
+                         scan_max_points=5000, signed=False):
+    """:func:`interval_analysis` of responses already computed at :func:`interval_points` (same arguments).
+
+    ``values`` has shape (n,) + output_shape, row ``i`` the response at point ``i`` (the nominal last), so
+    one batch of solves (e.g. a batched run-up) can be expanded as several outputs without solving again."""
+    X = interval_points(r, order=order, points=points, grid=grid, level=level, bounds=bounds,
+                        max_evaluations=np.inf)
+    Y = np.asarray(values, dtype=float)
+    if Y.shape[:1] != (len(X),):
+        raise v.ParameterError(f"values must have {len(X)} rows (the points of interval_points, the nominal last), "
+                               f"got shape {Y.shape}")
+    return _analyse(Y, X[:-1], r, order, points, grid, level, bounds, scan_max_points, signed)
+
+
+def _analyse(Y, X, r, order, points, grid, level, bounds, scan_max_points, signed):
+    """Fit, bound and read ``lambda`` from the responses ``Y`` at the grid ``X`` plus the nominal (last row)."""
     Yc, nominal = Y[:-1], Y[-1]
     if grid == "tensor":
+        points = order + 1 if points is None else points
         s = fit(Yc, r, order, points)
         method = f"chebyshev tensor n={order} m={points}"
     else:
+        level = 2 if level is None else level
         s = fit_sparse(Yc, X, r, level)
         method = f"chebyshev sparse level={level}"
-    if bounds == "inclusion" and grid != "tensor":
-        raise v.ParameterError("bounds='inclusion' needs grid='tensor'")
     found = {"scan": surrogate_bounds(s, scan_points(r, max_points=scan_max_points))}
     if grid == "tensor":
         found["inclusion"] = s.inclusion_bounds()

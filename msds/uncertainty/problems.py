@@ -187,7 +187,7 @@ class RotorProblem:
         red = self.reduced()
         return runup(red.rotor, self.unbalances(red.rotor), speed_start=self.speed_start, speed_end=self.speed_end,
                      alpha=self.alpha, factors=self.factors(x), disc=self.disc, reduced=red, progress=progress,
-                     method=self.method, **({"precision": self.precision} if self.method == "etd-bands" else {}))
+                     method=self.method, precision=self.precision)
 
     def time(self):
         """Time steps (s) and reference speeds (rad/s) of the run-ups, as :func:`run` computes them.
@@ -241,21 +241,13 @@ def runup_bands(prob, *, order=4, targets=("envelope", "trace", "peak")):
         ``"speed"`` (window centres, rad/s) and ``"trace_speed"`` (time steps' speeds, rad/s) and
         ``"nominal_run"`` (the nominal :class:`~msds.solvers.runup.RunUp`).
     """
-    from .analysis import interval_analysis
-    from .chebyshev import collocation_points
+    from .analysis import interval_from_values, interval_points
 
-
-    X = np.vstack([collocation_points(prob.r, order + 1), np.zeros((1, prob.r))])
-    res = prob.run(X)
-    env = envelope(res, revolutions=prob.revolutions)
     for t in targets:
         v.choice("targets", t, TARGETS)
+    res = prob.run(interval_points(prob.r, order=order))
+    env = envelope(res, revolutions=prob.revolutions)
     values = {"envelope": env.amplitude, "trace": res.x, "peak": res.peak_amplitude}
-    out = {}
-    for name in targets:
-        y = values[name]
-        def f(x, y=y):  # the batch is already computed: look the rows up (X is the grid plus the nominal)
-            return y if len(x) == len(X) else y[:-1]
-        out[name] = interval_analysis(f, prob.r, order=order, signed=(name == "trace"))
+    out = {name: interval_from_values(values[name], prob.r, order=order, signed=(name == "trace")) for name in targets}
     last = replace(res, x=res.x[-1], y=res.y[-1], state=None)
     return {**out, "speed": env.speed, "trace_speed": res.speed, "nominal_run": last}
