@@ -440,12 +440,7 @@ def _march_rk4(red, low_rank, F, wh, z, out, h, n_steps, progress):
             a -= (f_cols * cols[:, 2 * r:]) @ V_all
         return a
 
-    xy = np.empty((n_steps + 1, z.shape[0], 2))
-    xy[0] = z[:, :r] @ out
-    every = max(1, n_steps // 50)
-    for k in range(n_steps):
-        if progress is not None and k % every == 0:
-            progress(k / n_steps)
+    def step(k, z):
         j = 2 * k
         v1 = z[:, r:]
         a1 = acc(j, z)
@@ -457,7 +452,22 @@ def _march_rk4(red, low_rank, F, wh, z, out, h, n_steps, progress):
         v3 = z3[:, r:]
         z4 = np.concatenate([z[:, :r] + h * v3, v1 + h * a3], axis=1)
         a4 = acc(j + 2, z4)
-        z = z + (h / 6) * np.concatenate([v1 + 2 * v2 + 2 * v3 + z4[:, r:], a1 + 2 * a2 + 2 * a3 + a4], axis=1)
+        return z + (h / 6) * np.concatenate([v1 + 2 * v2 + 2 * v3 + z4[:, r:], a1 + 2 * a2 + 2 * a3 + a4], axis=1)
+
+    return _march_uniform(step, z, out, n_steps, progress)
+
+
+def _march_uniform(step, z, out, n_steps, progress):
+    """``n_steps`` of ``z = step(k, z)`` from ``z`` (B, 2r); returns the output disc's (n_steps + 1, B, 2) trace
+    (``z[:, :r] @ out``) and the final state, reporting ``progress(fraction)`` about 50 times."""
+    r = out.shape[0]
+    xy = np.empty((n_steps + 1, z.shape[0], 2))
+    xy[0] = z[:, :r] @ out
+    every = max(1, n_steps // 50)
+    for k in range(n_steps):
+        if progress is not None and k % every == 0:
+            progress(k / n_steps)
+        z = step(k, z)
         xy[k + 1] = z[:, :r] @ out
     return xy, z
 
@@ -546,18 +556,9 @@ def _march_etd(red, low_rank, F, wh, z, out, h, n_steps, progress):
     Krogstad's fourth-order stages.  Stiff, heavily damped modes therefore cost nothing in step size;
     the step is set by the forcing, and checked for the stability of the explicit part (:func:`etd_growth`).
     """
-    r = red.basis.shape[1]
     m = _etd_matrices(red, h)
     nl = _etd_explicit(red, low_rank, F, wh)
-    xy = np.empty((n_steps + 1, z.shape[0], 2))
-    xy[0] = z[:, :r] @ out
-    every = max(1, n_steps // 50)
-    for k in range(n_steps):
-        if progress is not None and k % every == 0:
-            progress(k / n_steps)
-        z = _etd_step(m, nl, z, 2 * k)
-        xy[k + 1] = z[:, :r] @ out
-    return xy, z
+    return _march_uniform(lambda k, z: _etd_step(m, nl, z, 2 * k), z, out, n_steps, progress)
 
 
 # ---- the banded exponential integrator (method="etd-bands"): steps that follow the excitation frequency
