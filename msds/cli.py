@@ -138,31 +138,30 @@ def _guard_memory(ns, nbytes, what):
                                f"{ns.max_memory:g} GiB; make it smaller or raise --max-memory")
 
 
-def _runup_work(rotor, speed_start, speed_end, alpha, batch, n_modes=None, factors=None):
+def _runup_work(rotor, speed_start, speed_end, alpha, batch, n_modes=None, factors=None, method="etd"):
     """``(steps, bytes, t_end, dt)``: the run-up's time steps and memory, by the solver's own step rule.
 
-    The step comes from :func:`msds.solvers.runup.time_grid` on the same Ritz basis the run-up uses
-    (``n_modes`` lowest modes of the nominal rotor), with the batch's stiffness factors; per step the
-    solver keeps the modal forcing on the half-step grid, the load history and every sample's output trace.
+    The grid comes from :func:`msds.solvers.runup.march_grid` for ``method`` on the same Ritz basis the
+    run-up uses (``n_modes`` lowest modes of the nominal rotor), with the batch's stiffness factors; per step
+    the solver keeps the modal forcing on the half-step grid and the load history, and per point of the output
+    trace every sample's trace.  A lower bound (:func:`~msds.solvers.runup.min_steps`) comes first, so that a
+    hopeless request is refused before any eigen-solve.
     """
-    from .solvers.runup import N_MODES, reduce, time_grid
-
-    from .solvers.runup import ETD_STEPS_PER_PERIOD
+    from .solvers.runup import N_MODES, march_grid, min_steps, reduce
 
     t_end = (speed_end - speed_start) / alpha
-    w_max = max(speed_end * max(float(rotor.speed_ratios.max()), 1.0), 1.0)
-    # A lower bound first (the step is at most the forcing's): a hopeless request is refused at once.
-    dt = 2 * math.pi / (w_max * ETD_STEPS_PER_PERIOD)
-    if t_end / dt > 10 * MAX_STEPS:
-        steps = int(min(math.ceil(t_end / dt), 10**18))
-        return steps, 8.0 * steps * (2 + 3 * batch), t_end, dt
+    floor = min_steps(rotor, speed_start=speed_start, alpha=alpha, t_end=t_end, method=method)
+    if floor > 10 * MAX_STEPS:
+        return floor, 8.0 * floor * (2 + 3 * batch), t_end, t_end / floor
     red = reduce(rotor, max_frequency=0.0, n_modes=N_MODES if n_modes is None else n_modes)
-    dt, steps = time_grid(red, speed_start=speed_start, alpha=alpha, t_end=t_end, factors=factors)
+    grid = march_grid(red, speed_start=speed_start, alpha=alpha, t_end=t_end, factors=factors, method=method)
     n_patterns = 4 * rotor.speed_ratios.size
     r = red.basis.shape[1]
-    # Per step: the modal forcing and load history (shared) and, per sample, the march's trace and
-    # its contiguous copies (x, y) and the radius the envelope takes: about 5 doubles per sample.
-    return steps, 8.0 * steps * (2 * (1 + n_patterns + r) + 5 * batch), t_end, dt
+    # Per step: the modal forcing and load history (shared); per trace point and sample, the march's trace and
+    # its contiguous copies (x, y) and the radius the envelope takes: about 5 doubles (etd-bands: its
+    # displacement, velocity and acceleration per step, 6 values, and the dense trace).
+    per_step = 2 * (1 + n_patterns + r) + (6 * batch if grid.bands is not None else 0)
+    return grid.n_steps, 8.0 * (grid.n_steps * per_step + grid.n_points * 5 * batch), t_end, grid.dt
 
 
 def _steady_bytes(rotor, batch, revolutions, points_per_rev, ratios):
@@ -177,10 +176,12 @@ def _guard_runup(ns, rotor, batch, what="runup", *, n_modes=None, factors=None):
     from . import _validate as v
 
     v.in_range("--max-steps", ns.max_steps, 1, 10**12)
-    steps, nbytes, t_end, dt = _runup_work(rotor, ns.speed_start, ns.speed_end, ns.alpha, batch, n_modes, factors)
+    steps, nbytes, t_end, dt = _runup_work(rotor, ns.speed_start, ns.speed_end, ns.alpha, batch, n_modes, factors,
+                                           method=ns.method)
     if steps > ns.max_steps:
         raise v.ParameterError(
-            f"{what}: {t_end:.4g} s of run-up in steps of {dt:.3g} s needs at least "
+            f"{what}: {t_end:.4g} s of run-up in steps of {'at most ' if ns.method == 'etd-bands' else ''}"
+            f"{dt:.3g} s needs at least "
             f"{f'{steps:,}' if steps < 10**12 else f'{t_end / dt:.3g}'} time steps, more "
             f"than --max-steps {ns.max_steps:,}; raise --alpha, lower --speed-end, or raise --max-steps")
     _guard_memory(ns, nbytes, f"{what}: {steps:,} time steps" + (f" for {batch} samples" if batch > 1 else ""))

@@ -233,3 +233,39 @@ def test_work_guards_report_their_estimate():
 
     with pytest.raises(ParameterError, match="needs 9262 deterministic solves, more than max_evaluations=2000"):
         interval_analysis(lambda x: x[:, 0], 3, order=20)
+
+
+@pytest.mark.parametrize("method", ["rk4", "etd-bands"])
+def test_work_estimate_follows_the_method(method):
+    """The pre-check takes the grid of the march the run will use: its steps are the solver's, and its memory
+    covers the solver's own output trace (the dense output's points for etd-bands, not the step count)."""
+    from msds.cli import _runup_work
+    from msds.fe import assemble
+    from msds.presets.paper_rotor import paper_model, paper_stiffness
+    from msds.solvers.harmonic import unbalance_set
+    from msds.solvers.runup import min_steps, runup
+
+    rotor = assemble(paper_model(), **paper_stiffness())
+    steps, nbytes, t_end, _ = _runup_work(rotor, 0.0, 400.0, 500.0, 1, method=method)
+    res = runup(rotor, unbalance_set(rotor, ("disc1",), 1e-4), speed_end=400.0, method=method, cutoff=1e-9)
+    assert steps == res.steps
+    # Per extra sample at least its x, y trace and (etd-bands) the 6 values per step the dense output reads.
+    extra = _runup_work(rotor, 0.0, 400.0, 500.0, 101, method=method)[1] - nbytes
+    assert extra >= 100 * (16 * res.t.size + (48 * (res.steps + 1) if method == "etd-bands" else 0))
+    assert min_steps(rotor, speed_start=0.0, alpha=500.0, t_end=t_end, method=method) <= steps
+    default_steps = _runup_work(rotor, 0.0, 400.0, 500.0, 1)[0]
+    assert (steps > 2 * default_steps) if method == "rk4" else (steps < default_steps)
+
+
+def test_max_steps_refuses_an_rk4_run_the_default_rule_would_let_through():
+    """--max-steps between the default march's steps and RK4's: the RK4 run is refused before it starts."""
+    from msds.cli import _runup_work
+    from msds.fe import assemble
+    from msds.presets.paper_rotor import paper_model, paper_stiffness
+
+    rotor = assemble(paper_model(), **paper_stiffness())
+    etd = _runup_work(rotor, 0.0, 1500.0, 500.0, 1)[0]
+    rk4 = _runup_work(rotor, 0.0, 1500.0, 500.0, 1, method="rk4")[0]
+    assert rk4 > 2 * etd
+    limit = str((etd + rk4) // 2)
+    assert_usage_error(run("runup", "--method", "rk4", "--max-steps", limit, "--json"), "--max-steps")

@@ -84,8 +84,9 @@ ETD_STEPS_PER_PERIOD = 12
 METHODS = ("etd", "rk4", "etd-bands")
 
 __all__ = ["N_MODES", "ETD_DEVIATION", "ETD_STEPS_PER_PERIOD", "ETD_BANDS", "ETD_BANDS_STEPS_PER_PERIOD",
-           "ETD_OUTPUT_PER_PERIOD", "METHODS", "RunUp", "Envelope", "ReducedRotor", "reduce", "time_grid",
-           "speed_bands", "stable_step", "etd_growth", "window_centres", "runup", "transient", "envelope"]
+           "ETD_OUTPUT_PER_PERIOD", "METHODS", "RunUp", "Envelope", "ReducedRotor", "MarchGrid", "reduce",
+           "time_grid", "march_grid", "min_steps", "speed_bands", "stable_step", "etd_growth", "window_centres",
+           "runup", "transient", "envelope"]
 
 
 @dataclass(frozen=True)
@@ -213,6 +214,69 @@ def time_grid(red: ReducedRotor, *, speed_start, alpha, t_end, factors=None, met
                                    "factors; use a smaller dt")
         n_steps = int(np.ceil(n_steps * 1.25))
     raise v.ParameterError("no stable step found for the exponential integrator (40 reductions)")
+
+
+@dataclass(frozen=True)
+class MarchGrid:
+    """The time grid of one march (:func:`march_grid`); times in s.
+
+    Attributes
+    ----------
+    t : ndarray (n_steps + 1,)
+        Step times (uniform for ``"etd"`` and ``"rk4"``).
+    bands : list of dict or None
+        ``"etd-bands"``: the bands of :func:`speed_bands` (with their step matrices); otherwise None.
+    dt : float
+        The (largest) step.
+    n_steps : int
+        Time steps of the march.
+    n_points : int
+        Intervals of the output trace: ``n_steps`` for the uniform marches, the dense output's for ``"etd-bands"``
+        (its ``RunUp.t`` has ``n_points + 1`` entries).
+    dt_out : float or None
+        Target spacing of the dense output (``"etd-bands"`` only).
+    """
+
+    t: np.ndarray
+    bands: list | None
+    dt: float
+    n_steps: int
+    n_points: int
+    dt_out: float | None = None
+
+
+def march_grid(red: ReducedRotor, *, speed_start, alpha, t_end, factors=None, method="etd", steps_per_period=None,
+               dt=None, n_bands=None):
+    """The grid :func:`transient` marches on for ``method``: :func:`time_grid` for the uniform marches,
+    :func:`speed_bands` and the dense output's point count for ``"etd-bands"``.  The command line's work estimate
+    (steps and memory before a run) uses the same function, so the two cannot disagree."""
+    rotor = red.rotor
+    fb = np.ones((1, len(rotor.sleeve_names))) if factors is None else np.atleast_2d(np.asarray(factors, float))
+    v.choice("method", method, METHODS)
+    if method == "etd-bands":
+        w_max = max((speed_start + alpha * t_end) * max(rotor.speed_ratios.max(), 1.0), 1.0)
+        t, bands = speed_bands(red, speed_start=speed_start, alpha=alpha, t_end=t_end, factors=fb,
+                               steps_per_period=steps_per_period, n_bands=n_bands)
+        dt_out = 2 * np.pi / (w_max * ETD_OUTPUT_PER_PERIOD)
+        n_points = sum(b["n"] * max(1, int(np.ceil(b["h"] / dt_out - 1e-9))) for b in bands)  # see _dense_output
+        return MarchGrid(t, bands, float(max(b["h"] for b in bands)), int(t.size - 1), int(n_points), float(dt_out))
+    h, n_steps = time_grid(red, speed_start=speed_start, alpha=alpha, t_end=t_end, factors=fb, method=method,
+                           steps_per_period=steps_per_period, dt=dt)
+    return MarchGrid(np.linspace(0.0, t_end, n_steps + 1), None, float(h), int(n_steps), int(n_steps))
+
+
+def min_steps(rotor, *, speed_start, alpha, t_end, method="etd", steps_per_period=None):
+    """A lower bound of :func:`march_grid`'s step count without a basis: the excitation's accumulated phase
+    (largest speed ratio) times the method's steps per period, ``/ 2 pi``; for the uniform marches the phase
+    at the top speed over the whole run.  Lets a caller refuse a hopeless run before any eigen-solve."""
+    ratio = max(float(np.max(rotor.speed_ratios)), 1.0)
+    if method == "etd-bands":
+        spp = ETD_BANDS_STEPS_PER_PERIOD if steps_per_period is None else steps_per_period
+        phase = ratio * (speed_start * t_end + 0.5 * alpha * t_end**2)
+    else:
+        spp = (ETD_STEPS_PER_PERIOD if method == "etd" else 20) if steps_per_period is None else steps_per_period
+        phase = max((speed_start + alpha * t_end) * ratio, 1.0) * t_end
+    return int(min(np.ceil(phase * spp / (2 * np.pi) - 1e-9), 10**18))
 
 
 def _rk4_growth(z):
@@ -898,17 +962,9 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
         v.positive("factors", f)
     batch = () if f is None else f.shape[:-1]
     fb = np.ones((1, len(rotor.sleeve_names))) if f is None else f.reshape(-1, f.shape[-1])
-    if method == "etd-bands":
-        t, bands = speed_bands(red, speed_start=speed_start, alpha=alpha, t_end=t_end, factors=fb,
-                               steps_per_period=steps_per_period, n_bands=n_bands)
-        n_steps, dt = t.size - 1, max(b["h"] for b in bands)
-        dt_out = 2 * np.pi / (w_max * ETD_OUTPUT_PER_PERIOD)
-        n_points = sum(b["n"] * max(1, int(np.ceil(b["h"] / dt_out - 1e-9))) for b in bands)  # of the trace
-    else:
-        dt, n_steps = time_grid(red, speed_start=speed_start, alpha=alpha, t_end=t_end, factors=fb, method=method,
-                                steps_per_period=steps_per_period, dt=dt)
-        t = np.linspace(0.0, t_end, n_steps + 1)
-        n_points = n_steps
+    grid = march_grid(red, speed_start=speed_start, alpha=alpha, t_end=t_end, factors=fb, method=method,
+                      steps_per_period=steps_per_period, dt=dt, n_bands=n_bands)
+    t, bands, dt, n_steps, n_points = grid.t, grid.bands, grid.dt, grid.n_steps, grid.n_points
     B = fb.shape[0]
     need = 16 * B * (n_points + 1)  # the x, y traces of every sample, bytes
     if n_steps > max_steps or need > max_memory:
@@ -948,7 +1004,7 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
     if method == "etd-bands":
         pva, z = _march_etd_bands(red, low_rank, F, wh, z, red.basis[rows].T, bands, progress,
                                   np.float32 if precision == "single" else np.float64)
-        t, (xs, ys) = _dense_output(t, bands, pva, dt_out)
+        t, (xs, ys) = _dense_output(t, bands, pva, grid.dt_out)
         march_steps, n_steps = n_steps, t.size - 1
     else:
         march = _march_rk4 if method == "rk4" else _march_etd
