@@ -19,27 +19,45 @@ from msds.symbolic import interference_fit as sf
 ROOT = Path(__file__).resolve().parent.parent
 
 
-def test_check_passes_on_checked_in_code():
-    r = subprocess.run([sys.executable, "-m", "msds.symbolic.codegen", "--check"], cwd=ROOT,
-                       capture_output=True, text=True)
-    assert r.returncode == 0, r.stderr
+@pytest.fixture(scope="module")
+def generated():
+    """One in-process generation (about 15 s), shared: under this process's own hash seed."""
+    return codegen.generate()
 
 
-def test_check_fails_on_stale_code(tmp_path):
-    for name, src in codegen.generate().items():
+def test_checked_in_code_is_up_to_date(generated):
+    assert codegen.differences(generated, ROOT / "msds" / "generated") == ([], [])
+
+
+def test_check_fails_on_stale_code(generated, tmp_path, monkeypatch, capsys):
+    """--check exits 1 naming an edited, a missing and an extra file, and 0 once they are mended."""
+    monkeypatch.setattr(codegen, "generate", lambda: generated)  # main's logic, without regenerating
+    for name, src in generated.items():
         (tmp_path / name).write_text(src)
-    (tmp_path / "beam_element.py").write_text(codegen.generate()["beam_element.py"] + "# edited\n")
+    assert codegen.main(["--check", "--out", str(tmp_path)]) == 0
+    (tmp_path / "beam_element.py").write_text(generated["beam_element.py"] + "# edited\n")
+    (tmp_path / "rotating_fit.py").unlink()
+    (tmp_path / "leftover.py").write_text("")
     assert codegen.main(["--check", "--out", str(tmp_path)]) == 1
-    (tmp_path / "beam_element.py").write_text(codegen.generate()["beam_element.py"])
+    err = capsys.readouterr().err
+    assert "stale: " in err and "beam_element.py" in err and "rotating_fit.py" in err
+    assert "not generated: " in err and "leftover.py" in err
+    (tmp_path / "beam_element.py").write_text(generated["beam_element.py"])
+    (tmp_path / "rotating_fit.py").write_text(generated["rotating_fit.py"])
+    (tmp_path / "leftover.py").unlink()
     assert codegen.main(["--check", "--out", str(tmp_path)]) == 0
 
 
-@pytest.mark.parametrize("seed", ["0", "12345"])
-def test_output_independent_of_hash_seed(seed, tmp_path):
-    env = dict(os.environ, PYTHONHASHSEED=seed)
+def test_output_independent_of_hash_seed(generated, tmp_path):
+    """The command line under a fixed hash seed writes the same bytes as the in-process generation under this
+    process's (random, unless PYTHONHASHSEED is set) seed, and as the checked-in files."""
+    env = dict(os.environ, PYTHONHASHSEED="0" if os.environ.get("PYTHONHASHSEED") != "0" else "12345")
     r = subprocess.run([sys.executable, "-m", "msds.symbolic.codegen", "--out", str(tmp_path)], cwd=ROOT,
                        env=env, capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
+    assert sorted(p.name for p in tmp_path.glob("*.py")) == sorted(generated)
+    for name, src in generated.items():
+        assert (tmp_path / name).read_text() == src, name
     for p in (ROOT / "msds" / "generated").glob("*.py"):
         assert (tmp_path / p.name).read_bytes() == p.read_bytes(), p.name
 

@@ -404,6 +404,16 @@ def generate():
             "rotating_fit.py": _rotating_module(), "timoshenko_element.py": _timoshenko_module()}
 
 
+def differences(files, out):
+    """What ``--check`` reports: ``(stale, extra)``, the names of ``files`` (``{filename: source}``, as from
+    :func:`generate`) whose copy in the folder ``out`` is missing or differs, and the ``*.py`` files in ``out``
+    that are not generated."""
+    out = Path(out)
+    stale = [n for n, src in files.items() if not (out / n).exists() or (out / n).read_text() != src]
+    extra = sorted(p.name for p in out.glob("*.py") if p.name not in files)
+    return stale, extra
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(prog="python -m msds.symbolic.codegen", description=__doc__.splitlines()[0])
     parser.add_argument("--check", action="store_true", help="regenerate in memory and exit 1 on any difference")
@@ -411,8 +421,7 @@ def main(argv=None):
     ns = parser.parse_args(argv)
     files = generate()
     if ns.check:
-        stale = [n for n, src in files.items() if not (ns.out / n).exists() or (ns.out / n).read_text() != src]
-        extra = sorted(p.name for p in ns.out.glob("*.py") if p.name not in files)
+        stale, extra = differences(files, ns.out)
         for n in stale:
             print(f"stale: {ns.out / n}", file=sys.stderr)
         for n in extra:
