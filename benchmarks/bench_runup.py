@@ -4,10 +4,10 @@
 
 Prints, from one run (this machine is noisy: read medians and ratios, not single times):
 
-* the median time of the 125 + 1 run-ups at the Chebyshev points (the default solver: exponential
-  integrator, ``N_MODES`` Ritz modes), and the classical-RK4 reference solver on the same basis;
-* the opt-in banded integrator (``method="etd-bands"``, double and single precision), timed in the same
-  loop as the default (alternating, medians, the load average), its step count and speed ratio;
+* the median time of the 125 + 1 run-ups at the Chebyshev points (the uniform-step exponential
+  integrator, ``method="etd"``, ``N_MODES`` Ritz modes), and the classical-RK4 reference solver on the same basis;
+* the banded integrator (``method="etd-bands"``, the default; double and single precision), timed in the same
+  loop as the uniform one (alternating, medians, the load average), its step count and speed ratio;
 * their accuracy against a converged reference (every mode of the model, a 10x smaller step):
   lambda of the peak amplitude, the peak, and the largest envelope error relative to the peak (on each
   solver's own grid, and with the reference interpolated onto that grid, which leaves out the windows'
@@ -69,9 +69,9 @@ def main():
     rotor, ub = red.rotor, prob.unbalances(red.rotor)
     kw = dict(speed_end=1500.0, alpha=500.0, factors=f, disc="disc1")
     times, fast_times = [], {"double": [], "single": []}
-    for _ in range(ns.repeats):  # the default and the fast path alternate, so they see the same load
+    for _ in range(ns.repeats):  # the uniform and the banded march alternate, so they see the same load
         t0 = time.perf_counter()
-        res = runup(rotor, ub, reduced=red, **kw)
+        res = runup(rotor, ub, reduced=red, method="etd", **kw)
         times.append(time.perf_counter() - t0)
         fast = {}
         for prec in fast_times:
@@ -97,29 +97,29 @@ def main():
     fsteps = sum(b["n"] for b in speed_bands(red, speed_start=0.0, alpha=500.0, t_end=3.0, factors=f)[1])
     fmacs = macs + 2 * r * 2 * 2 + 2 * r * 2 + r * 2
     print(f"fast path (method='etd-bands', {fsteps} steps in {ETD_BANDS} speed bands, {fsteps / steps:.2f}x the "
-          f"default's; {fmacs * fsteps / 3.0:.3g} multiply-adds per sample per simulated second), load average "
+          f"uniform march's; {fmacs * fsteps / 3.0:.3g} multiply-adds per sample per simulated second), load average "
           f"{load[0]:.2f}:")
     for prec, ts in fast_times.items():
         tf = float(np.median(ts))
         g = g64 if prec == "double" else g32
         frate = fmacs * fsteps * len(X) / tf
         print(f"  {prec}: median {tf:.2f} s of {ns.repeats} ({', '.join(f'{x:.2f}' for x in ts)}), "
-              f"{tf / t_etd:.3f}x the default's time (default {', '.join(f'{x:.2f}' for x in times)}); "
+              f"{tf / t_etd:.3f}x the uniform march's time (uniform {', '.join(f'{x:.2f}' for x in times)}); "
               f"{frate / 1e9:.2f} G multiply-adds/s, {frate / g:.0%} of the GEMM rate")
     t0 = time.perf_counter()
     rk = runup(rotor, ub, reduced=red, method="rk4", **kw)
     t_rk4 = time.perf_counter() - t0
     print(f"reference solver (classical RK4, same basis, its stable step {rk.dt:.3g} s, {rk.t.size - 1} steps): "
-          f"{t_rk4:.2f} s, {t_rk4 / t_etd:.1f}x the default")
+          f"{t_rk4:.2f} s, {t_rk4 / t_etd:.1f}x the uniform march")
     # Converged reference: every mode of the model and a 10x smaller step.
     full = reduce(rotor, max_frequency=np.inf)
     t0 = time.perf_counter()
-    ref = runup(rotor, ub, reduced=full, dt=res.dt / 10, max_steps=10**7, **kw)
+    ref = runup(rotor, ub, reduced=full, method="etd", dt=res.dt / 10, max_steps=10**7, **kw)
     t_ref = time.perf_counter() - t0
     lam_ref, lam_rk = lambda_of(ref.peak_amplitude), lambda_of(rk.peak_amplitude)
     e0 = envelope(ref).amplitude
     print(f"converged reference ({full.basis.shape[1]} modes, dt/10; {t_ref:.0f} s): lambda {lam_ref:.4%}")
-    for name, x in (("default", res), ("RK4", rk), ("bands", fast["double"]), ("bands32", fast["single"])):
+    for name, x in (("uniform", res), ("RK4", rk), ("bands", fast["double"]), ("bands32", fast["single"])):
         lm = lambda_of(x.peak_amplitude)
         pk = x.peak_amplitude[-1] / ref.peak_amplitude[-1] - 1
         pks = np.abs(x.peak_amplitude / ref.peak_amplitude - 1).max()
@@ -136,8 +136,8 @@ def main():
               f"{ref.peak_speed[-1]:.2f} rad/s;")
         print(f"            largest envelope error over the 126 samples {own:.2e} of the peak (own grid), {common:.2e} "
               f"(reference on the same grid); trace {trace:.2e}")
-    # The time-step error alone: the fast path against RK4 (its stable step, 3.5x the default's steps) on one basis.
-    for name, x in (("default", res), ("bands", fast["double"])):
+    # The time-step error alone: the fast path against RK4 (its stable step, 3.5x the uniform march's steps) on one basis.
+    for name, x in (("uniform", res), ("bands", fast["double"])):
         rr = np.hypot(on_grid(rk.t, rk.x, x.t), on_grid(rk.t, rk.y, x.t))
         print(f"  {name} vs RK4 on the same basis: trace {np.abs(x.radius - rr).max() / rr.max():.2e} of the peak, "
               f"largest peak error {np.abs(x.peak_amplitude / rk.peak_amplitude - 1).max():.2e}")

@@ -41,7 +41,7 @@ import numpy as np
 from . import _validate as v
 from .presets import load_preset
 
-__all__ = ["CALIBRATED", "LAYOUT", "TARGET_PEAK", "TARGET_LAMBDA", "Calibration", "from_unit", "to_unit",
+__all__ = ["CALIBRATED", "LAYOUT", "TARGET_PEAK", "TARGET_LAMBDA", "MARCH", "Calibration", "from_unit", "to_unit",
            "screen", "steady_peak", "runup_peak", "lambda_at", "evaluate", "calibrate", "check", "write_register"]
 
 #: Layout parameters (sampled inside the feasible polytope, see :func:`from_unit`).
@@ -55,6 +55,12 @@ _LOG = {"intershaft_k", "amb_kd", "amb_sensor_gain", "amb_amplifier_gain", "amb_
 
 TARGET_PEAK = 580.0  #: rad/s, Sec. 4.2
 TARGET_LAMBDA = 0.05  #: Fig. 7, at a 90 % uncertain degree
+#: The run-up march of every calibration run-up (and so of :mod:`msds.identifiability`, which evaluates the
+#: calibration's candidates): the uniform-step exponential integrator the committed register was fitted with,
+#: named here so that the calibration and its record keep reproducing exactly whatever the package's default
+#: march (:data:`msds.solvers.runup.DEFAULT_METHOD`, today the same) becomes.
+MARCH = "etd"
+
 #: The Fig. 4 case: unbalanced discs, eccentricity (m), acceleration (rad/s^2), end speed (rad/s).
 FIG4 = {"unbalance": ("disc2", "disc3"), "eccentricity": 2e-5, "alpha": 500.0, "speed_end": 1500.0}
 
@@ -154,7 +160,8 @@ def _problem(p, degree, n_modes):
 
     return RotorProblem(response="runup", target="peak", degree=degree, unbalance=FIG4["unbalance"],
                         eccentricity=FIG4["eccentricity"], alpha=FIG4["alpha"], speed_end=FIG4["speed_end"],
-                        n_modes=N_MODES if n_modes is None else n_modes, overrides=tuple(sorted(p.items())))
+                        n_modes=N_MODES if n_modes is None else n_modes, overrides=tuple(sorted(p.items())),
+                        method=MARCH)
 
 
 def lambda_at(p, degree=0.9, *, n_modes=None, order=4):

@@ -138,7 +138,7 @@ def _guard_memory(ns, nbytes, what):
                                f"{ns.max_memory:g} GiB; make it smaller or raise --max-memory")
 
 
-def _runup_work(rotor, speed_start, speed_end, alpha, batch, n_modes=None, factors=None, method="etd"):
+def _runup_work(rotor, speed_start, speed_end, alpha, batch, n_modes=None, factors=None, method=None):
     """``(steps, bytes, t_end, dt)``: the run-up's time steps and memory, by the solver's own step rule.
 
     The grid comes from :func:`msds.solvers.runup.march_grid` for ``method`` on the same Ritz basis the
@@ -147,8 +147,9 @@ def _runup_work(rotor, speed_start, speed_end, alpha, batch, n_modes=None, facto
     trace every sample's trace.  A lower bound (:func:`~msds.solvers.runup.min_steps`) comes first, so that a
     hopeless request is refused before any eigen-solve.
     """
-    from .solvers.runup import N_MODES, march_grid, min_steps, reduce
+    from .solvers.runup import DEFAULT_METHOD, N_MODES, march_grid, min_steps, reduce
 
+    method = DEFAULT_METHOD if method is None else method
     t_end = (speed_end - speed_start) / alpha
     floor = min_steps(rotor, speed_start=speed_start, alpha=alpha, t_end=t_end, method=method)
     if floor > 10 * MAX_STEPS:
@@ -656,9 +657,12 @@ def _response_setup(ns):
 
 def _add_march_options(p):
     """--method and --precision of a run-up's time march (msds.solvers.runup.transient)."""
-    p.add_argument("--method", choices=("etd", "rk4", "etd-bands"), default="etd",
-                   help="time march: exponential RK4 on uniform steps (default), classical RK4 (the reference), or "
-                   "the opt-in etd-bands whose steps follow the speed (about 4x faster; its trace is a dense output)")
+    from .solvers.runup import DEFAULT_METHOD, METHODS
+
+    p.add_argument("--method", choices=METHODS, default=DEFAULT_METHOD,
+                   help=f"time march (default {DEFAULT_METHOD}): etd, exponential RK4 on uniform steps; rk4, "
+                   "classical RK4 (the reference); etd-bands, opt-in, exponential RK4 whose steps follow the speed "
+                   "(about 4x faster; its trace is a dense output)")
     p.add_argument("--precision", choices=("double", "single"), default="double",
                    help="arithmetic of the etd-bands march (single: only with --method etd-bands)")
 

@@ -266,8 +266,10 @@ def loosened_runup(problem, x=None, *, segments=30, loosening=True, opened="refu
         f_all = np.broadcast_to(problem.factors(x), (segments,) + deltas.shape)
     alpha, w0 = problem.alpha, problem.speed_start
     ub = problem.unbalances(rotor)
-    t_one, _ = problem.time()
-    dt = float(t_one[1] - t_one[0])  # the one-piece run-up's step, so that both resolve the trace alike
+    march = {"method": problem.method, "precision": problem.precision}
+    if problem.method != "etd-bands":  # the one-piece run-up's uniform step, so that both resolve the trace alike
+        t_one, _ = problem.time()
+        march["dt"] = float(t_one[1] - t_one[0])
     ratio = {d.name: model.shaft(d.shaft).speed_ratio for d in model.discs}
     state = None
     parts = []
@@ -276,8 +278,7 @@ def loosened_runup(problem, x=None, *, segments=30, loosening=True, opened="refu
         ref_phase = w0 * t0 + 0.5 * alpha * t0 * t0
         ub_k = tuple(replace(u, phase=u.phase + ratio[u.disc] * ref_phase) for u in ub)
         res = transient(rotor, ub_k, speed_start=edges[k], alpha=alpha, t_end=(edges[k + 1] - edges[k]) / alpha,
-                        factors=f_all[k], disc=problem.disc, reduced=red, dt=dt,
-                        initial_state=None if state is None else state)
+                        factors=f_all[k], disc=problem.disc, reduced=red, initial_state=state, **march)
         if progress is not None:
             progress((k + 1) / segments)
         parts.append((res.t + t0, res.speed, res.phase + ref_phase, res.x, res.y))

@@ -28,7 +28,7 @@ the perturbed ones), so a sample's response does not depend on its batch;
 ``cutoff=numpy.inf`` keeps every mode and is exact (a test checks it against
 ``scipy.integrate.solve_ivp``).
 
-*Time march.* By default (``method="etd"``) an exponential fourth-order
+*Time march.* By default (``method="etd"``, :data:`DEFAULT_METHOD`) an exponential fourth-order
 Runge-Kutta scheme (Krogstad 2005): the nominal linear part (stiffness with every
 sleeve factor 1, bearing damping) is integrated exactly through its matrix
 exponential and :math:`\varphi`-functions, and the forcing, the gyroscopic term
@@ -50,7 +50,7 @@ follows the accumulated phase instead of the top speed times the duration: on th
 run-up 0.29x the default's steps.  The trace between the steps is the quintic Hermite interpolant of the
 output disc's displacement, velocity and acceleration (:func:`_dense_output`), so the peak and the
 envelope are read on a grid about as fine as the default's.  ``precision="single"`` marches it in float32.
-The default method, step and basis are unchanged.
+The default method, step and basis are unchanged (see :data:`DEFAULT_METHOD` for why).
 
 *Envelope and peak.* The result is the time trace of the output disc.  Its
 peak (:attr:`RunUp.peak_speed`, :attr:`RunUp.peak_amplitude`) is the largest
@@ -83,10 +83,18 @@ ETD_STEPS_PER_PERIOD = 12
 #: The time-march methods of :func:`transient`.
 METHODS = ("etd", "rk4", "etd-bands")
 
+#: The default time march of :func:`transient` and of everything built on it (the interval problems, the
+#: command line): the exponential integrator on uniform steps.  ``"etd-bands"`` (steps that follow the speed,
+#: about 4x faster on the preset's interval run-up) is opt-in: in the convergence study in the step
+#: (benchmarks/march_convergence.py, on the book's benchmarks page) it meets 1e-3 in lambda and the envelope
+#: but its error in the step is about ten times this march's, and on a wide factor box (the stiffness itself
+#: uncertain, factors 0.14-1.86) stability sets both step counts and its advantage shrinks to about 0.8x.
+DEFAULT_METHOD = "etd"
+
 __all__ = ["N_MODES", "ETD_DEVIATION", "ETD_STEPS_PER_PERIOD", "ETD_BANDS", "ETD_BANDS_STEPS_PER_PERIOD",
-           "ETD_OUTPUT_PER_PERIOD", "METHODS", "RunUp", "Envelope", "ReducedRotor", "MarchGrid", "reduce",
-           "time_grid", "march_grid", "min_steps", "speed_bands", "stable_step", "etd_growth", "window_centres",
-           "runup", "transient", "envelope"]
+           "ETD_OUTPUT_PER_PERIOD", "METHODS", "DEFAULT_METHOD", "RunUp", "Envelope", "ReducedRotor", "MarchGrid",
+           "reduce", "time_grid", "march_grid", "min_steps", "speed_bands", "dense_times", "stable_step",
+           "etd_growth", "window_centres", "runup", "transient", "envelope"]
 
 
 @dataclass(frozen=True)
@@ -128,6 +136,19 @@ def reduce(rotor: AssembledRotor, *, max_frequency=np.inf, n_modes=None, static_
         the static deflections under unit forces at every bearing DOF (where the damping acts).
         The enlarged basis is re-orthogonalised by a Rayleigh-Ritz solve, so it stays
         mass-normalised with diagonal stiffness.
+
+    Notes
+    -----
+    Static vectors bring stiff Ritz vectors (up to about 1.8e5 rad/s on the preset with
+    ``static=("sleeves", "bearings")``) that the exponential marches' default steps keep stable but
+    do not resolve when they are excited (``benchmarks/static_vectors.py``).  On the preset at a constant
+    580 rad/s, 0.1 s from the projected steady state (discs 1 and 2, e = 1e-4 m, 12 modes plus these
+    vectors), the start of the run, where the projection excites them, sets the largest radius:
+    +0.75 % above the steady amplitude with ``"rk4"`` and with ``"etd-bands"`` at 40 steps per period,
+    +1.9 % with ``"etd"`` and +7.2 % with ``"etd-bands"`` at their default steps (its dense output
+    overshoots between the steps); the last 10 ms agree with the steady amplitude within 0.1 % for
+    all of them.  On the default 36-mode basis without static vectors every march is within 0.02 %.
+    With static vectors, check the step (``dt``, ``steps_per_period``) on the quantity you read.
     """
     for name in static:
         v.choice("static", name, ("sleeves", "bearings"))
@@ -245,7 +266,7 @@ class MarchGrid:
     dt_out: float | None = None
 
 
-def march_grid(red: ReducedRotor, *, speed_start, alpha, t_end, factors=None, method="etd", steps_per_period=None,
+def march_grid(red: ReducedRotor, *, speed_start, alpha, t_end, factors=None, method=DEFAULT_METHOD, steps_per_period=None,
                dt=None, n_bands=None):
     """The grid :func:`transient` marches on for ``method``: :func:`time_grid` for the uniform marches,
     :func:`speed_bands` and the dense output's point count for ``"etd-bands"``.  The command line's work estimate
@@ -258,14 +279,14 @@ def march_grid(red: ReducedRotor, *, speed_start, alpha, t_end, factors=None, me
         t, bands = speed_bands(red, speed_start=speed_start, alpha=alpha, t_end=t_end, factors=fb,
                                steps_per_period=steps_per_period, n_bands=n_bands)
         dt_out = 2 * np.pi / (w_max * ETD_OUTPUT_PER_PERIOD)
-        n_points = sum(b["n"] * max(1, int(np.ceil(b["h"] / dt_out - 1e-9))) for b in bands)  # see _dense_output
+        n_points = sum(b["n"] * _sub_steps(b, dt_out) for b in bands)  # see _dense_output
         return MarchGrid(t, bands, float(max(b["h"] for b in bands)), int(t.size - 1), int(n_points), float(dt_out))
     h, n_steps = time_grid(red, speed_start=speed_start, alpha=alpha, t_end=t_end, factors=fb, method=method,
                            steps_per_period=steps_per_period, dt=dt)
     return MarchGrid(np.linspace(0.0, t_end, n_steps + 1), None, float(h), int(n_steps), int(n_steps))
 
 
-def min_steps(rotor, *, speed_start, alpha, t_end, method="etd", steps_per_period=None):
+def min_steps(rotor, *, speed_start, alpha, t_end, method=DEFAULT_METHOD, steps_per_period=None):
     """A lower bound of :func:`march_grid`'s step count without a basis: the excitation's accumulated phase
     (largest speed ratio) times the method's steps per period, ``/ 2 pi``; for the uniform marches the phase
     at the top speed over the whole run.  Lets a caller refuse a hopeless run before any eigen-solve."""
@@ -721,11 +742,13 @@ def speed_bands(red: ReducedRotor, *, speed_start, alpha, t_end, factors=None, s
         n = int(np.ceil((tb - ta) * w_ref * spp / (2 * np.pi) - 1e-9))
         # The free map's instabilities come in narrow windows of the step (resonances of the explicit sleeve
         # term with the stiff modes) and at high speed: shorten the step by small increments.
-        for _ in range(60):
+        # A wide factor box (the stiffness itself uncertain, factors far from 1) needs several times the steps:
+        # after 20 small increments the step shrinks geometrically, as in time_grid.
+        for it in range(60):
             m = _etd_matrices_eig(red, (tb - ta) / n, w_lin)
             if _etd_growth_m(red, m, corner_low, (wa, wb), w_lin) <= 1 + 1e-9:
                 break
-            n = int(np.ceil(n * 1.03))
+            n = int(np.ceil(n * (1.03 if it < 20 else 1.25)))
         else:
             raise v.ParameterError("no stable step found for the exponential integrator (60 reductions)")
         h = (tb - ta) / n
@@ -820,10 +843,10 @@ def _dense_output(t, bands, pva, dt_out):
     step of band ``b``.  Returns the output times and the trace, ``(2, B, n_out + 1)``: x and y of each sample."""
     n1, _, B, _ = pva.shape
     P = pva.reshape(n1, 3, 2 * B)
-    mbs = [max(1, int(np.ceil(band["h"] / dt_out - 1e-9))) for band in bands]
+    mbs = [_sub_steps(band, dt_out) for band in bands]
     xy = np.empty((2, B, 1 + sum(band["n"] * mb for band, mb in zip(bands, mbs))))
     xy[:, :, 0] = pva[0, 0].T
-    ts, i = [t[:1]], 1
+    i = 1
     for band, mb in zip(bands, mbs):
         k0, n, h = band["k0"], band["n"], band["h"]
         th = np.arange(1, mb + 1) / mb
@@ -835,15 +858,31 @@ def _dense_output(t, bands, pva, dt_out):
         x = np.matmul(Hs, P[k0:k0 + n]) + np.matmul(He, P[k0 + 1:k0 + n + 1])  # (n, mb, 2B)
         xy[:, :, i:i + n * mb] = x.reshape(n * mb, B, 2).transpose(2, 1, 0)
         i += n * mb
+    return dense_times(t, bands, dt_out), xy
+
+
+def _sub_steps(band, dt_out):
+    """Output points per step of a band of :func:`speed_bands` in the dense output of spacing ``dt_out``."""
+    return max(1, int(np.ceil(band["h"] / dt_out - 1e-9)))
+
+
+def dense_times(t, bands, dt_out):
+    """The times of :func:`_dense_output`'s trace (``RunUp.t`` of ``method="etd-bands"``): ``m_b`` equal
+    sub-steps in each step of band ``b``, from the step times ``t`` and the bands of :func:`speed_bands`."""
+    ts = [t[:1]]
+    for band in bands:
+        k0, n = band["k0"], band["n"]
+        mb = _sub_steps(band, dt_out)
+        th = np.arange(1, mb + 1) / mb
         tt = t[k0:k0 + n, None] + (t[k0 + 1:k0 + n + 1] - t[k0:k0 + n])[:, None] * th[None, :]
         ts.append(tt.reshape(-1))
-    return np.concatenate(ts), xy
+    return np.concatenate(ts)
 
 
 def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0, t_end=None, speed_end=None,
               factors=None, disc=None, forcing="exact", initial="rest", steps_per_period=None, cutoff=1.5,
               n_modes=N_MODES, reduced=None, dt=None, static_correction=None, initial_state=None, progress=None,
-              max_steps=2_000_000, max_memory=2 * 2**30, method="etd", n_bands=None, precision="double"):
+              max_steps=2_000_000, max_memory=2 * 2**30, method=DEFAULT_METHOD, n_bands=None, precision="double"):
     r"""Integrate :math:`M\ddot q + (C + \omega_L(t) G_\Sigma)\dot q + K q = F(t)` for a batch of samples.
 
     Parameters
@@ -870,12 +909,13 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
     progress : callable, optional
         Called as ``progress(fraction)`` about 50 times during the march (0 < fraction <= 1).
     method : {"etd", "rk4", "etd-bands"}
-        ``"etd"`` (default): exponential fourth-order Runge-Kutta (Krogstad), the nominal linear part
-        exact, so damping and stiff modes do not limit the step.  ``"rk4"``: classical RK4 with a step
-        inside its stability region (:func:`stable_step`), the reference method.  ``"etd-bands"`` (opt-in,
-        faster): the same scheme with a step that follows the excitation frequency, constant in each of
+        ``"etd"`` (default, :data:`DEFAULT_METHOD`): exponential fourth-order Runge-Kutta (Krogstad), the
+        nominal linear part exact, so damping and stiff modes do not limit the step.  ``"rk4"``: classical RK4
+        with a step inside its stability region (:func:`stable_step`), the reference method.  ``"etd-bands"``
+        (opt-in, faster): the same scheme with a step that follows the excitation frequency, constant in each of
         ``n_bands`` speed bands, the gyroscopic term at each band's middle speed in the exact linear part
-        (:func:`speed_bands`); its result's ``t`` is nonuniform and ``dt`` is the largest step.
+        (:func:`speed_bands`); its result's ``t`` is non-uniform and ``dt`` is the largest step.  ``dt`` can be
+        set only for the uniform marches.
     n_bands : int, optional
         Speed bands of ``method="etd-bands"`` (default :data:`ETD_BANDS`); only with that method.
     precision : {"double", "single"}
@@ -930,7 +970,7 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
                                f"method={method!r}")
     if method == "etd-bands" and dt is not None:
         raise v.ParameterError(f"dt cannot be set with method='etd-bands' (its steps follow the speed; use "
-                               f"steps_per_period), got dt={dt!r}")
+                               f"steps_per_period, or method='etd' for uniform steps), got dt={dt!r}")
     if steps_per_period is not None:
         v.positive("steps_per_period", steps_per_period)
     if not (isinstance(cutoff, (int, float)) and cutoff > 0):  # numpy.inf allowed: keep every mode

@@ -35,7 +35,8 @@ from ..fe.assembly import sleeve_stiffness
 from ..fit import STIFFNESS_MODELS
 from ..presets.paper_rotor import paper_model, paper_stiffness
 from ..solvers.harmonic import steady_state, unbalance_set
-from ..solvers.runup import METHODS, N_MODES, envelope, reduce, runup, time_grid, window_centres
+from ..solvers.runup import (DEFAULT_METHOD, METHODS, N_MODES, dense_times, envelope, march_grid, reduce, runup,
+                             window_centres)
 from .intervals import uncertain, vertices
 
 __all__ = ["VARIABLES", "TARGETS", "RotorProblem", "runup_bands"]
@@ -101,7 +102,7 @@ class RotorProblem:
     target: str = "envelope"
     revolutions: float = 1.0
     n_modes: int = N_MODES
-    method: str = "etd"
+    method: str = DEFAULT_METHOD
     precision: str = "double"
     disc: str = None
     speed: float = 580.0
@@ -190,18 +191,14 @@ class RotorProblem:
                      method=self.method, precision=self.precision)
 
     def time(self):
-        """Time steps (s) and reference speeds (rad/s) of the run-ups, as :func:`run` computes them.
-
-        With ``method="etd-bands"`` the grid is the dense output's, which this reads from one nominal run."""
-        if self.method == "etd-bands":
-            res = self.run(np.zeros((1, self.r)))
-            return res.t, res.speed
+        """Time steps (s) and reference speeds (rad/s) of the run-ups, as :func:`run` computes them (for
+        ``method="etd-bands"`` the times of its dense output), from the march's own grid without a run."""
         red = self.reduced()
         t_end = (self.speed_end - self.speed_start) / self.alpha
         box = self.factors(vertices(self.r))
-        dt, n = time_grid(red, speed_start=self.speed_start, alpha=self.alpha, t_end=t_end, factors=box,
+        grid = march_grid(red, speed_start=self.speed_start, alpha=self.alpha, t_end=t_end, factors=box,
                           method=self.method)
-        t = np.linspace(0.0, t_end, n + 1)
+        t = grid.t if grid.bands is None else dense_times(grid.t, grid.bands, grid.dt_out)
         return t, self.speed_start + self.alpha * t
 
     def axis(self):

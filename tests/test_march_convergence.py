@@ -1,0 +1,55 @@
+"""The stored convergence study of the time marches (book/data/march_convergence.json, from
+``benchmarks/march_convergence.py``) has what the benchmarks page reads, and its step counts are this code's:
+recomputed from the marches' own grids (no march is run, so this is cheap).  A regression check of the stored
+file, not a validation: the validation is the study itself, against a ten times finer step."""
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from msds.solvers.runup import ETD_BANDS_STEPS_PER_PERIOD, ETD_STEPS_PER_PERIOD, march_grid
+from msds.uncertainty import RotorProblem, interval_points
+
+STORED = Path(__file__).resolve().parent.parent / "book" / "data" / "march_convergence.json"
+
+
+@pytest.fixture(scope="module")
+def study():
+    return json.loads(STORED.read_text())
+
+
+def _steps(prob, method, spp=None):
+    f = prob.factors(interval_points(prob.r))
+    return march_grid(prob.reduced(), speed_start=0.0, alpha=500.0, t_end=3.0, factors=f, method=method,
+                      steps_per_period=spp).n_steps
+
+
+def test_fields_the_page_reads(study):
+    assert study["schema"] == 1 and study["samples"] == 126 and study["degree"] == 0.9
+    rows = study["rows"]
+    for method, spp in (("etd", ETD_STEPS_PER_PERIOD), ("etd-bands", ETD_BANDS_STEPS_PER_PERIOD)):
+        mine = [r for r in rows if r["method"] == method]
+        assert len(mine) >= 3 and sum(r["default"] for r in mine) == 1
+        assert next(r for r in mine if r["default"])["steps_per_period"] == spp
+    ref = study["reference"]
+    for r in rows:
+        assert r["lambda_error"] == pytest.approx(r["lambda"] - ref["lambda"], abs=1e-15)
+        assert all(math.isfinite(r[k]) and r[k] >= 0 for k in ("envelope_error", "peak_error", "seconds"))
+    assert ref["steps"] >= 10 * next(r for r in rows if r["method"] == "etd" and r["default"])["steps"] - 1
+    wide = {r["method"]: r["steps"] for r in study["wide_box"]["rows"]}
+    assert set(wide) == {"etd", "etd-bands"} and study["wide_box"]["factor_range"][0] < 0.5
+
+
+def test_stored_steps_are_this_code_s(study):
+    prob = RotorProblem(response="runup", target="peak", degree=study["degree"])
+    for r in study["rows"]:
+        assert _steps(prob, r["method"], r["steps_per_period"]) == r["steps"], (r["method"], r["steps_per_period"])
+    wide = RotorProblem(response="runup", target="peak", degree=study["degree"], variables="stiffness")
+    f = wide.factors(interval_points(wide.r))
+    assert study["wide_box"]["factor_range"] == pytest.approx([f.min(), f.max()], rel=1e-12)
+    for r in study["wide_box"]["rows"]:  # the banded march found no stable step here before its search grew
+        assert _steps(wide, r["method"]) == r["steps"], r["method"]
+    assert np.isfinite(study["reference"]["lambda"])
