@@ -5,4 +5,7 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$ROOT/scripts/env.sh"
 cd "$ROOT"
 bash "$ROOT/scripts/browser.sh"
-exec "$VENV/bin/python" -m pytest "$@"
+# Two workers (pytest-xdist; the machine has two cores): the book build and its browser tests on one, the other
+# tests spread over both (tests/conftest.py groups what shares a session fixture).  MSDS_TEST_WORKERS=0 runs
+# everything in this one process.
+exec "$VENV/bin/python" -m pytest -n "${MSDS_TEST_WORKERS:-2}" --dist loadgroup "$@"

@@ -12,6 +12,26 @@ matplotlib.use("Agg")
 import pytest
 
 
+def pytest_collection_modifyitems(config, items):
+    """Keep the tests that share an expensive session fixture on one xdist worker (``--dist loadgroup``, as
+    scripts/test.sh runs the suite): the book is built once, for every test that reads it, and each notebook
+    is executed once, for every test of tests/test_notebooks.py.  Without xdist the marks do nothing."""
+    for item in items:
+        if "book_html" in getattr(item, "fixturenames", ()):
+            item.add_marker(pytest.mark.xdist_group("book"))
+        elif item.path.name == "test_notebooks.py":
+            item.add_marker(pytest.mark.xdist_group("notebooks"))
+
+
+def _say(line):
+    """A progress line on the terminal, also from an xdist worker (whose captured output nobody sees: its
+    standard error is the terminal's)."""
+    import sys
+
+    print(line, end="" if line.endswith("\n") else "\n", file=sys.__stderr__ if os.environ.get("PYTEST_XDIST_WORKER")
+          else sys.stdout, flush=True)
+
+
 @pytest.fixture(scope="session")
 def paper_model():
     from msds.presets.paper_rotor import paper_model as build
@@ -61,14 +81,14 @@ def book_html(request):
         return html
     env = {k: v for k, v in os.environ.items() if k not in ("MPLBACKEND", "MSDS_BOOK_EXECUTE")}
     with capture.global_and_fixture_disabled():
-        print("\nmsds: building the book once for this test session (bash scripts/book.sh) ...", flush=True)
+        _say("\nmsds: building the book once for this test session (bash scripts/book.sh) ...")
         proc = subprocess.Popen(["bash", str(root / "scripts" / "book.sh")], cwd=root, env=env,
                                 stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, bufsize=1)
         tail = []
         for line in proc.stdout:
             tail = (tail + [line])[-200:]
             if line.startswith("msds:"):  # the progress lines and where the book is
-                print(line, end="", flush=True)
+                _say(line)
         proc.wait()
     assert proc.returncode == 0, "".join(tail)[-6000:]
     return root / "_build" / "html"
