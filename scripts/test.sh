@@ -5,7 +5,8 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$ROOT/scripts/env.sh"
 cd "$ROOT"
 bash "$ROOT/scripts/browser.sh"
-# Two workers (pytest-xdist; the machine has two cores): the book build and its browser tests on one, the other
-# tests spread over both (tests/conftest.py groups what shares a session fixture).  MSDS_TEST_WORKERS=0 runs
-# everything in this one process.
-exec "$VENV/bin/python" -m pytest -n "${MSDS_TEST_WORKERS:-2}" --dist loadgroup "$@"
+# Two workers (pytest-xdist; the machine has two cores), a test file at a time on one worker: the book build and
+# its browser tests on one, each notebook executed once for the tests of test_notebooks.py, the other files
+# spread over both (a second file needing the book waits for the same build: tests/conftest.py).
+# MSDS_TEST_WORKERS=0 runs everything in this one process.
+exec "$VENV/bin/python" -m pytest -n "${MSDS_TEST_WORKERS:-2}" --dist loadfile "$@"

@@ -12,24 +12,13 @@ matplotlib.use("Agg")
 import pytest
 
 
-def pytest_collection_modifyitems(config, items):
-    """Keep the tests that share an expensive session fixture on one xdist worker (``--dist loadgroup``, as
-    scripts/test.sh runs the suite): the book is built once, for every test that reads it, and each notebook
-    is executed once, for every test of tests/test_notebooks.py.  Without xdist the marks do nothing."""
-    for item in items:
-        if "book_html" in getattr(item, "fixturenames", ()):
-            item.add_marker(pytest.mark.xdist_group("book"))
-        elif item.path.name == "test_notebooks.py":
-            item.add_marker(pytest.mark.xdist_group("notebooks"))
-
-
 def _say(line):
     """A progress line on the terminal, also from an xdist worker (whose captured output nobody sees: its
     standard error is the terminal's)."""
     import sys
 
-    print(line, end="" if line.endswith("\n") else "\n", file=sys.__stderr__ if os.environ.get("PYTEST_XDIST_WORKER")
-          else sys.stdout, flush=True)
+    out = sys.__stderr__ if os.environ.get("PYTEST_XDIST_WORKER") else sys.stdout
+    print(line, end="" if line.endswith("\n") else "\n", file=out, flush=True)
 
 
 @pytest.fixture(scope="session")
@@ -63,7 +52,6 @@ def book_html(request):
     ``bash scripts/book.sh`` (every notebook executed, warnings are errors) into ``_build/html``, with
     its per-notebook progress lines shown live, and says where the book is.
     """
-    import subprocess
     from pathlib import Path
 
     from browser import require
@@ -79,6 +67,36 @@ def book_html(request):
         if reporter:
             reporter.write_line(f"msds: checking the book already built at {html}")
         return html
+    html = root / "_build" / "html"
+    # Under pytest-xdist every worker that needs the book gets here: the first builds it, holding a lock, and
+    # the others wait for it and read the same build (one build per run, keyed by xdist's run id).
+    run_id = os.environ.get("PYTEST_XDIST_TESTRUNUID")
+    lock = None
+    if run_id:
+        import fcntl
+
+        (root / "_build").mkdir(exist_ok=True)
+        lock = (root / "_build" / ".book-build.lock").open("a+")
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        lock.seek(0)
+        if lock.read().strip() == run_id:
+            lock.close()
+            return html
+    try:
+        _build_book(root, capture)
+        if lock is not None:  # built: the waiting workers read it (after a failed build they try again)
+            lock.seek(0)
+            lock.truncate()
+            lock.write(run_id)
+    finally:
+        if lock is not None:
+            lock.close()  # releases the lock
+    return html
+
+
+def _build_book(root, capture):
+    import subprocess
+
     env = {k: v for k, v in os.environ.items() if k not in ("MPLBACKEND", "MSDS_BOOK_EXECUTE")}
     with capture.global_and_fixture_disabled():
         _say("\nmsds: building the book once for this test session (bash scripts/book.sh) ...")
@@ -91,4 +109,3 @@ def book_html(request):
                 _say(line)
         proc.wait()
     assert proc.returncode == 0, "".join(tail)[-6000:]
-    return root / "_build" / "html"
