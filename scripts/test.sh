@@ -9,4 +9,5 @@ bash "$ROOT/scripts/browser.sh"
 # its browser tests on one, each notebook executed once for the tests of test_notebooks.py, the other files
 # spread over both (a second file needing the book waits for the same build: tests/conftest.py).
 # MSDS_TEST_WORKERS=0 runs everything in this one process.
-exec "$VENV/bin/python" -m pytest -n "${MSDS_TEST_WORKERS:-2}" --dist loadfile "$@"
+# --no-loadscope-reorder keeps the collection order (the book's tests first) instead of the largest files first.
+exec "$VENV/bin/python" -m pytest -n "${MSDS_TEST_WORKERS:-2}" --dist loadfile --no-loadscope-reorder "$@"

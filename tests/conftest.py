@@ -12,6 +12,13 @@ matplotlib.use("Agg")
 import pytest
 
 
+def pytest_collection_modifyitems(config, items):
+    """The tests that read the built book first: under pytest-xdist (``--dist loadfile``, as scripts/test.sh
+    runs the suite) its build, the longest single piece of the suite, then starts at once on one worker while
+    the other files fill both; in one process the order does not matter."""
+    items.sort(key=lambda item: "book_html" not in getattr(item, "fixturenames", ()))  # stable within a file
+
+
 def _say(line):
     """A progress line on the terminal, also from an xdist worker (whose captured output nobody sees: its
     standard error is the terminal's)."""

@@ -231,3 +231,26 @@ def test_no_launch_button_while_the_repository_is_unknown(book_html):
         assert "launch-buttons" not in text, path
         for w in wrong:
             assert w not in text, (path, w)
+
+
+def test_the_figure_criterion_matches_the_build(book_html):
+    """In the executed notebooks of the book build (where their code is the current code), the cells with a PNG
+    output are exactly the cells the source criterion of tests/test_book_config.py calls figures."""
+    from test_book_config import FIGURE_NOTEBOOKS, _figure_cells, _notebook
+
+    built = book_html.parent / "jupyter_execute" / "notebooks"
+    checked = 0
+    for path in FIGURE_NOTEBOOKS:
+        ex = built / path.name
+        if not ex.is_file():
+            continue
+        src, exe = _notebook(path), _notebook(ex)
+        code = [c for c in src["cells"] if c["cell_type"] == "code"]
+        ran = [c for c in exe["cells"] if c["cell_type"] == "code"]
+        if ["".join(c["source"]) for c in code] != ["".join(c["source"]) for c in ran]:
+            continue  # built from other code
+        with_png = [c.get("id") for c in ran if any("image/png" in o.get("data", {}) for o in c.get("outputs", []))]
+        assert with_png == [c.get("id") for c in _figure_cells(src)], path.name
+        checked += 1
+    if not checked:  # an older build given by MSDS_BOOK_HTML; under CI the build is this run's
+        (pytest.fail if os.environ.get("CI") else pytest.skip)(f"no executed notebook of the current code in {built}")

@@ -114,7 +114,8 @@ def test_legible_width_of_a_figure():
 FIGURE_NOTEBOOKS = sorted((ROOT / "notebooks").glob("0[1-9]_*.ipynb"))
 #: A code cell shows a figure when it opens a matplotlib figure or builds an explorer (whose static picture
 #: is a PNG).  The notebooks are stored without outputs, so the criterion reads the source;
-#: test_the_figure_criterion_matches_the_last_build checks it against the executed notebooks of a build.
+#: test_book_browser.py::test_the_figure_criterion_matches_the_build checks it against the executed
+#: notebooks of the book build.
 FIGURE_CALL = re.compile(r"\bplt\.(?:subplots|figure|subplot_mosaic)\(|\w_explorer\(")
 NUMREF = re.compile(r"\{numref\}`(?:[^`<]*<)?([^`<>]+)>?`")
 
@@ -171,24 +172,3 @@ def test_figures_are_numbered():
     """Jupyter Book numbers figures (Sphinx numfig) unless the configuration turns it off."""
     config = yaml.safe_load((ROOT / "_config.yml").read_text())
     assert (config.get("sphinx", {}).get("config") or {}).get("numfig", True) is True
-
-
-def test_the_figure_criterion_matches_the_last_build():
-    """In the executed notebooks of the last book build (where their code is the current code), the cells
-    with a PNG output are exactly the cells the source criterion calls figures."""
-    built = ROOT / "_build" / "jupyter_execute" / "notebooks"
-    checked = 0
-    for path in FIGURE_NOTEBOOKS:
-        ex = built / path.name
-        if not ex.is_file():
-            continue
-        src, exe = _notebook(path), _notebook(ex)
-        code = [c for c in src["cells"] if c["cell_type"] == "code"]
-        ran = [c for c in exe["cells"] if c["cell_type"] == "code"]
-        if ["".join(c["source"]) for c in code] != ["".join(c["source"]) for c in ran]:
-            continue  # built from other code
-        with_png = [c.get("id") for c in ran if any("image/png" in o.get("data", {}) for o in c.get("outputs", []))]
-        assert with_png == [c.get("id") for c in _figure_cells(src)], path.name
-        checked += 1
-    if not checked:
-        pytest.skip("no current build in _build/jupyter_execute (bash scripts/book.sh)")

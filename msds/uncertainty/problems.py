@@ -235,8 +235,9 @@ def runup_bands(prob, *, order=4, targets=("envelope", "trace", "peak")):
     -------
     dict
         ``{"envelope", "trace", "peak"}`` -> :class:`~msds.uncertainty.IntervalResult`, plus
-        ``"speed"`` (window centres, rad/s) and ``"trace_speed"`` (time steps' speeds, rad/s) and
-        ``"nominal_run"`` (the nominal :class:`~msds.solvers.runup.RunUp`).
+        ``"speed"`` (window centres, rad/s), ``"trace_speed"`` (time steps' speeds, rad/s),
+        ``"nominal_run"`` (the nominal :class:`~msds.solvers.runup.RunUp`) and ``"problem"`` (``prob``, so that
+        a later study can tell whether it would repeat these run-ups).
     """
     from .analysis import interval_from_values, interval_points
 
@@ -247,4 +248,4 @@ def runup_bands(prob, *, order=4, targets=("envelope", "trace", "peak")):
     values = {"envelope": env.amplitude, "trace": res.x, "peak": res.peak_amplitude}
     out = {name: interval_from_values(values[name], prob.r, order=order, signed=(name == "trace")) for name in targets}
     last = replace(res, x=res.x[-1], y=res.y[-1], state=None)
-    return {**out, "speed": env.speed, "trace_speed": res.speed, "nominal_run": last}
+    return {**out, "speed": env.speed, "trace_speed": res.speed, "nominal_run": last, "problem": prob}
