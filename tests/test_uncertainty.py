@@ -224,3 +224,25 @@ def test_interval_from_values_is_interval_analysis_of_the_same_solves():
         assert a.lambda_peak == b.lambda_peak
     with pytest.raises(ValueError, match="values must have 126 rows"):
         interval_from_values(np.ones(125), 3)
+
+
+@pytest.mark.parametrize("r, n, out", [(1, 4, (7,)), (2, 3, (11,)), (3, 4, (300,)), (3, 2, (4, 6)), (4, 2, (5,)),
+                                       (6, 1, (3,))])
+def test_sum_factorised_scan_equals_the_point_by_point_scan(r, n, out):
+    """grid_bounds over scan_nodes^r gives the min and max of evaluating the surrogate at every scan point
+    (to rounding), whatever the memory budget splits it into (output blocks, grid slabs)."""
+    from msds.uncertainty.analysis import surrogate_bounds
+    from msds.uncertainty.chebyshev import scan_nodes, scan_points
+
+    rng = np.random.default_rng(r * 100 + n)
+    s = fit(rng.standard_normal((len(collocation_points(r, n + 1)),) + out), r, n, n + 1)
+    lo, hi = surrogate_bounds(s, scan_points(r, max_points=2000))
+    for budget in (2e6, 40.0):
+        glo, ghi = s.grid_bounds(scan_nodes(r, max_points=2000), max_numbers=budget)
+        assert glo.shape == hi.shape == out
+        np.testing.assert_allclose(glo, lo, rtol=0, atol=1e-13 * np.abs(lo).max())
+        np.testing.assert_allclose(ghi, hi, rtol=0, atol=1e-13 * np.abs(hi).max())
+    # A narrower box: the same for the scaled grid.
+    lo, hi = surrogate_bounds(s, 0.5 * scan_points(r, max_points=2000))
+    glo, ghi = s.grid_bounds(0.5 * scan_nodes(r, max_points=2000))
+    np.testing.assert_allclose([glo, ghi], [lo, hi], rtol=0, atol=1e-13 * np.abs(hi).max())

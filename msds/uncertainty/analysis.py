@@ -21,7 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import _validate as v
-from .chebyshev import collocation_points, fit, scan_points
+from .chebyshev import collocation_points, fit, scan_nodes, scan_points
 from .intervals import vertices
 from .sparse import fit_sparse, sparse_points
 
@@ -97,6 +97,15 @@ def surrogate_bounds(s, points, chunk=None):
         lo = a if lo is None else np.minimum(lo, a)
         hi = b if hi is None else np.maximum(hi, b)
     return lo, hi
+
+
+def _scan(s, r, max_points, scale=1.0):
+    """Min and max of surrogate ``s`` over ``scale`` times the scan grid of :func:`scan_points`: sum-factorised
+    for a tensor surrogate (:meth:`ChebyshevSurrogate.grid_bounds`, the same grid and numbers; point by point
+    the scan of a long time series cost more than its run-ups), point by point otherwise."""
+    if hasattr(s, "grid_bounds"):
+        return s.grid_bounds(scale * scan_nodes(r, max_points=max_points))
+    return surrogate_bounds(s, scale * scan_points(r, max_points=max_points))
 
 
 @dataclass(frozen=True)
@@ -227,7 +236,7 @@ def _analyse(Y, X, r, order, points, grid, level, bounds, scan_max_points, signe
         level = 2 if level is None else level
         s = fit_sparse(Yc, X, r, level)
         method = f"chebyshev sparse level={level}"
-    found = {"scan": surrogate_bounds(s, scan_points(r, max_points=scan_max_points))}
+    found = {"scan": _scan(s, r, scan_max_points)}
     if grid == "tensor":
         found["inclusion"] = s.inclusion_bounds()
     alternatives = {}
@@ -277,7 +286,7 @@ def narrower(result: IntervalResult, scale, *, scan_max_points=5000, signed=Fals
     if s is None:
         raise v.ParameterError("result has no surrogate (scanning and Monte Carlo results have none)")
     r = s.r if hasattr(s, "r") else s.d
-    lo, hi = surrogate_bounds(s, scale * scan_points(r, max_points=scan_max_points))
+    lo, hi = _scan(s, r, scan_max_points, scale)
     lo, hi = np.minimum(lo, result.nominal), np.maximum(hi, result.nominal)
     pw, pk = lambda_metrics(result.nominal, lo, hi, signed=signed)
     return IntervalResult(result.nominal, lo, hi, pw, float(np.max(pw)), pk, 0, result.method + f", sub-box {scale:g}",

@@ -28,7 +28,7 @@ from numpy.polynomial import chebyshev as npc
 from .. import _validate as v
 from .intervals import vertices
 
-__all__ = ["ChebyshevSurrogate", "collocation_points", "fit", "scan_points"]
+__all__ = ["ChebyshevSurrogate", "collocation_points", "fit", "scan_nodes", "scan_points"]
 
 
 def collocation_points(r, m):
@@ -68,6 +68,36 @@ class ChebyshevSurrogate:
         for i in range(1, self.r):
             res = np.einsum("nk,nk...->n...", T[i], res)
         return res
+
+    def grid_bounds(self, nodes, *, max_numbers=2e6):
+        r"""Min and max of the surrogate over the tensor grid ``nodes``^r (``nodes`` 1-D in [-1, 1]).
+
+        The same numbers as evaluating it at every grid point (:meth:`__call__` on :func:`scan_points`), by
+        sum factorisation: one axis contracted at a time with the Chebyshev-Vandermonde matrix of the nodes,
+        one slab of the grid (first variable fixed) and a block of outputs at a time, so the work is
+        :math:`O(p (n+1)^r + p^2 (n+1)^{r-1} + \ldots + p^r (n+1))` per output instead of
+        :math:`O(p^r (n+1)^r)`, and the memory at most ``max_numbers`` numbers.  Returns ``(lower, upper)``
+        of the output shape.
+        """
+        g = np.asarray(nodes, dtype=float).ravel()
+        T = npc.chebvander(g, self.order)  # (p, n+1)
+        p, r, k = g.size, self.r, self.order + 1
+        out_shape = self.output_shape
+        c = self.coefficients.reshape((k,) * r + (-1,))
+        n_out = c.shape[-1]
+        block = int(max(1, min(n_out, max_numbers // (p ** (r - 1) + k ** (r - 1)))))
+        rows = int(max(1, min(p, max_numbers // (block * (p ** (r - 1) + k ** (r - 1))))))  # grid slabs at once
+        lo, hi = np.full(n_out, np.inf), np.full(n_out, -np.inf)
+        for o in range(0, n_out, block):
+            A = np.tensordot(T, c[..., o:o + block], axes=([1], [0]))  # (p, k, ..., k, block)
+            for i in range(0, p, rows):  # slabs of the grid: the first variable at nodes i .. i + rows
+                B = A[i:i + rows]
+                for j in range(1, r):  # the axis after the j grid axes made so far; tensordot puts it first
+                    B = np.tensordot(T, B, axes=([1], [j]))
+                B = B.reshape(-1, B.shape[-1])
+                lo[o:o + block] = np.minimum(lo[o:o + block], B.min(axis=0))
+                hi[o:o + block] = np.maximum(hi[o:o + block], B.max(axis=0))
+        return lo.reshape(out_shape), hi.reshape(out_shape)
 
     def inclusion_bounds(self):
         """Chebyshev inclusion function: ``c_0 -/+ sum_{k != 0} |c_k|`` (every T_k in [-1, 1]).
@@ -115,10 +145,16 @@ def fit(values, r, n, m):
     return ChebyshevSurrogate(coef, int(n), int(m), int(r))
 
 
-def scan_points(r, *, per_dim=None, max_points=20000):
-    """Dense tensor grid of [-1, 1]^r including all vertices (for scanning a surrogate or a model)."""
+def scan_nodes(r, *, per_dim=None, max_points=20000):
+    """The 1-D nodes of :func:`scan_points`: ``per_dim`` (default the most with ``per_dim^r <= max_points``, at
+    least 2) equally spaced points of [-1, 1], both ends included."""
     if per_dim is None:
         per_dim = max(2, int(np.floor(max_points ** (1.0 / r))))
-    g = np.linspace(-1.0, 1.0, int(per_dim))
+    return np.linspace(-1.0, 1.0, int(per_dim))
+
+
+def scan_points(r, *, per_dim=None, max_points=20000):
+    """Dense tensor grid of [-1, 1]^r including all vertices (for scanning a surrogate or a model)."""
+    g = scan_nodes(r, per_dim=per_dim, max_points=max_points)
     pts = np.array(np.meshgrid(*[g] * r, indexing="ij")).reshape(r, -1).T
     return np.unique(np.vstack([pts, vertices(r)]), axis=0)
