@@ -119,8 +119,10 @@ def test_surrogate_indices_match_sampling_on_the_full_model():
 def test_surrogate_indices_of_the_runup_peak_match_sampling():
     """The run-up peak of disc 1 (to 600 rad/s, past the peak), 90 %: surrogate indices against 2560 full run-ups
     (n = 512).  Tolerance 0.03: measured on the calibrated preset, the order-4 surrogate is within 0.017 of
-    the n = 512 estimate and order 6 within 0.01, while n = 128 itself is 0.06 off (its sampling error)."""
-    prob = RotorProblem(response="runup", target="peak", degree=0.9, speed_end=600.0)
+    the n = 512 estimate and order 6 within 0.01, while n = 128 itself is 0.06 off (its sampling error).
+    Both sides march with etd-bands (the test is of the indices, not of the march; 3.4x faster here): its
+    differences are 0.018 and 0.015 against the uniform march's 0.017 and 0.014."""
+    prob = RotorProblem(response="runup", target="peak", degree=0.9, speed_end=600.0, method="etd-bands")
     s = sobol_indices(interval_analysis(prob, prob.r).surrogate)
     j = jansen_indices(prob, prob.r, 512, seed=0)
     np.testing.assert_allclose(s.first_order, j.first_order, atol=0.03)
