@@ -201,7 +201,8 @@ def time_grid(red: ReducedRotor, *, speed_start, alpha, t_end, factors=None, met
     fb = np.ones((1, len(rotor.sleeve_names))) if factors is None else np.atleast_2d(np.asarray(factors, float))
     w_top = speed_start + alpha * t_end
     w_max = max(w_top * max(rotor.speed_ratios.max(), 1.0), 1.0)
-    spp = (ETD_STEPS_PER_PERIOD if method == "etd" else 20) if steps_per_period is None else steps_per_period
+    v.choice("method", method, ("etd", "rk4"))  # the uniform marches; "etd-bands" has speed_bands
+    spp = _steps_per_period(method, steps_per_period)
     v.positive("steps_per_period", spp)
     if method == "rk4":
         # Stability at rest and at the top speed for the batch's extreme factors (the eigenvalues move
@@ -266,22 +267,20 @@ class MarchGrid:
     dt_out: float | None = None
 
 
-def march_grid(red: ReducedRotor, *, speed_start, alpha, t_end, factors=None, method=DEFAULT_METHOD, steps_per_period=None,
-               dt=None, n_bands=None):
+def march_grid(red: ReducedRotor, *, speed_start, alpha, t_end, factors=None, method=DEFAULT_METHOD,
+               steps_per_period=None, dt=None, n_bands=None):
     """The grid :func:`transient` marches on for ``method``: :func:`time_grid` for the uniform marches,
     :func:`speed_bands` and the dense output's point count for ``"etd-bands"``.  The command line's work estimate
     (steps and memory before a run) uses the same function, so the two cannot disagree."""
-    rotor = red.rotor
-    fb = np.ones((1, len(rotor.sleeve_names))) if factors is None else np.atleast_2d(np.asarray(factors, float))
     v.choice("method", method, METHODS)
     if method == "etd-bands":
-        w_max = max((speed_start + alpha * t_end) * max(rotor.speed_ratios.max(), 1.0), 1.0)
-        t, bands = speed_bands(red, speed_start=speed_start, alpha=alpha, t_end=t_end, factors=fb,
+        w_max = max((speed_start + alpha * t_end) * max(red.rotor.speed_ratios.max(), 1.0), 1.0)
+        t, bands = speed_bands(red, speed_start=speed_start, alpha=alpha, t_end=t_end, factors=factors,
                                steps_per_period=steps_per_period, n_bands=n_bands)
         dt_out = 2 * np.pi / (w_max * ETD_OUTPUT_PER_PERIOD)
         n_points = sum(b["n"] * _sub_steps(b, dt_out) for b in bands)  # see _dense_output
         return MarchGrid(t, bands, float(max(b["h"] for b in bands)), int(t.size - 1), int(n_points), float(dt_out))
-    h, n_steps = time_grid(red, speed_start=speed_start, alpha=alpha, t_end=t_end, factors=fb, method=method,
+    h, n_steps = time_grid(red, speed_start=speed_start, alpha=alpha, t_end=t_end, factors=factors, method=method,
                            steps_per_period=steps_per_period, dt=dt)
     return MarchGrid(np.linspace(0.0, t_end, n_steps + 1), None, float(h), int(n_steps), int(n_steps))
 
@@ -292,12 +291,19 @@ def min_steps(rotor, *, speed_start, alpha, t_end, method=DEFAULT_METHOD, steps_
     at the top speed over the whole run.  Lets a caller refuse a hopeless run before any eigen-solve."""
     ratio = max(float(np.max(rotor.speed_ratios)), 1.0)
     if method == "etd-bands":
-        spp = ETD_BANDS_STEPS_PER_PERIOD if steps_per_period is None else steps_per_period
         phase = ratio * (speed_start * t_end + 0.5 * alpha * t_end**2)
     else:
-        spp = (ETD_STEPS_PER_PERIOD if method == "etd" else 20) if steps_per_period is None else steps_per_period
         phase = max((speed_start + alpha * t_end) * ratio, 1.0) * t_end
+    spp = _steps_per_period(method, steps_per_period)
     return int(min(np.ceil(phase * spp / (2 * np.pi) - 1e-9), 10**18))
+
+
+def _steps_per_period(method, steps_per_period=None):
+    """Steps per period of the largest excitation frequency: ``steps_per_period`` if given, else the method's
+    default (:data:`ETD_STEPS_PER_PERIOD`, 20 for ``"rk4"``, :data:`ETD_BANDS_STEPS_PER_PERIOD`)."""
+    if steps_per_period is not None:
+        return steps_per_period
+    return {"etd": ETD_STEPS_PER_PERIOD, "rk4": 20, "etd-bands": ETD_BANDS_STEPS_PER_PERIOD}[method]
 
 
 def _rk4_growth(z):
@@ -722,7 +728,7 @@ def speed_bands(red: ReducedRotor, *, speed_start, alpha, t_end, factors=None, s
     """
     rotor = red.rotor
     fb = np.ones((1, len(rotor.sleeve_names))) if factors is None else np.atleast_2d(np.asarray(factors, float))
-    spp = ETD_BANDS_STEPS_PER_PERIOD if steps_per_period is None else steps_per_period
+    spp = _steps_per_period("etd-bands", steps_per_period)
     v.positive("steps_per_period", spp)
     n_bands = ETD_BANDS if n_bands is None else v.integer("n_bands", n_bands, 1)
     if alpha == 0:
