@@ -193,6 +193,8 @@ def test_solutions_are_hidden_until_opened(book_html):
         page = b.new_page(viewport={"width": 1280, "height": 800})
         for path in with_solutions:
             page.goto(f"{base}/{path.relative_to(book_html).as_posix()}", wait_until="load")
+            if page.query_selector(".math"):  # MathJax typesets after "load" and moves the page under a click
+                page.wait_for_function(MATHJAX_DONE, timeout=60000)
             solutions = page.query_selector_all("div.solution")
             for sol in solutions:
                 body = sol.query_selector(":scope > :not(.admonition-title)")
