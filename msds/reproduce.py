@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -97,17 +98,36 @@ def compute(quick=False, progress=None, cache=None):
     cache = os.environ.get("MSDS_CACHE_DIR") if cache is None else cache
     if cache:
         path = Path(cache) / f"reproduce-{_cache_key(quick)}.pkl"
-        if path.is_file():
-            with path.open("rb") as fh:
-                return pickle.load(fh)
-        d = _compute(quick, progress)
         path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_suffix(f".{os.getpid()}.tmp")
-        with tmp.open("wb") as fh:
-            pickle.dump(d, fh)
-        tmp.replace(path)  # atomic: a concurrent reader sees all or nothing
-        return d
+        # One computation per cache entry, also when several processes ask at once (the book's pages run
+        # in parallel, scripts/execute_book.py): the others wait on this lock, then read the file.
+        with _locked(path.with_suffix(".lock")):
+            if path.is_file():
+                with path.open("rb") as fh:
+                    return pickle.load(fh)
+            d = _compute(quick, progress)
+            tmp = path.with_suffix(f".{os.getpid()}.tmp")
+            with tmp.open("wb") as fh:
+                pickle.dump(d, fh)
+            tmp.replace(path)  # atomic: a reader that does not lock sees all or nothing
+            return d
     return _compute(quick, progress)
+
+
+@contextmanager
+def _locked(path):
+    """An exclusive advisory lock on ``path`` (POSIX ``flock``; where there is none, no lock)."""
+    try:
+        import fcntl
+    except ImportError:  # Windows: concurrent builds may compute twice, the atomic replace keeps files whole
+        yield
+        return
+    with open(path, "a") as fh:
+        fcntl.flock(fh, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(fh, fcntl.LOCK_UN)
 
 
 def _compute(quick, progress):

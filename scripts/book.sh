@@ -5,22 +5,40 @@
 #                                   last --cache build (Jupyter Book's cache, _build/.jupyter_cache);
 #                                   after a change to msds/ itself, build without --cache
 # Other arguments go to `jupyter-book build` (e.g. --builder singlehtml).
+# The notebooks are executed first, in parallel (scripts/execute_book.py; MSDS_BOOK_JOBS processes, default
+# one per core), into a Jupyter cache; the build then reads them from it (myst-nb's cache mode).
+# MSDS_BOOK_JOBS=0 skips that pass: myst-nb executes each page as Sphinx reads it, one at a time.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$ROOT/scripts/env.sh"
 cd "$ROOT"
 ARGS=()
+KEEP=""
 for a in "$@"; do
   case "$a" in
-    --cache) export MSDS_BOOK_EXECUTE=cache ;;
+    --cache) export MSDS_BOOK_EXECUTE=cache; KEEP=1 ;;
     *) ARGS+=("$a") ;;
   esac
 done
-"$VENV/bin/python" -m msds.symbolic.codegen --check
+# The generated code's check (about 15 s of SymPy) runs beside the notebooks' execution; its result is
+# waited for before the build.
+"$VENV/bin/python" -m msds.symbolic.codegen --check &
+CHECK=$!
 # The paper's studies (msds.reproduce.compute) are shared by notebooks 03-06 and the reproduction page:
 # computed once per build and kept under _build/, keyed by a digest of msds's source and presets.
 export MSDS_CACHE_DIR="${MSDS_CACHE_DIR:-$ROOT/_build/.msds-cache}"
-# -W: warnings are errors; execution is forced in _config.yml (book/_ext/execution.py reads MSDS_BOOK_EXECUTE).
+if [ "${MSDS_BOOK_JOBS:-}" != 0 ]; then
+  # A fresh cache of this build's own (every page executed), or, with --cache, the authors' cache kept.
+  CACHE="$ROOT/_build/.jupyter_cache-build"
+  [ -n "$KEEP" ] && CACHE="$ROOT/_build/.jupyter_cache"
+  MSDS_BOOK_T0="$(date +%s)"
+  export MSDS_BOOK_T0
+  "$VENV/bin/python" "$ROOT/scripts/execute_book.py" --cache-path "$CACHE" ${KEEP:+--keep}
+  export MSDS_BOOK_EXECUTE=cache MSDS_BOOK_CACHE_PATH="$CACHE"
+fi
+wait "$CHECK" || { echo "msds: msds/generated is not what msds.symbolic.codegen writes (see above)" >&2; exit 1; }
+# -W: warnings are errors.  Without the pre-pass (MSDS_BOOK_JOBS=0) execution is forced in _config.yml
+# (book/_ext/execution.py reads MSDS_BOOK_EXECUTE).
 "$VENV/bin/jupyter-book" build . --all --toc book/_toc.yml --config _config.yml -W --keep-going --quiet ${ARGS[@]+"${ARGS[@]}"}
 OUT="$ROOT/_build/html"
 for a in ${ARGS[@]+"${ARGS[@]}"}; do [ "$a" = singlehtml ] && OUT="$ROOT/_build/singlehtml"; done

@@ -172,3 +172,108 @@ def test_figures_are_numbered():
     """Jupyter Book numbers figures (Sphinx numfig) unless the configuration turns it off."""
     config = yaml.safe_load((ROOT / "_config.yml").read_text())
     assert (config.get("sphinx", {}).get("config") or {}).get("numfig", True) is True
+
+
+MYST_PAGE = """---
+jupytext:
+  text_representation:
+    extension: .md
+    format_name: myst
+kernelspec:
+  display_name: Python 3
+  language: python
+  name: python3
+---
+# A MyST page
+
+```{code-cell} python
+print(6 * 7)
+```
+"""
+
+
+def _prepass_book(tmp_path, failing=False):
+    """A two-page book (a notebook and a MyST Markdown page) for scripts/execute_book.py."""
+    src = tmp_path / "src"
+    (src / "notebooks").mkdir(parents=True, exist_ok=True)
+    project = yaml.safe_load((ROOT / "_config.yml").read_text())
+    ext = str(ROOT / "book" / "_ext")
+    config = {"title": "mini", "author": "test", "only_build_toc_files": True,
+              "execute": {"execute_notebooks": "force"}, "html": {"use_repository_button": False},
+              "repository": dict(project["repository"], url=""), "launch_buttons": project["launch_buttons"],
+              "sphinx": {"local_extensions": {"launch": ext, "offline_assets": ext, "execution": ext}}}
+    (src / "_config.yml").write_text(yaml.safe_dump(config))
+    (src / "_toc.yml").write_text("format: jb-book\nroot: intro\nchapters:\n  - file: notebooks/page\n"
+                                  "  - file: notebooks/myst\n")
+    (src / "intro.md").write_text("# Intro\n")
+    nb = json.loads(json.dumps(NOTEBOOK))
+    if failing:
+        nb["cells"][1]["source"] = ["raise RuntimeError('a page that fails')"]
+    (src / "notebooks" / "page.ipynb").write_text(json.dumps(nb))
+    (src / "notebooks" / "myst.md").write_text(MYST_PAGE)
+    return src
+
+
+def _prepass(src, cache, *extra):
+    base = {k: v for k, v in os.environ.items() if k not in ("MPLBACKEND", "MSDS_BOOK_EXECUTE", "MSDS_CACHE_DIR")}
+    return subprocess.run([sys.executable, str(ROOT / "scripts" / "execute_book.py"), "--root", str(src),
+                           "--toc", str(src / "_toc.yml"), "--cache-path", str(cache), *extra],
+                          capture_output=True, text=True, env=base)
+
+
+def test_the_parallel_prepass_executes_every_page_once_for_the_build(tmp_path):
+    """scripts/execute_book.py executes both kinds of notebook page on two processes into a Jupyter cache; the
+    build in cache mode on it executes nothing again and shows the pages' outputs."""
+    import time
+
+    src = _prepass_book(tmp_path)
+    cache = tmp_path / "cache"
+    t0 = int(time.time())
+    r = _prepass(src, cache, "--jobs", "2")
+    assert r.returncode == 0, r.stderr
+    assert "executing 2 of 2 notebook pages on 2 processes" in r.stderr, r.stderr
+    assert re.search(r"notebooks/page executed in \d+\.\d s", r.stderr) and "notebooks/myst executed in" in r.stderr
+    times = json.loads((src / "_build" / ".page-times.json").read_text())
+    assert set(times) == {"notebooks/page", "notebooks/myst"}
+    jb = Path(sys.executable).parent / "jupyter-book"
+    base = {k: v for k, v in os.environ.items() if k not in ("MPLBACKEND", "MSDS_BOOK_EXECUTE")}
+    env = dict(base, MSDS_BOOK_EXECUTE="cache", MSDS_BOOK_CACHE_PATH=str(cache), MSDS_BOOK_T0=str(t0))
+    b = subprocess.run([str(jb), "build", str(src), "-W", "--quiet"], capture_output=True, text=True, env=env)
+    assert b.returncode == 0, (b.stdout + b.stderr)[-3000:]
+    for page in ("page", "myst"):
+        assert re.search(rf"notebooks/{page} executed in the parallel pre-pass in \d+\.\d s", b.stderr), b.stderr
+    assert re.search(r"2 notebook pages read in \d+ s \(2 executed in the parallel pre-pass", b.stderr), b.stderr
+    html = (src / "_build" / "html" / "notebooks")
+    assert re.search(r"<pre><span></span>42\s*</pre>", (html / "myst.html").read_text())
+    assert re.search(r"<pre><span></span>2\s*</pre>", (html / "page.html").read_text())
+    # Unchanged pages with --keep: nothing to execute; without it, everything again.
+    r = _prepass(src, cache, "--keep")
+    assert r.returncode == 0 and "2 notebook pages, all current in the cache" in r.stderr, r.stderr
+    r = _prepass(src, cache, "--jobs", "1")
+    assert r.returncode == 0 and "executing 2 of 2 notebook pages on 1 processes" in r.stderr, r.stderr
+
+
+def test_a_failing_page_stops_the_prepass_with_its_traceback(tmp_path):
+    r = _prepass(_prepass_book(tmp_path, failing=True), tmp_path / "cache", "--jobs", "2")
+    assert r.returncode == 1
+    assert "notebooks/page FAILED" in r.stderr and "a page that fails" in r.stderr, r.stderr
+    assert "1 page(s) failed: notebooks/page" in r.stderr
+    r = _prepass(_prepass_book(tmp_path / "b"), tmp_path / "cache2", "--jobs", "0")
+    assert r.returncode == 2 and "--jobs must be >= 1, got 0" in r.stderr
+
+
+def test_the_prepass_runs_the_readers_of_the_shared_reproduction_last():
+    sys.path.insert(0, str(ROOT / "scripts"))
+    try:
+        import execute_book
+    finally:
+        sys.path.pop(0)
+    pages = execute_book.notebook_pages()
+    order = [d for d, _ in execute_book.schedule(pages, {"notebooks/09_beyond_the_paper": 50.0,
+                                                          "notebooks/04_interval_transients": 80.0})]
+    assert sorted(order) == sorted(d for d, _ in pages)
+    readers = [d for d, p in pages if execute_book.SHARED in p.read_text()]
+    assert "notebooks/04_interval_transients" in readers and "book/intro" in readers
+    assert order[0] == "notebooks/09_beyond_the_paper"  # the longest of those that do not read it
+    assert order[len(order) - len(readers)] == "notebooks/04_interval_transients"  # the longest reader first
+    assert set(order[len(order) - len(readers):]) == set(readers)

@@ -7,7 +7,8 @@ event to its ``doctree-read`` event (parsing includes the execution) and prints,
 
     msds: [3/9] notebooks/03_stiffness_verification executed in 41.2 s
 
-or ``reused from the cache`` when ``execute_notebooks: cache`` found it unchanged.  It writes to
+or ``reused from the cache`` when ``execute_notebooks: cache`` found it unchanged, or ``executed in the
+parallel pre-pass in 41.2 s`` when ``scripts/execute_book.py`` executed it for this build (see below).  It writes to
 stderr directly rather than through Sphinx's logger, so ``--quiet`` does not hide it and ``-W`` does
 not turn it into an error.
 
@@ -17,6 +18,11 @@ Jupyter Book's ``cache`` mode for authors: a notebook is executed only when its 
 since the last build (``_build/.jupyter_cache``); otherwise its stored outputs are reused.  The cache
 keys on the notebook's code, not on the ``msds`` package, so after a change to ``msds/`` rebuild
 without ``--cache``.
+
+``bash scripts/book.sh`` executes the pages before the build, in parallel (``scripts/execute_book.py``),
+into a Jupyter cache, and then builds in ``cache`` mode on it: ``MSDS_BOOK_CACHE_PATH`` names that cache
+(``nb_execution_cache_path``) and ``MSDS_BOOK_T0`` (seconds since the epoch) the start of the build, so that
+a page cached after it is reported as executed for this build rather than reused.
 """
 
 import os
@@ -51,6 +57,9 @@ def _mode_from_environment(app, config):
     if mode not in MODES:
         raise ValueError(f"MSDS_BOOK_EXECUTE={mode!r}: must be one of {', '.join(MODES)}")
     config.nb_execution_mode = mode
+    path = os.environ.get("MSDS_BOOK_CACHE_PATH", "").strip()
+    if path:
+        config.nb_execution_cache_path = path
 
 
 def _before_read(app, env, docnames):
@@ -76,6 +85,8 @@ def _doctree_read(app, doctree):
     elapsed = time.monotonic() - t_mono
     state["done"].append((elapsed, docname))
     how = _how(app.env, docname, t_wall, elapsed)
+    if how.startswith("executed in the parallel pre-pass"):
+        state.setdefault("prepass", []).append(float(how.rsplit(" ", 2)[-2]))
     _say(f"[{len(state['done'])}/{len(state['todo'])}] {docname} {how}")
 
 
@@ -89,6 +100,9 @@ def _how(env, docname, t_wall, elapsed):
     if not data.get("succeeded", True):
         return f"FAILED after {elapsed:.1f} s ({data.get('error')})"
     if method == "cache" and data.get("mtime") is not None and data["mtime"] < t_wall:
+        t0 = os.environ.get("MSDS_BOOK_T0", "").strip()
+        if t0 and data["mtime"] >= float(t0) and data.get("runtime") is not None:
+            return f"executed in the parallel pre-pass in {data['runtime']:.1f} s"
         return f"reused from the cache ({elapsed:.1f} s)"
     return f"executed in {elapsed:.1f} s"
 
@@ -99,6 +113,11 @@ def _finished(app, exception):
         return
     total = sum(t for t, _ in state["done"])
     slowest = max(state["done"])
+    pre = state.get("prepass", [])
+    if pre:
+        _say(f"{len(state['done'])} notebook pages read in {total:.0f} s ({len(pre)} executed in the parallel "
+             f"pre-pass, {sum(pre):.0f} s of execution); whole build {time.monotonic() - state['t0']:.0f} s")
+        return
     _say(f"{len(state['done'])} notebook pages in {total:.0f} s (slowest: {slowest[1]}, {slowest[0]:.0f} s); "
          f"whole build {time.monotonic() - state['t0']:.0f} s")
 
