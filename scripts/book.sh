@@ -14,6 +14,7 @@ source "$ROOT/scripts/env.sh"
 cd "$ROOT"
 ARGS=()
 KEEP=""
+CACHE=""
 for a in "$@"; do
   case "$a" in
     --cache) export MSDS_BOOK_EXECUTE=cache; KEEP=1 ;;
@@ -40,6 +41,9 @@ wait "$CHECK" || { echo "msds: msds/generated is not what msds.symbolic.codegen 
 # -W: warnings are errors.  Without the pre-pass (MSDS_BOOK_JOBS=0) execution is forced in _config.yml
 # (book/_ext/execution.py reads MSDS_BOOK_EXECUTE).
 "$VENV/bin/jupyter-book" build . --all --toc book/_toc.yml --config _config.yml -W --keep-going --quiet ${ARGS[@]+"${ARGS[@]}"}
+if [ -n "${CACHE:-}" ]; then  # the executed notebooks, with their outputs (see scripts/execute_book.py)
+  "$VENV/bin/python" "$ROOT/scripts/execute_book.py" --cache-path "$CACHE" --write-executed "$ROOT/_build/jupyter_execute"
+fi
 OUT="$ROOT/_build/html"
 for a in ${ARGS[@]+"${ARGS[@]}"}; do [ "$a" = singlehtml ] && OUT="$ROOT/_build/singlehtml"; done
 echo "msds: the book is at $OUT/index.html"

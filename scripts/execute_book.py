@@ -21,6 +21,10 @@ mention ``msds.reproduce`` come next and those that do last, each group longest 
 previous run (``_build/.page-times.json`` under the root; table-of-contents order the first time).  The order changes the
 build's duration only: the lock in ``compute`` keeps the results right whatever the order.
 
+myst-nb's cache mode writes the notebooks it reads from a cache into ``_build/jupyter_execute`` without their
+outputs (myst-nb 1.4 writes the notebook it parsed, not the one it merged the outputs into), so after the build
+``--write-executed DIR`` writes every page's executed notebook, from the cache, to ``DIR/<page>.ipynb``.
+
 A page that fails stops the build: its traceback is printed and the exit status is 1 (after the pages
 already running finish).
 """
@@ -123,6 +127,17 @@ def _shared_reproduction():
     return time.perf_counter() - t0
 
 
+def write_executed(cache, pages, out_dir):
+    """Each page's notebook with its cached outputs (as myst-nb merges them) to ``out_dir/<docname>.ipynb``."""
+    import nbformat
+
+    for doc, path in pages:
+        _, nb = cache.merge_match_into_notebook(read_page(path))
+        target = Path(out_dir) / f"{doc}.ipynb"
+        target.parent.mkdir(parents=True, exist_ok=True)
+        target.write_text(nbformat.writes(nb), encoding="utf-8")
+
+
 def schedule(pages, times):
     """Pages that do not read the shared reproduction first, then those that do; each longest first."""
     def key(page):
@@ -141,6 +156,8 @@ def main(argv=None):
     ap.add_argument("--jobs", type=int, default=int(os.environ.get("MSDS_BOOK_JOBS") or os.cpu_count() or 1))
     ap.add_argument("--keep", action="store_true", help="keep the cache: execute only pages whose code changed")
     ap.add_argument("--timeout", type=int, default=900, help="seconds per cell (as _config.yml's execute.timeout)")
+    ap.add_argument("--write-executed", type=Path, metavar="DIR",
+                    help="only write the cached executed notebooks to DIR/<page>.ipynb (after the build)")
     a = ap.parse_args(argv)
     if a.jobs < 1:
         print(f"msds: --jobs must be >= 1, got {a.jobs}", file=sys.stderr)
@@ -149,10 +166,17 @@ def main(argv=None):
     from jupyter_cache.base import CacheBundleIn
     import nbformat
 
+    pages = notebook_pages(a.root, a.toc)
+    if a.write_executed is not None:
+        try:
+            write_executed(get_cache(str(a.cache_path)), pages, a.write_executed)
+        except KeyError as exc:
+            print(f"msds: --write-executed: a page is not in the cache {a.cache_path} ({exc})", file=sys.stderr)
+            return 1
+        return 0
     if not a.keep and a.cache_path.exists():
         shutil.rmtree(a.cache_path)
     cache = get_cache(str(a.cache_path))
-    pages = notebook_pages(a.root, a.toc)
     times_file = a.root / "_build" / ".page-times.json"
     todo = []
     for doc, path in pages:

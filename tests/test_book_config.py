@@ -246,6 +246,14 @@ def test_the_parallel_prepass_executes_every_page_once_for_the_build(tmp_path):
     html = (src / "_build" / "html" / "notebooks")
     assert re.search(r"<pre><span></span>42\s*</pre>", (html / "myst.html").read_text())
     assert re.search(r"<pre><span></span>2\s*</pre>", (html / "page.html").read_text())
+    # The executed notebooks with their outputs beside the HTML (myst-nb's cache mode writes them without).
+    r = _prepass(src, cache, "--write-executed", str(src / "_build" / "jupyter_execute"))
+    assert r.returncode == 0, r.stderr
+    for page, text in (("page", "2"), ("myst", "42")):
+        nb = json.loads((src / "_build" / "jupyter_execute" / "notebooks" / f"{page}.ipynb").read_text())
+        outs = [o for c in nb["cells"] if c["cell_type"] == "code" for o in c["outputs"]]
+        assert any(text in "".join(o.get("text", "")) + "".join(o.get("data", {}).get("text/plain", ""))
+                   for o in outs), (page, outs)
     # Unchanged pages with --keep: nothing to execute; without it, everything again.
     r = _prepass(src, cache, "--keep")
     assert r.returncode == 0 and "2 notebook pages, all current in the cache" in r.stderr, r.stderr
