@@ -2,8 +2,8 @@
 # Build the book: set up .venv if needed, execute every notebook, write HTML to _build/html.
 #   bash scripts/book.sh            every notebook executed (as CI does), one progress line each
 #   bash scripts/book.sh --cache    for authors: re-execute only notebooks whose code changed since the
-#                                   last --cache build (Jupyter Book's cache, _build/.jupyter_cache);
-#                                   after a change to msds/ itself, build without --cache
+#                                   last --cache build (Jupyter Book's cache, _build/.jupyter_cache),
+#                                   or every notebook after a change to msds/ or book/data
 # Other arguments go to `jupyter-book build` (e.g. --builder singlehtml).
 # The notebooks are executed first, in parallel (scripts/execute_book.py; MSDS_BOOK_JOBS processes, default
 # one per core), into a Jupyter cache; the build then reads them from it (myst-nb's cache mode).

@@ -12,7 +12,9 @@ cache and finds every page there, so nothing is executed twice.
 
 Without ``--keep`` the cache is emptied first: every page is executed, as CI requires (``bash
 scripts/book.sh``).  With ``--keep`` (``bash scripts/book.sh --cache``, for authors) a page whose code is
-unchanged since it was cached is not executed again.
+unchanged since it was cached is not executed again, as long as what every page reads is unchanged too: the
+package (``msds/``: its code, presets and data) and the book's stored data (``book/data``).  Their digest is
+kept beside the cache (``msds-inputs.sha256``); when it differs, every page is executed again.
 
 Order.  The pages that read the paper's shared reproduction (``msds.reproduce.compute``, kept in
 ``MSDS_CACHE_DIR`` for the build) would otherwise compute it at once on both processes, or one would wait
@@ -127,6 +129,24 @@ def _shared_reproduction():
     return time.perf_counter() - t0
 
 
+#: What every page reads besides its own code (folders under the root, and the file suffixes that count).
+INPUTS = (("msds", (".py", ".toml", ".json")), ("book/data", (".json", ".csv", ".toml")))
+
+
+def inputs_digest(root):
+    """A digest of the files every page reads besides its own code (:data:`INPUTS` under ``root``)."""
+    import hashlib
+
+    h = hashlib.sha256()
+    for folder, suffixes in INPUTS:
+        base = Path(root) / folder
+        for f in sorted(base.rglob("*")) if base.is_dir() else []:
+            if f.suffix in suffixes and f.is_file() and "__pycache__" not in f.parts:
+                h.update(str(f.relative_to(root)).encode())
+                h.update(f.read_bytes())
+    return h.hexdigest()
+
+
 def write_executed(cache, pages, out_dir):
     """Each page's notebook with its cached outputs (as myst-nb merges them) to ``out_dir/<docname>.ipynb``."""
     import nbformat
@@ -174,9 +194,16 @@ def main(argv=None):
             print(f"msds: --write-executed: a page is not in the cache {a.cache_path} ({exc})", file=sys.stderr)
             return 1
         return 0
+    stamp, digest = a.cache_path / "msds-inputs.sha256", inputs_digest(a.root)
+    if a.keep and a.cache_path.exists() and (not stamp.is_file() or stamp.read_text().strip() != digest):
+        _say("msds/ or book/data changed since the cache was written: every page is executed again")
+        a.keep = False
     if not a.keep and a.cache_path.exists():
         shutil.rmtree(a.cache_path)
+    a.cache_path.mkdir(parents=True, exist_ok=True)
     cache = get_cache(str(a.cache_path))
+    # Written before the pages run: a page that fails stays out of the cache, the others stay valid.
+    stamp.write_text(digest + "\n")
     times_file = a.root / "_build" / ".page-times.json"
     todo = []
     for doc, path in pages:

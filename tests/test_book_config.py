@@ -257,6 +257,18 @@ def test_the_parallel_prepass_executes_every_page_once_for_the_build(tmp_path):
     # Unchanged pages with --keep: nothing to execute; without it, everything again.
     r = _prepass(src, cache, "--keep")
     assert r.returncode == 0 and "2 notebook pages, all current in the cache" in r.stderr, r.stderr
+    (src / "notebooks" / "page.ipynb").write_text(json.dumps(dict(NOTEBOOK, cells=NOTEBOOK["cells"] + [
+        {"cell_type": "code", "execution_count": None, "metadata": {}, "outputs": [], "source": ["3"]}])))
+    r = _prepass(src, cache, "--keep")
+    assert r.returncode == 0 and "executing 1 of 2 notebook pages" in r.stderr, r.stderr  # only the changed one
+    # A change to what every page reads (the package, book/data) executes every page again.
+    (src / "book" / "data").mkdir(parents=True)
+    (src / "book" / "data" / "numbers.json").write_text("[1]")
+    r = _prepass(src, cache, "--keep")
+    assert r.returncode == 0 and "changed since the cache was written" in r.stderr, r.stderr
+    assert "executing 2 of 2 notebook pages" in r.stderr
+    r = _prepass(src, cache, "--keep")
+    assert "2 notebook pages, all current in the cache" in r.stderr, r.stderr
     r = _prepass(src, cache, "--jobs", "1")
     assert r.returncode == 0 and "executing 2 of 2 notebook pages on 1 processes" in r.stderr, r.stderr
 

@@ -16,8 +16,8 @@ The execution mode is ``force`` (``_config.yml``: every build executes every not
 ``MSDS_BOOK_EXECUTE=cache`` (what ``bash scripts/book.sh --cache`` sets) switches one build to
 Jupyter Book's ``cache`` mode for authors: a notebook is executed only when its code cells changed
 since the last build (``_build/.jupyter_cache``); otherwise its stored outputs are reused.  The cache
-keys on the notebook's code, not on the ``msds`` package, so after a change to ``msds/`` rebuild
-without ``--cache``.
+keys on the notebook's code; ``scripts/execute_book.py`` (below) empties it when the ``msds`` package or
+``book/data`` changed.  Used alone (``MSDS_BOOK_JOBS=0``), this mode does not see such changes.
 
 ``bash scripts/book.sh`` executes the pages before the build, in parallel (``scripts/execute_book.py``),
 into a Jupyter cache, and then builds in ``cache`` mode on it: ``MSDS_BOOK_CACHE_PATH`` names that cache
