@@ -1,0 +1,102 @@
+"""A smaller Ritz basis with static correction vectors: is it converged in lambda?  The interval run-up of Fig. 5-7.
+
+    OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/basis_static.py [--out book/data/basis_static.json]
+
+The run-up's cost grows with the square of the basis size (benchmarks page), and ``N_MODES`` modes are needed for
+lambda of the peak within 1e-3 of every mode of the model.  Static correction vectors (``msds.solvers.runup.reduce``:
+``static=("sleeves",)``, the first-order change of the displacements with each fit's stiffness, and
+``static_discs``, the static deflections under the unbalance forces and at the output disc) carry the quasi-static
+part of the truncated modes, so a few of them might replace many modes.  For fewer modes with and without those
+vectors, on the calibrated preset's interval run-up at a 90 % uncertain degree (the three fits, Chebyshev order 4:
+125 + 1 run-ups, 0-1500 rad/s at 500 rad/s^2, the default march):
+
+* the basis size (modes plus vectors) and its highest Ritz frequency;
+* lambda of the peak amplitude and its error against the basis of every mode of the model (the same march and
+  step, so only the basis differs);
+* the nominal peak's error and the largest peak error over the 126 samples; the step count and one wall time.
+
+Writes the table as JSON (with the machine, the date and the load) and prints it.
+"""
+
+import argparse
+import datetime
+import json
+import os
+import platform
+import sys
+import time
+from pathlib import Path
+
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from bench_runup import lambda_of  # noqa: E402
+
+from msds.solvers.runup import DEFAULT_METHOD, N_MODES, reduce, runup  # noqa: E402
+from msds.uncertainty import RotorProblem, interval_points  # noqa: E402
+
+ROOT = Path(__file__).resolve().parent.parent
+#: (modes, static, with the unbalanced and output discs' static deflections)
+CASES = ([(k, s, d) for k in (20, 24, 28) for s, d in (((), False), (("sleeves",), False), ((), True),
+                                                          (("sleeves",), True))]
+         + [(32, (), False), (N_MODES, (), False)])
+
+
+def basis(rotor, prob, modes, static, discs):
+    """The Ritz basis of a case: ``modes`` lowest modes plus the chosen static vectors."""
+    out = prob.disc or rotor.disc_names[0]  # the output disc (runup's default when the problem names none)
+    sd = tuple(dict.fromkeys([u.disc for u in prob.unbalances(rotor)] + [out])) if discs else ()
+    return reduce(rotor, max_frequency=0.0, n_modes=modes, static=static, static_discs=sd)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--degree", type=float, default=0.9)
+    ap.add_argument("--out", default=str(ROOT / "book" / "data" / "basis_static.json"))
+    ns = ap.parse_args(argv)
+    prob = RotorProblem(response="runup", target="peak", degree=ns.degree)
+    rotor = prob.rotor()
+    ub = prob.unbalances(rotor)
+    f = prob.factors(interval_points(3))
+    kw = dict(speed_end=1500.0, alpha=500.0, factors=f, disc=prob.disc or rotor.disc_names[0],
+              method=DEFAULT_METHOD)
+    load0 = os.getloadavg()[0]
+    full = reduce(rotor, max_frequency=np.inf)
+    t0 = time.perf_counter()
+    ref = runup(rotor, ub, reduced=full, **kw)
+    t_ref = time.perf_counter() - t0
+    lam_ref = lambda_of(ref.peak_amplitude)
+    print(f"reference: every mode ({full.basis.shape[1]}), {ref.steps} steps: lambda {lam_ref:.4%} ({t_ref:.1f} s)",
+          flush=True)
+    rows = []
+    for modes, static, discs in CASES:
+        red = basis(rotor, prob, modes, static, discs)
+        t0 = time.perf_counter()
+        res = runup(rotor, ub, reduced=red, **kw)
+        sec = time.perf_counter() - t0
+        lam = lambda_of(res.peak_amplitude)
+        row = {"modes": modes, "static": list(static), "disc_vectors": bool(discs), "size": int(red.basis.shape[1]),
+               "top_frequency": float(red.frequencies.max()), "lambda": lam, "lambda_error": lam - lam_ref,
+               "nominal_peak_error": float(res.peak_amplitude[-1] / ref.peak_amplitude[-1] - 1),
+               "peak_error": float(np.abs(res.peak_amplitude / ref.peak_amplitude - 1).max()),
+               "steps": int(res.steps), "seconds": sec, "default": modes == N_MODES and not static and not discs}
+        rows.append(row)
+        print(f"  {modes:2d} modes{' + sleeves' if static else ''}{' + discs' if discs else ''}: {row['size']} vectors "
+              f"(top {row['top_frequency']:.3g} rad/s), lambda {lam:.4%} ({row['lambda_error']:+.2e}), nominal peak "
+              f"{row['nominal_peak_error']:+.1e}, largest peak error {row['peak_error']:.1e}, {res.steps} steps, "
+              f"{sec:.1f} s", flush=True)
+    out = {"schema": 1, "taken": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+           "machine": f"{platform.machine()}, {os.cpu_count()} cores, {platform.python_version()}",
+           "load": [load0, os.getloadavg()[0]], "degree": ns.degree, "samples": int(f.shape[0]),
+           "method": DEFAULT_METHOD,
+           "reference": {"size": int(full.basis.shape[1]), "lambda": float(lam_ref), "steps": int(ref.steps),
+                         "seconds": t_ref},
+           "rows": rows}
+    Path(ns.out).write_text(json.dumps(out, indent=1) + "\n")
+    print(f"written to {ns.out}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,54 @@
+"""The stored study of smaller Ritz bases with static correction vectors (book/data/basis_static.json, from
+``benchmarks/basis_static.py``) has what the benchmarks page reads, and its bases and step counts are this code's:
+recomputed from the reductions and the march's own grid (no run-up is marched, so this is cheap).  A regression
+check of the stored file, not a validation: the validation is the study itself, against every mode of the model."""
+
+import json
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from msds.solvers.runup import DEFAULT_METHOD, N_MODES, march_grid
+from msds.uncertainty import RotorProblem, interval_points
+
+ROOT = Path(__file__).resolve().parent.parent
+STORED = ROOT / "book" / "data" / "basis_static.json"
+
+
+@pytest.fixture(scope="module")
+def study():
+    return json.loads(STORED.read_text())
+
+
+def test_fields_the_page_reads(study):
+    assert study["schema"] == 1 and study["samples"] == 126 and study["method"] == DEFAULT_METHOD
+    rows, ref = study["rows"], study["reference"]
+    assert sum(r["default"] for r in rows) == 1
+    d = next(r for r in rows if r["default"])
+    assert (d["modes"], d["static"], d["disc_vectors"], d["size"]) == (N_MODES, [], False, N_MODES)
+    assert any(r["size"] < d["size"] for r in rows) and any(r["size"] == d["size"] and r["static"] for r in rows)
+    for r in rows:
+        assert r["lambda_error"] == pytest.approx(r["lambda"] - ref["lambda"], abs=1e-15)
+        assert r["size"] >= r["modes"] and (r["size"] > r["modes"]) == bool(r["static"] or r["disc_vectors"])
+        assert all(math.isfinite(r[k]) and r[k] >= 0 for k in ("peak_error", "seconds", "top_frequency"))
+
+
+def test_stored_bases_and_steps_are_this_code_s(study):
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    try:
+        from basis_static import basis
+    finally:
+        sys.path.pop(0)
+    prob = RotorProblem(response="runup", target="peak", degree=study["degree"])
+    rotor = prob.rotor()
+    f = prob.factors(interval_points(3))
+    for r in study["rows"]:
+        red = basis(rotor, prob, r["modes"], tuple(r["static"]), r["disc_vectors"])
+        assert red.basis.shape[1] == r["size"], r
+        assert float(red.frequencies.max()) == pytest.approx(r["top_frequency"], rel=1e-9), r
+        grid = march_grid(red, speed_start=0.0, alpha=500.0, t_end=3.0, factors=f, method=study["method"])
+        assert grid.n_steps == r["steps"], r
+    assert np.isfinite(study["reference"]["lambda"])
