@@ -173,12 +173,19 @@ def main(argv=None):
     ap.add_argument("--cache-path", required=True, type=Path)
     ap.add_argument("--root", type=Path, default=ROOT, help="the book's root (default: the repository)")
     ap.add_argument("--toc", type=Path, help="its table of contents (default: ROOT/book/_toc.yml)")
-    ap.add_argument("--jobs", type=int, default=int(os.environ.get("MSDS_BOOK_JOBS") or os.cpu_count() or 1))
+    ap.add_argument("--jobs", type=int, help="processes (default: MSDS_BOOK_JOBS, else one per core)")
     ap.add_argument("--keep", action="store_true", help="keep the cache: execute only pages whose code changed")
     ap.add_argument("--timeout", type=int, default=900, help="seconds per cell (as _config.yml's execute.timeout)")
     ap.add_argument("--write-executed", type=Path, metavar="DIR",
                     help="only write the cached executed notebooks to DIR/<page>.ipynb (after the build)")
     a = ap.parse_args(argv)
+    if a.jobs is None:
+        env = os.environ.get("MSDS_BOOK_JOBS", "").strip()
+        try:
+            a.jobs = int(env) if env else (os.cpu_count() or 1)
+        except ValueError:
+            print(f"msds: MSDS_BOOK_JOBS must be a whole number of processes (>= 1), got {env!r}", file=sys.stderr)
+            return 2
     if a.jobs < 1:
         print(f"msds: --jobs must be >= 1, got {a.jobs}", file=sys.stderr)
         return 2

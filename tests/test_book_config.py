@@ -280,6 +280,11 @@ def test_a_failing_page_stops_the_prepass_with_its_traceback(tmp_path):
     assert "1 page(s) failed: notebooks/page" in r.stderr
     r = _prepass(_prepass_book(tmp_path / "b"), tmp_path / "cache2", "--jobs", "0")
     assert r.returncode == 2 and "--jobs must be >= 1, got 0" in r.stderr
+    base = {k: v for k, v in os.environ.items() if k != "MSDS_CACHE_DIR"}
+    r = subprocess.run([sys.executable, str(ROOT / "scripts" / "execute_book.py"), "--cache-path", str(tmp_path / "c3")],
+                       capture_output=True, text=True, env=dict(base, MSDS_BOOK_JOBS="two"))
+    assert r.returncode == 2 and r.stderr.strip() == ("msds: MSDS_BOOK_JOBS must be a whole number of processes "
+                                                      "(>= 1), got 'two'"), r.stderr
 
 
 def test_the_prepass_runs_the_readers_of_the_shared_reproduction_last():
