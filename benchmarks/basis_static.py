@@ -1,21 +1,23 @@
-"""A smaller Ritz basis with static correction vectors: is it converged in lambda?  The interval run-up of Fig. 5-7.
+"""A smaller Ritz basis with static correction vectors: is it converged?  The interval run-up of Fig. 5-7.
 
     OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/basis_static.py [--out book/data/basis_static.json]
 
-The run-up's cost grows with the square of the basis size (benchmarks page), and ``N_MODES`` modes are needed for
-lambda of the peak within 1e-3 of every mode of the model.  Static correction vectors (``msds.solvers.runup.reduce``:
-``static=("sleeves",)``, the first-order change of the displacements with each fit's stiffness, and
-``static_discs``, the static deflections under the unbalance forces and at the output disc) carry the quasi-static
-part of the truncated modes, so a few of them might replace many modes.  For fewer modes with and without those
-vectors, on the calibrated preset's interval run-up at a 90 % uncertain degree (the three fits, Chebyshev order 4:
-125 + 1 run-ups, 0-1500 rad/s at 500 rad/s^2, the default march):
+The run-up's cost grows with the square of the basis size (benchmarks page).  Static correction vectors
+(``msds.solvers.runup.reduce``: ``static=("sleeves",)``, the first-order change of the displacements with each
+fit's stiffness, and ``static_discs``, the static deflections under the unbalance forces and at the output disc)
+carry the quasi-static part of the truncated modes, so a few of them might replace many modes.  For fewer modes
+with and without those vectors, on the calibrated preset's interval run-up at a 90 % uncertain degree (the three
+fits, Chebyshev order 4: 125 + 1 run-ups, 0-1500 rad/s at 500 rad/s^2), with both exponential marches (the
+default, uniform steps, and ``"etd-bands"``):
 
 * the basis size (modes plus vectors) and its highest Ritz frequency;
-* lambda of the peak amplitude and its error against the basis of every mode of the model (the same march and
-  step, so only the basis differs);
-* the nominal peak's error and the largest peak error over the 126 samples; the step count and one wall time.
+* against a converged reference (every mode of the model, the uniform march with a tenth of the default basis's
+  step): the error of lambda of the peak amplitude, the largest envelope error over the 126 samples relative to
+  the reference's peak (the reference interpolated onto the march's own grid, as in ``bench_runup.py``), and the
+  largest error of the 126 peak amplitudes;
+* the step count and one wall time (informational: single runs).
 
-Writes the table as JSON (with the machine, the date and the load) and prints it.
+Writes the table as JSON (with the machine, the date and the load) and prints it (about 4 minutes).
 """
 
 import argparse
@@ -32,9 +34,9 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from bench_runup import lambda_of  # noqa: E402
+from bench_runup import lambda_of, on_grid  # noqa: E402
 
-from msds.solvers.runup import DEFAULT_METHOD, N_MODES, reduce, runup  # noqa: E402
+from msds.solvers.runup import DEFAULT_METHOD, N_MODES, RunUp, envelope, reduce, runup  # noqa: E402
 from msds.uncertainty import RotorProblem, interval_points  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -42,6 +44,8 @@ ROOT = Path(__file__).resolve().parent.parent
 CASES = ([(k, s, d) for k in (20, 24, 28) for s, d in (((), False), (("sleeves",), False), ((), True),
                                                           (("sleeves",), True))]
          + [(32, (), False), (N_MODES, (), False)])
+#: The marches compared: the default and the banded one.
+MARCHES = (DEFAULT_METHOD, "etd-bands")
 
 
 def basis(rotor, prob, modes, static, discs):
@@ -60,39 +64,44 @@ def main(argv=None):
     rotor = prob.rotor()
     ub = prob.unbalances(rotor)
     f = prob.factors(interval_points(3))
-    kw = dict(speed_end=1500.0, alpha=500.0, factors=f, disc=prob.disc or rotor.disc_names[0],
-              method=DEFAULT_METHOD)
+    kw = dict(speed_end=1500.0, alpha=500.0, factors=f, disc=prob.disc or rotor.disc_names[0])
     load0 = os.getloadavg()[0]
+    default = runup(rotor, ub, reduced=prob.reduced(), method=DEFAULT_METHOD, **kw)  # its step sets the reference's
     full = reduce(rotor, max_frequency=np.inf)
     t0 = time.perf_counter()
-    ref = runup(rotor, ub, reduced=full, **kw)
+    ref = runup(rotor, ub, reduced=full, method=DEFAULT_METHOD, dt=default.dt / 10, max_steps=10**7, **kw)
     t_ref = time.perf_counter() - t0
     lam_ref = lambda_of(ref.peak_amplitude)
-    print(f"reference: every mode ({full.basis.shape[1]}), {ref.steps} steps: lambda {lam_ref:.4%} ({t_ref:.1f} s)",
-          flush=True)
+    print(f"reference: every mode ({full.basis.shape[1]}), {ref.steps} steps (a tenth of the default's step): "
+          f"lambda {lam_ref:.4%} ({t_ref:.0f} s)", flush=True)
     rows = []
     for modes, static, discs in CASES:
         red = basis(rotor, prob, modes, static, discs)
-        t0 = time.perf_counter()
-        res = runup(rotor, ub, reduced=red, **kw)
-        sec = time.perf_counter() - t0
-        lam = lambda_of(res.peak_amplitude)
-        row = {"modes": modes, "static": list(static), "disc_vectors": bool(discs), "size": int(red.basis.shape[1]),
-               "top_frequency": float(red.frequencies.max()), "lambda": lam, "lambda_error": lam - lam_ref,
-               "nominal_peak_error": float(res.peak_amplitude[-1] / ref.peak_amplitude[-1] - 1),
-               "peak_error": float(np.abs(res.peak_amplitude / ref.peak_amplitude - 1).max()),
-               "steps": int(res.steps), "seconds": sec, "default": modes == N_MODES and not static and not discs}
-        rows.append(row)
-        print(f"  {modes:2d} modes{' + sleeves' if static else ''}{' + discs' if discs else ''}: {row['size']} vectors "
-              f"(top {row['top_frequency']:.3g} rad/s), lambda {lam:.4%} ({row['lambda_error']:+.2e}), nominal peak "
-              f"{row['nominal_peak_error']:+.1e}, largest peak error {row['peak_error']:.1e}, {res.steps} steps, "
-              f"{sec:.1f} s", flush=True)
+        for method in MARCHES:
+            t0 = time.perf_counter()
+            res = runup(rotor, ub, reduced=red, method=method, **kw)
+            sec = time.perf_counter() - t0
+            lam = lambda_of(res.peak_amplitude)
+            xr, yr = on_grid(ref.t, ref.x, res.t), on_grid(ref.t, ref.y, res.t)
+            er = envelope(RunUp(res.t, res.speed, xr, yr, res.dt, ref.n_modes, res.disc, phase=res.phase)).amplitude
+            row = {"modes": modes, "static": list(static), "disc_vectors": bool(discs), "size": int(red.basis.shape[1]),
+                   "top_frequency": float(red.frequencies.max()), "method": method, "lambda": lam,
+                   "lambda_error": lam - lam_ref,
+                   "envelope_error": float(np.abs(envelope(res).amplitude - er).max() / er.max()),
+                   "peak_error": float(np.abs(res.peak_amplitude / ref.peak_amplitude - 1).max()),
+                   "steps": int(res.steps), "seconds": sec,
+                   "default": modes == N_MODES and not static and not discs and method == DEFAULT_METHOD}
+            rows.append(row)
+            print(f"  {modes:2d} modes{' + sleeves' if static else ''}{' + discs' if discs else ''} ({row['size']} "
+                  f"vectors, top {row['top_frequency']:.3g} rad/s), {method}: lambda {lam:.4%} "
+                  f"({row['lambda_error']:+.2e}), envelope {row['envelope_error']:.2e}, peaks {row['peak_error']:.1e}, "
+                  f"{res.steps} steps, {sec:.1f} s", flush=True)
     out = {"schema": 1, "taken": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
            "machine": f"{platform.machine()}, {os.cpu_count()} cores, {platform.python_version()}",
            "load": [load0, os.getloadavg()[0]], "degree": ns.degree, "samples": int(f.shape[0]),
-           "method": DEFAULT_METHOD,
-           "reference": {"size": int(full.basis.shape[1]), "lambda": float(lam_ref), "steps": int(ref.steps),
-                         "seconds": t_ref},
+           "default_method": DEFAULT_METHOD, "n_modes_default": N_MODES,
+           "reference": {"size": int(full.basis.shape[1]), "method": DEFAULT_METHOD, "dt": float(ref.dt),
+                         "lambda": float(lam_ref), "steps": int(ref.steps), "seconds": t_ref},
            "rows": rows}
     Path(ns.out).write_text(json.dumps(out, indent=1) + "\n")
     print(f"written to {ns.out}")

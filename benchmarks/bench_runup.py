@@ -12,6 +12,8 @@ Prints, from one run (this machine is noisy: read medians and ratios, not single
   lambda of the peak amplitude, the peak, and the largest envelope error relative to the peak (on each
   solver's own grid, and with the reference interpolated onto that grid, which leaves out the windows'
   sampling); and against RK4 on the same basis (the time-step error alone);
+* the converged configuration of the benchmarks page (``benchmarks/basis_static.py``): 24 modes plus the sleeves'
+  static correction vectors (the default's 36 vectors), the banded march, double and single, in the same loop;
 * the arithmetic of a step (multiply-adds per sample), the rate achieved, and the rate of one GEMM of
   the step's shape measured in the same run (the limit of this formulation on this machine);
 * 125 two-frequency steady states at 580 rad/s.
@@ -68,16 +70,22 @@ def main():
     red = prob.reduced()
     rotor, ub = red.rotor, prob.unbalances(red.rotor)
     kw = dict(speed_end=1500.0, alpha=500.0, factors=f, disc="disc1")
-    times, fast_times = [], {"double": [], "single": []}
+    # The converged configuration: the same size of basis, 24 modes and the sleeves' static vectors.
+    conv_prob = RotorProblem(response="runup", target="peak", degree=ns.degree, n_modes=24, static=("sleeves",))
+    red_c = conv_prob.reduced()
+    times, fast_times, conv_times = [], {"double": [], "single": []}, {"double": [], "single": []}
     for _ in range(ns.repeats):  # the uniform and the banded march alternate, so they see the same load
         t0 = time.perf_counter()
         res = runup(rotor, ub, reduced=red, method="etd", **kw)
         times.append(time.perf_counter() - t0)
-        fast = {}
+        fast, conv = {}, {}
         for prec in fast_times:
             t0 = time.perf_counter()
             fast[prec] = runup(rotor, ub, reduced=red, method="etd-bands", precision=prec, **kw)
             fast_times[prec].append(time.perf_counter() - t0)
+            t0 = time.perf_counter()
+            conv[prec] = runup(rotor, ub, reduced=red_c, method="etd-bands", precision=prec, **kw)
+            conv_times[prec].append(time.perf_counter() - t0)
     load = os.getloadavg()
     t_etd = float(np.median(times))
     r = red.basis.shape[1]
@@ -106,6 +114,10 @@ def main():
         print(f"  {prec}: median {tf:.2f} s of {ns.repeats} ({', '.join(f'{x:.2f}' for x in ts)}), "
               f"{tf / t_etd:.3f}x the uniform march's time (uniform {', '.join(f'{x:.2f}' for x in times)}); "
               f"{frate / 1e9:.2f} G multiply-adds/s, {frate / g:.0%} of the GEMM rate")
+    print(f"converged configuration (24 modes + the sleeves' static vectors, {red_c.basis.shape[1]} vectors; "
+          f"etd-bands, {conv['double'].steps} steps):")
+    for prec, ts in conv_times.items():
+        print(f"  {prec}: median {float(np.median(ts)):.2f} s of {ns.repeats} ({', '.join(f'{x:.2f}' for x in ts)})")
     t0 = time.perf_counter()
     rk = runup(rotor, ub, reduced=red, method="rk4", **kw)
     t_rk4 = time.perf_counter() - t0
@@ -119,7 +131,8 @@ def main():
     lam_ref, lam_rk = lambda_of(ref.peak_amplitude), lambda_of(rk.peak_amplitude)
     e0 = envelope(ref).amplitude
     print(f"converged reference ({full.basis.shape[1]} modes, dt/10; {t_ref:.0f} s): lambda {lam_ref:.4%}")
-    for name, x in (("uniform", res), ("RK4", rk), ("bands", fast["double"]), ("bands32", fast["single"])):
+    for name, x in (("uniform", res), ("RK4", rk), ("bands", fast["double"]), ("bands32", fast["single"]),
+                    ("conv", conv["double"]), ("conv32", conv["single"])):
         lm = lambda_of(x.peak_amplitude)
         pk = x.peak_amplitude[-1] / ref.peak_amplitude[-1] - 1
         pks = np.abs(x.peak_amplitude / ref.peak_amplitude - 1).max()
@@ -131,7 +144,8 @@ def main():
         er = envelope(RunUp(x.t, x.speed, xr, yr, x.dt, ref.n_modes, x.disc, phase=x.phase)).amplitude
         common = np.abs(e - er).max() / er.max()
         trace = np.abs(x.radius - np.hypot(xr, yr)).max() / er.max()
-        print(f"  {name:8s}: lambda {lm:.4%} ({lm - lam_ref:+.2e}; {lm - lam_rk:+.2e} vs RK4 on its basis), nominal "
+        basis_note = "vs RK4 on its basis" if not name.startswith("conv") else f"vs RK4 on the {r}-mode basis"
+        print(f"  {name:8s}: lambda {lm:.4%} ({lm - lam_ref:+.2e}; {lm - lam_rk:+.2e} {basis_note}), nominal "
               f"peak {pk:+.2e}, largest peak error {pks:.2e}, peak speed {x.peak_speed[-1]:.2f} vs "
               f"{ref.peak_speed[-1]:.2f} rad/s;")
         print(f"            largest envelope error over the 126 samples {own:.2e} of the peak (own grid), {common:.2e} "

@@ -24,16 +24,21 @@ def study():
 
 
 def test_fields_the_page_reads(study):
-    assert study["schema"] == 1 and study["samples"] == 126 and study["method"] == DEFAULT_METHOD
+    assert study["schema"] == 1 and study["samples"] == 126 and study["default_method"] == DEFAULT_METHOD
     rows, ref = study["rows"], study["reference"]
+    assert study["n_modes_default"] == N_MODES and ref["size"] > N_MODES
     assert sum(r["default"] for r in rows) == 1
     d = next(r for r in rows if r["default"])
-    assert (d["modes"], d["static"], d["disc_vectors"], d["size"]) == (N_MODES, [], False, N_MODES)
+    assert (d["modes"], d["static"], d["disc_vectors"], d["size"], d["method"]) == (N_MODES, [], False, N_MODES,
+                                                                                   DEFAULT_METHOD)
+    cases = {(r["modes"], tuple(r["static"]), r["disc_vectors"]) for r in rows}
+    assert len(rows) == 2 * len(cases) and {r["method"] for r in rows} == {DEFAULT_METHOD, "etd-bands"}
     assert any(r["size"] < d["size"] for r in rows) and any(r["size"] == d["size"] and r["static"] for r in rows)
     for r in rows:
         assert r["lambda_error"] == pytest.approx(r["lambda"] - ref["lambda"], abs=1e-15)
         assert r["size"] >= r["modes"] and (r["size"] > r["modes"]) == bool(r["static"] or r["disc_vectors"])
-        assert all(math.isfinite(r[k]) and r[k] >= 0 for k in ("peak_error", "seconds", "top_frequency"))
+        assert all(math.isfinite(r[k]) and r[k] >= 0 for k in ("envelope_error", "peak_error", "seconds",
+                                                                  "top_frequency"))
 
 
 def test_stored_bases_and_steps_are_this_code_s(study):
@@ -49,6 +54,23 @@ def test_stored_bases_and_steps_are_this_code_s(study):
         red = basis(rotor, prob, r["modes"], tuple(r["static"]), r["disc_vectors"])
         assert red.basis.shape[1] == r["size"], r
         assert float(red.frequencies.max()) == pytest.approx(r["top_frequency"], rel=1e-9), r
-        grid = march_grid(red, speed_start=0.0, alpha=500.0, t_end=3.0, factors=f, method=study["method"])
+        grid = march_grid(red, speed_start=0.0, alpha=500.0, t_end=3.0, factors=f, method=r["method"])
         assert grid.n_steps == r["steps"], r
     assert np.isfinite(study["reference"]["lambda"])
+
+
+def test_the_problem_s_static_vectors_are_the_study_s():
+    """RotorProblem(static=...) builds the study's basis (the page recommends it) and refuses what reduce does."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    try:
+        from basis_static import basis
+    finally:
+        sys.path.pop(0)
+    prob = RotorProblem(response="runup", target="peak", degree=0.9, n_modes=24, static=("sleeves",))
+    mine, theirs = prob.reduced(), basis(prob.rotor(), prob, 24, ("sleeves",), False)
+    assert mine.basis.shape == (prob.rotor().n_dof, 36)
+    np.testing.assert_array_equal(mine.frequencies, theirs.frequencies)
+    assert RotorProblem(static=["sleeves", "sleeves"]).static == ("sleeves",)
+    for bad, msg in (("sleeves", "static must be a tuple of names"), (("discs",), "static must be one of")):
+        with pytest.raises(ValueError, match=msg):
+            RotorProblem(static=bad)

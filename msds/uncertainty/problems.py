@@ -75,6 +75,12 @@ class RotorProblem:
         Envelope window in reference revolutions (``target="envelope"``).
     n_modes : int
         Ritz modes of the run-up basis.
+    static : tuple of {"sleeves", "bearings"}
+        Static correction vectors added to that basis (:func:`msds.solvers.runup.reduce`; default none).
+        ``("sleeves",)`` adds the first-order change of every displacement with each fit's stiffness, what
+        lambda measures: on the preset's interval run-up 24 modes with them (36 vectors, the default's size)
+        are within 1e-3 of every mode in lambda and in the envelope, where the default 36 modes are off by
+        about 1.7e-3 of the peak in the envelope (the benchmarks page, ``benchmarks/basis_static.py``).
     method : {"etd", "rk4", "etd-bands"}
         Time march of the run-ups (:func:`msds.solvers.runup.transient`; default ``"etd"``, uniform steps).
         ``"etd-bands"`` is the opt-in faster march whose steps follow the speed (its trace is a dense output on
@@ -102,6 +108,7 @@ class RotorProblem:
     target: str = "envelope"
     revolutions: float = 1.0
     n_modes: int = N_MODES
+    static: tuple = ()
     method: str = DEFAULT_METHOD
     precision: str = "double"
     disc: str = None
@@ -132,6 +139,11 @@ class RotorProblem:
                 raise v.ParameterError(f"speed_end must be > speed_start={self.speed_start!r}, got {self.speed_end!r}")
             v.positive("revolutions", self.revolutions)
             v.in_range("n_modes", self.n_modes, 1, 10000)
+            if isinstance(self.static, str):
+                raise v.ParameterError(f"static must be a tuple of names (e.g. ('sleeves',)), got {self.static!r}")
+            object.__setattr__(self, "static", tuple(dict.fromkeys(self.static)))
+            for name in self.static:
+                v.choice("static", name, ("sleeves", "bearings"))
             v.choice("method", self.method, METHODS)
             v.choice("precision", self.precision, ("double", "single"))
             if self.precision != "double" and self.method != "etd-bands":
@@ -180,8 +192,9 @@ class RotorProblem:
         return unbalance_set(rotor, self.unbalance, self.eccentricity)
 
     def reduced(self):
-        """The nominal rotor's Ritz reduction (``n_modes`` lowest modes), shared by every sample."""
-        return reduce(self.rotor(), max_frequency=0.0, n_modes=self.n_modes)
+        """The nominal rotor's Ritz reduction (``n_modes`` lowest modes and the ``static`` vectors), shared by
+        every sample."""
+        return reduce(self.rotor(), max_frequency=0.0, n_modes=self.n_modes, static=self.static)
 
     def run(self, x, progress=None):
         """The run-ups (:class:`~msds.solvers.runup.RunUp`) at normalised samples ``x`` (N, r)."""
