@@ -34,9 +34,9 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from bench_runup import lambda_of, on_grid  # noqa: E402
+from bench_runup import envelope_error, lambda_of  # noqa: E402
 
-from msds.solvers.runup import DEFAULT_METHOD, N_MODES, RunUp, envelope, reduce, runup  # noqa: E402
+from msds.solvers.runup import DEFAULT_METHOD, N_MODES, reduce, runup  # noqa: E402
 from msds.uncertainty import RotorProblem, interval_points  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -82,12 +82,10 @@ def main(argv=None):
             res = runup(rotor, ub, reduced=red, method=method, **kw)
             sec = time.perf_counter() - t0
             lam = lambda_of(res.peak_amplitude)
-            xr, yr = on_grid(ref.t, ref.x, res.t), on_grid(ref.t, ref.y, res.t)
-            er = envelope(RunUp(res.t, res.speed, xr, yr, res.dt, ref.n_modes, res.disc, phase=res.phase)).amplitude
             row = {"modes": modes, "static": list(static), "disc_vectors": bool(discs), "size": int(red.basis.shape[1]),
                    "top_frequency": float(red.frequencies.max()), "method": method, "lambda": lam,
                    "lambda_error": lam - lam_ref,
-                   "envelope_error": float(np.abs(envelope(res).amplitude - er).max() / er.max()),
+                   "envelope_error": envelope_error(res, ref),
                    "peak_error": float(np.abs(res.peak_amplitude / ref.peak_amplitude - 1).max()),
                    "steps": int(res.steps), "seconds": sec,
                    "default": modes == N_MODES and not static and not discs and method == DEFAULT_METHOD}

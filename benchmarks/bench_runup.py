@@ -47,6 +47,14 @@ def on_grid(t_ref, x_ref, t):
     return sum(wk * x_ref[:, i + k] for k, wk in enumerate(w))
 
 
+def envelope_error(x, ref):
+    """Largest envelope error of the run-ups ``x`` relative to the reference's peak, with the reference ``ref``
+    (uniform steps) interpolated onto ``x``'s grid: the same windows, so only the solvers differ."""
+    xr, yr = on_grid(ref.t, ref.x, x.t), on_grid(ref.t, ref.y, x.t)
+    er = envelope(RunUp(x.t, x.speed, xr, yr, x.dt, ref.n_modes, x.disc, phase=x.phase)).amplitude
+    return float(np.abs(envelope(x).amplitude - er).max() / er.max())
+
+
 def gemm_rate(B, r, dtype, repeats=2000):
     """Multiply-adds per second of one (B x 2r) @ (2r x 2r) product, the step's largest, median of 5."""
     a, b = np.ones((B, 2 * r), dtype), np.ones((2 * r, 2 * r), dtype)

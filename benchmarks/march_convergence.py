@@ -31,10 +31,9 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from bench_runup import lambda_of, on_grid  # noqa: E402
+from bench_runup import envelope_error, lambda_of  # noqa: E402
 
-from msds.solvers.runup import (ETD_BANDS_STEPS_PER_PERIOD, ETD_STEPS_PER_PERIOD, N_MODES, RunUp,  # noqa: E402
-                                envelope, runup)
+from msds.solvers.runup import ETD_BANDS_STEPS_PER_PERIOD, ETD_STEPS_PER_PERIOD, N_MODES, runup  # noqa: E402
 from msds.uncertainty import RotorProblem, interval_points  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -65,9 +64,7 @@ def main(argv=None):
         x = runup(rotor, ub, method=method, steps_per_period=spp, **kw)
         wall = time.perf_counter() - t0
         lam = lambda_of(x.peak_amplitude)
-        xr, yr = on_grid(ref.t, ref.x, x.t), on_grid(ref.t, ref.y, x.t)
-        er = envelope(RunUp(x.t, x.speed, xr, yr, x.dt, ref.n_modes, x.disc, phase=x.phase)).amplitude
-        env_err = float(np.abs(envelope(x).amplitude - er).max() / er.max())
+        env_err = envelope_error(x, ref)
         peak_err = float(np.abs(x.peak_amplitude / ref.peak_amplitude - 1).max())
         default_spp = ETD_STEPS_PER_PERIOD if method == "etd" else ETD_BANDS_STEPS_PER_PERIOD
         rows.append({"method": method, "steps_per_period": spp, "default": spp == default_spp, "steps": int(x.steps),
