@@ -256,3 +256,19 @@ def test_the_figure_criterion_matches_the_build(book_html):
         checked += 1
     if not checked:  # an older build given by MSDS_BOOK_HTML; under CI the build is this run's
         (pytest.fail if os.environ.get("CI") else pytest.skip)(f"no executed notebook of the current code in {built}")
+
+
+def test_no_unrendered_markdown_in_the_prose(book_html):
+    """Glued Markdown renders: no paragraph of any page shows raw dollar math or a Markdown table (an inline
+    ``{glue:md}`` role renders a table or ``$...$`` as plain text; they need the directive with ``:format: myst``),
+    nor the repr of a Markdown object (glued with ``Markdown(...)`` but pasted with ``{glue:text}``)."""
+    import re
+
+    raw = re.compile(r"\$\\[A-Za-z]+|\|\s*-{3,}\s*\||&lt;IPython\.")  # the last: an object's repr glued as text
+    for path in pages(book_html):
+        html = path.read_text()
+        # Code cells and their outputs are allowed to show source: only the prose paragraphs count.
+        prose = re.findall(r"<p>(.*?)</p>", re.sub(r'<div class="(?:highlight|cell_output)[^"]*".*?</div>', "", html,
+                                                    flags=re.S), flags=re.S)
+        bad = [p for p in prose if raw.search(p)]
+        assert not bad, (path.name, [re.sub(r"\s+", " ", b)[:160] for b in bad[:3]])
