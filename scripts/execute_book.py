@@ -27,8 +27,8 @@ myst-nb's cache mode writes the notebooks it reads from a cache into ``_build/ju
 outputs (myst-nb 1.4 writes the notebook it parsed, not the one it merged the outputs into), so after the build
 ``--write-executed DIR`` writes every page's executed notebook, from the cache, to ``DIR/<page>.ipynb``.
 
-A page that fails stops the build: its traceback is printed and the exit status is 1 (after the pages
-already running finish).
+A page that fails (or the shared reproduction) stops the build: its traceback is printed, nothing more starts,
+and the exit status is 1 once the pages already running finish (one per process is in flight at a time).
 """
 
 from __future__ import annotations
@@ -43,6 +43,9 @@ from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
+# The kernels inherit this: two BLAS threads make the notebooks' small eigen-solves many times slower here
+# (scripts/env.sh exports the same for bash scripts/book.sh; this covers a direct call).
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 #: Marks a page as a reader of the shared reproduction (scheduling only, see the module docstring).
 SHARED = "msds.reproduce"
 
@@ -227,37 +230,50 @@ def main(argv=None):
     _say(f"executing {len(todo)} of {len(pages)} notebook pages on {jobs} processes")
     t0 = time.monotonic()
     failed, done, busy = [], 0, 0.0
+    queue = list(todo)
+    if os.environ.get("MSDS_CACHE_DIR") and any(SHARED in p.read_text(encoding="utf-8") for _, p in todo):
+        queue.insert(0, None)  # the shared reproduction first
     with ProcessPoolExecutor(max_workers=jobs) as pool:
         running = {}
-        if os.environ.get("MSDS_CACHE_DIR") and any(SHARED in p.read_text(encoding="utf-8") for _, p in todo):
-            running[pool.submit(_shared_reproduction)] = None
-        for doc, path in todo:
-            running[pool.submit(_execute, str(path), a.timeout)] = (doc, path)
-        while running:
+        while queue or running:
+            # At most one task per process in flight, so that after a failure nothing more starts.
+            while queue and len(running) < jobs:
+                page = queue.pop(0)
+                fut = pool.submit(_shared_reproduction) if page is None else pool.submit(_execute, str(page[1]),
+                                                                                          a.timeout)
+                running[fut] = page
             finished, _ = wait(running, return_when=FIRST_COMPLETED)
             for fut in finished:
                 page = running.pop(fut)
+                try:
+                    result = fut.result()
+                except Exception:  # outside a notebook's cells (the worker, the kernel's start, the shared study)
+                    import traceback
+
+                    result = (None, 0.0, traceback.format_exc())
                 if page is None:
-                    took = fut.result()
-                    busy += took
-                    _say(f"the shared reproduction (msds.reproduce.compute) in {took:.1f} s")
+                    if isinstance(result, tuple):  # the shared reproduction failed: its readers would fail too
+                        failed.append("msds.reproduce.compute")
+                        _say(f"the shared reproduction (msds.reproduce.compute) FAILED:\n{result[2]}")
+                        queue.clear()  # what runs finishes, nothing more starts
+                        continue
+                    busy += result
+                    _say(f"the shared reproduction (msds.reproduce.compute) in {result:.1f} s")
                     continue
                 doc, path = page
-                text, took, err = fut.result()
+                text, took, err = result
                 busy += took
                 done += 1
                 if err is not None:
                     failed.append(doc)
                     _say(f"[{done}/{len(todo)}] {doc} FAILED after {took:.1f} s:\n{err}")
-                    for other in running:  # stop what has not started; what runs finishes
-                        other.cancel()
+                    queue.clear()  # what runs finishes, nothing more starts
                     continue
                 cache.cache_notebook_bundle(CacheBundleIn(nbformat.reads(text, as_version=4), str(path),
                                                           data={"execution_seconds": took}),
                                             check_validity=False, overwrite=True)
                 times[doc] = round(took, 2)
                 _say(f"[{done}/{len(todo)}] {doc} executed in {took:.1f} s")
-            running = {f: p for f, p in running.items() if not f.cancelled()}
     wall = time.monotonic() - t0
     if failed:
         _say(f"{len(failed)} page(s) failed: {', '.join(failed)}")

@@ -278,6 +278,9 @@ def test_a_failing_page_stops_the_prepass_with_its_traceback(tmp_path):
     assert r.returncode == 1
     assert "notebooks/page FAILED" in r.stderr and "a page that fails" in r.stderr, r.stderr
     assert "1 page(s) failed: notebooks/page" in r.stderr
+    # One process: the page after the failing one never starts.
+    r = _prepass(_prepass_book(tmp_path / "one", failing=True), tmp_path / "cache1", "--jobs", "1")
+    assert r.returncode == 1 and "notebooks/page FAILED" in r.stderr and "notebooks/myst" not in r.stderr, r.stderr
     r = _prepass(_prepass_book(tmp_path / "b"), tmp_path / "cache2", "--jobs", "0")
     assert r.returncode == 2 and "--jobs must be >= 1, got 0" in r.stderr
     base = {k: v for k, v in os.environ.items() if k != "MSDS_CACHE_DIR"}
