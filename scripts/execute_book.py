@@ -54,38 +54,16 @@ def _say(text):
     print(f"msds: {text}", file=sys.stderr, flush=True)
 
 
-def _toc_files(toc):
-    """Every ``root`` and ``file`` entry of a Jupyter Book table of contents, in order."""
-    import yaml
-
-    out = []
-
-    def walk(node):
-        if isinstance(node, dict):
-            for key in ("root", "file"):
-                if key in node:
-                    out.append(node[key])
-            for value in node.values():
-                if isinstance(value, (list, dict)):
-                    walk(value)
-        elif isinstance(node, list):
-            for item in node:
-                walk(item)
-
-    walk(yaml.safe_load(Path(toc).read_text(encoding="utf-8")))
-    return list(dict.fromkeys(out))
-
-
 def notebook_pages(root=ROOT, toc=None):
     """The notebook pages of the table of contents ``toc`` (default ``root/book/_toc.yml``; its files are
     relative to the book's ``root``) as ``(docname, path)``, in its order."""
     sys.path.insert(0, str(ROOT / "book" / "_ext"))
     from execution import _is_notebook  # the build's own test of what a notebook page is
+    from sphinx_external_toc.parsing import parse_toc_yaml  # the parser Jupyter Book reads the same file with
 
     toc = Path(root) / "book" / "_toc.yml" if toc is None else Path(toc)
     pages = []
-    for doc in _toc_files(toc):
-        doc = str(Path(doc).with_suffix(""))
+    for doc in parse_toc_yaml(str(toc)):  # its documents, in order, without suffixes
         for suffix in (".ipynb", ".md"):
             path = Path(root) / (doc + suffix)
             if path.is_file():
@@ -161,12 +139,17 @@ def write_executed(cache, pages, out_dir):
         target.write_text(nbformat.writes(nb), encoding="utf-8")
 
 
+def reads_shared(path):
+    """Whether a page mentions the shared reproduction (:data:`SHARED`): a scheduling hint, see the module docstring."""
+    return SHARED in Path(path).read_text(encoding="utf-8", errors="replace")
+
+
 def schedule(pages, times):
     """Pages that do not read the shared reproduction first, then those that do; each longest first."""
     def key(page):
         return -times.get(page[0], 0.0)
 
-    shared = [p for p in pages if SHARED in p[1].read_text(encoding="utf-8", errors="replace")]
+    shared = [p for p in pages if reads_shared(p[1])]
     alone = [p for p in pages if p not in shared]
     return sorted(alone, key=key) + sorted(shared, key=key)
 
@@ -231,7 +214,7 @@ def main(argv=None):
     t0 = time.monotonic()
     failed, done, busy = [], 0, 0.0
     queue = list(todo)
-    if os.environ.get("MSDS_CACHE_DIR") and any(SHARED in p.read_text(encoding="utf-8") for _, p in todo):
+    if os.environ.get("MSDS_CACHE_DIR") and any(reads_shared(p) for _, p in todo):
         queue.insert(0, None)  # the shared reproduction first
     with ProcessPoolExecutor(max_workers=jobs) as pool:
         running = {}

@@ -26,12 +26,12 @@ NOTEBOOK = {"cells": [{"cell_type": "markdown", "metadata": {}, "source": ["# A 
             "nbformat": 4, "nbformat_minor": 5}
 
 
-def _mini_book(tmp_path, url, execute="off", env=None):
-    """Build a one-notebook book with the project's launch settings and ``repository.url = url``;
-    return the notebook page's HTML and the build's stderr."""
+def _mini_config(url, execute):
+    """A mini book's _config.yml: the project's launch settings with ``repository.url = url``, its local
+    extensions, and ``execute_notebooks = execute``."""
     project = yaml.safe_load((ROOT / "_config.yml").read_text())
     ext = str(ROOT / "book" / "_ext")
-    config = {
+    return {
         "title": "mini", "author": "test", "only_build_toc_files": True,
         "execute": {"execute_notebooks": execute},
         "html": {"use_repository_button": False},
@@ -39,6 +39,12 @@ def _mini_book(tmp_path, url, execute="off", env=None):
         "launch_buttons": project["launch_buttons"],
         "sphinx": {"local_extensions": {"launch": ext, "offline_assets": ext, "execution": ext}},
     }
+
+
+def _mini_book(tmp_path, url, execute="off", env=None):
+    """Build a one-notebook book with the project's launch settings and ``repository.url = url``;
+    return the notebook page's HTML and the build's stderr."""
+    config = _mini_config(url, execute)
     src = tmp_path / "src"
     (src / "notebooks").mkdir(parents=True, exist_ok=True)
     (src / "_config.yml").write_text(yaml.safe_dump(config))
@@ -196,13 +202,7 @@ def _prepass_book(tmp_path, failing=False):
     """A two-page book (a notebook and a MyST Markdown page) for scripts/execute_book.py."""
     src = tmp_path / "src"
     (src / "notebooks").mkdir(parents=True, exist_ok=True)
-    project = yaml.safe_load((ROOT / "_config.yml").read_text())
-    ext = str(ROOT / "book" / "_ext")
-    config = {"title": "mini", "author": "test", "only_build_toc_files": True,
-              "execute": {"execute_notebooks": "force"}, "html": {"use_repository_button": False},
-              "repository": dict(project["repository"], url=""), "launch_buttons": project["launch_buttons"],
-              "sphinx": {"local_extensions": {"launch": ext, "offline_assets": ext, "execution": ext}}}
-    (src / "_config.yml").write_text(yaml.safe_dump(config))
+    (src / "_config.yml").write_text(yaml.safe_dump(_mini_config("", "force")))
     (src / "_toc.yml").write_text("format: jb-book\nroot: intro\nchapters:\n  - file: notebooks/page\n"
                                   "  - file: notebooks/myst\n")
     (src / "intro.md").write_text("# Intro\n")
@@ -300,7 +300,7 @@ def test_the_prepass_runs_the_readers_of_the_shared_reproduction_last():
     order = [d for d, _ in execute_book.schedule(pages, {"notebooks/09_beyond_the_paper": 50.0,
                                                           "notebooks/04_interval_transients": 80.0})]
     assert sorted(order) == sorted(d for d, _ in pages)
-    readers = [d for d, p in pages if execute_book.SHARED in p.read_text()]
+    readers = [d for d, p in pages if execute_book.reads_shared(p)]
     assert "notebooks/04_interval_transients" in readers and "book/intro" in readers
     assert order[0] == "notebooks/09_beyond_the_paper"  # the longest of those that do not read it
     assert order[len(order) - len(readers)] == "notebooks/04_interval_transients"  # the longest reader first

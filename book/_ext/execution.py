@@ -84,27 +84,28 @@ def _doctree_read(app, doctree):
     t_mono, t_wall = state["start"].pop(docname)
     elapsed = time.monotonic() - t_mono
     state["done"].append((elapsed, docname))
-    how = _how(app.env, docname, t_wall, elapsed)
-    if how.startswith("executed in the parallel pre-pass"):
-        state.setdefault("prepass", []).append(float(how.rsplit(" ", 2)[-2]))
+    how, prepass = _how(app.env, docname, t_wall, elapsed)
+    if prepass is not None:
+        state.setdefault("prepass", []).append(prepass)
     _say(f"[{len(state['done'])}/{len(state['todo'])}] {docname} {how}")
 
 
 def _how(env, docname, t_wall, elapsed):
+    """How a page was executed, as a phrase, and the seconds of its execution in the parallel pre-pass (else None)."""
     from myst_nb.sphinx_ import NbMetadataCollector
 
     data = NbMetadataCollector.get_exec_data(env, docname) or {}
     method = data.get("method")
     if not data or method in (None, "off"):
-        return f"read in {elapsed:.1f} s (not executed)"
+        return f"read in {elapsed:.1f} s (not executed)", None
     if not data.get("succeeded", True):
-        return f"FAILED after {elapsed:.1f} s ({data.get('error')})"
+        return f"FAILED after {elapsed:.1f} s ({data.get('error')})", None
     if method == "cache" and data.get("mtime") is not None and data["mtime"] < t_wall:
         t0 = os.environ.get("MSDS_BOOK_T0", "").strip()
         if t0 and data["mtime"] >= float(t0) and data.get("runtime") is not None:
-            return f"executed in the parallel pre-pass in {data['runtime']:.1f} s"
-        return f"reused from the cache ({elapsed:.1f} s)"
-    return f"executed in {elapsed:.1f} s"
+            return f"executed in the parallel pre-pass in {data['runtime']:.1f} s", float(data["runtime"])
+        return f"reused from the cache ({elapsed:.1f} s)", None
+    return f"executed in {elapsed:.1f} s", None
 
 
 def _finished(app, exception):
