@@ -34,10 +34,10 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from bench_runup import envelope_error, lambda_of  # noqa: E402
+from bench_runup import (REFERENCE_METHOD, converged_reference, envelope_error, interval_runup, lambda_of,  # noqa: E402
+                         output_disc)
 
 from msds.solvers.runup import DEFAULT_METHOD, N_MODES, reduce, runup  # noqa: E402
-from msds.uncertainty import RotorProblem, interval_points  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 #: (modes, static, with the unbalanced and output discs' static deflections)
@@ -50,8 +50,7 @@ MARCHES = (DEFAULT_METHOD, "etd-bands")
 
 def basis(rotor, prob, modes, static, discs):
     """The Ritz basis of a case: ``modes`` lowest modes plus the chosen static vectors."""
-    out = prob.disc or rotor.disc_names[0]  # the output disc (runup's default when the problem names none)
-    sd = tuple(dict.fromkeys([u.disc for u in prob.unbalances(rotor)] + [out])) if discs else ()
+    sd = tuple(dict.fromkeys([u.disc for u in prob.unbalances(rotor)] + [output_disc(prob, rotor)])) if discs else ()
     return reduce(rotor, max_frequency=0.0, n_modes=modes, static=static, static_discs=sd)
 
 
@@ -60,17 +59,10 @@ def main(argv=None):
     ap.add_argument("--degree", type=float, default=0.9)
     ap.add_argument("--out", default=str(ROOT / "book" / "data" / "basis_static.json"))
     ns = ap.parse_args(argv)
-    prob = RotorProblem(response="runup", target="peak", degree=ns.degree)
-    rotor = prob.rotor()
-    ub = prob.unbalances(rotor)
-    f = prob.factors(interval_points(3))
-    kw = dict(speed_end=1500.0, alpha=500.0, factors=f, disc=prob.disc or rotor.disc_names[0])
+    prob, f, rotor, ub, kw = interval_runup(ns.degree)
     load0 = os.getloadavg()[0]
     default = runup(rotor, ub, reduced=prob.reduced(), method=DEFAULT_METHOD, **kw)  # its step sets the reference's
-    full = reduce(rotor, max_frequency=np.inf)
-    t0 = time.perf_counter()
-    ref = runup(rotor, ub, reduced=full, method=DEFAULT_METHOD, dt=default.dt / 10, max_steps=10**7, **kw)
-    t_ref = time.perf_counter() - t0
+    full, ref, t_ref = converged_reference(rotor, ub, default.dt, kw)
     lam_ref = lambda_of(ref.peak_amplitude)
     print(f"reference: every mode ({full.basis.shape[1]}), {ref.steps} steps (a tenth of the default's step): "
           f"lambda {lam_ref:.4%} ({t_ref:.0f} s)", flush=True)
@@ -98,7 +90,7 @@ def main(argv=None):
            "machine": f"{platform.machine()}, {os.cpu_count()} cores, {platform.python_version()}",
            "load": [load0, os.getloadavg()[0]], "degree": ns.degree, "samples": int(f.shape[0]),
            "default_method": DEFAULT_METHOD, "n_modes_default": N_MODES,
-           "reference": {"size": int(full.basis.shape[1]), "method": DEFAULT_METHOD, "dt": float(ref.dt),
+           "reference": {"size": int(full.basis.shape[1]), "method": REFERENCE_METHOD, "dt": float(ref.dt),
                          "lambda": float(lam_ref), "steps": int(ref.steps), "seconds": t_ref},
            "rows": rows}
     Path(ns.out).write_text(json.dumps(out, indent=1) + "\n")

@@ -47,6 +47,34 @@ def on_grid(t_ref, x_ref, t):
     return sum(wk * x_ref[:, i + k] for k, wk in enumerate(w))
 
 
+#: The converged reference's march: uniform steps, a tenth of the compared run's step, every mode of the model.
+REFERENCE_METHOD = "etd"
+
+
+def output_disc(prob, rotor):
+    """The disc whose response is read: the problem's, else the model's first (as ``runup`` chooses)."""
+    return prob.disc or rotor.disc_names[0]
+
+
+def interval_runup(degree, **problem):
+    """The interval run-up of Fig. 5-7 that these benchmarks share: the problem (``RotorProblem`` with ``problem``'s
+    settings), the factors of its Chebyshev samples (125 + 1 for three variables), its nominal rotor and
+    unbalances, and the run-up's keywords (0-1500 rad/s at 500 rad/s^2, the output disc, the factors)."""
+    prob = RotorProblem(response="runup", target="peak", degree=degree, **problem)
+    f = prob.factors(interval_points(prob.r))
+    rotor = prob.rotor()
+    kw = dict(speed_end=1500.0, alpha=500.0, factors=f, disc=output_disc(prob, rotor))
+    return prob, f, rotor, prob.unbalances(rotor), kw
+
+
+def converged_reference(rotor, ub, dt, kw):
+    """The run-ups on every mode of the model with a tenth of the step ``dt``: ``(basis, run-ups, seconds)``."""
+    full = reduce(rotor, max_frequency=np.inf)
+    t0 = time.perf_counter()
+    ref = runup(rotor, ub, reduced=full, method=REFERENCE_METHOD, dt=dt / 10, max_steps=10**7, **kw)
+    return full, ref, time.perf_counter() - t0
+
+
 def envelope_error(x, ref):
     """Largest envelope error of the run-ups ``x`` relative to the reference's peak, with the reference ``ref``
     (uniform steps) interpolated onto ``x``'s grid: the same windows, so only the solvers differ."""
@@ -72,15 +100,11 @@ def main():
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--degree", type=float, default=0.9)
     ns = ap.parse_args()
-    prob = RotorProblem(response="runup", target="peak", degree=ns.degree)
-    X = interval_points(3)
-    f = prob.factors(X)
+    prob, f, rotor, ub, kw = interval_runup(ns.degree)
     red = prob.reduced()
-    rotor, ub = red.rotor, prob.unbalances(red.rotor)
-    kw = dict(speed_end=1500.0, alpha=500.0, factors=f, disc="disc1")
+    X = interval_points(prob.r)
     # The converged configuration: the same size of basis, 24 modes and the sleeves' static vectors.
-    conv_prob = RotorProblem(response="runup", target="peak", degree=ns.degree, n_modes=24, static=("sleeves",))
-    red_c = conv_prob.reduced()
+    red_c = interval_runup(ns.degree, n_modes=24, static=("sleeves",))[0].reduced()
     times, fast_times, conv_times = [], {"double": [], "single": []}, {"double": [], "single": []}
     for _ in range(ns.repeats):  # the uniform and the banded march alternate, so they see the same load
         t0 = time.perf_counter()
@@ -132,10 +156,7 @@ def main():
     print(f"reference solver (classical RK4, same basis, its stable step {rk.dt:.3g} s, {rk.t.size - 1} steps): "
           f"{t_rk4:.2f} s, {t_rk4 / t_etd:.1f}x the uniform march")
     # Converged reference: every mode of the model and a 10x smaller step.
-    full = reduce(rotor, max_frequency=np.inf)
-    t0 = time.perf_counter()
-    ref = runup(rotor, ub, reduced=full, method="etd", dt=res.dt / 10, max_steps=10**7, **kw)
-    t_ref = time.perf_counter() - t0
+    full, ref, t_ref = converged_reference(rotor, ub, res.dt, kw)
     lam_ref, lam_rk = lambda_of(ref.peak_amplitude), lambda_of(rk.peak_amplitude)
     e0 = envelope(ref).amplitude
     print(f"converged reference ({full.basis.shape[1]} modes, dt/10; {t_ref:.0f} s): lambda {lam_ref:.4%}")

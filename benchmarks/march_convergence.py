@@ -31,10 +31,9 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from bench_runup import envelope_error, lambda_of  # noqa: E402
+from bench_runup import envelope_error, interval_runup, lambda_of  # noqa: E402
 
 from msds.solvers.runup import ETD_BANDS_STEPS_PER_PERIOD, ETD_STEPS_PER_PERIOD, N_MODES, runup  # noqa: E402
-from msds.uncertainty import RotorProblem, interval_points  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 CASES = [("etd", s) for s in (8, 12, 16, 24)] + [("etd-bands", s) for s in (5, 7, 10, 14, 20)]
@@ -45,11 +44,9 @@ def main(argv=None):
     ap.add_argument("--degree", type=float, default=0.9)
     ap.add_argument("--out", default=str(ROOT / "book" / "data" / "march_convergence.json"))
     ns = ap.parse_args(argv)
-    prob = RotorProblem(response="runup", target="peak", degree=ns.degree)
-    f = prob.factors(interval_points(3))
+    prob, f, rotor, ub, kw = interval_runup(ns.degree)
     red = prob.reduced()
-    rotor, ub = red.rotor, prob.unbalances(red.rotor)
-    kw = dict(reduced=red, speed_end=1500.0, alpha=500.0, factors=f, disc="disc1")
+    kw["reduced"] = red
     load0 = os.getloadavg()[0]
     default = runup(rotor, ub, method="etd", **kw)  # the uniform march: its step sets the reference's
     t0 = time.perf_counter()
@@ -75,13 +72,12 @@ def main(argv=None):
               f"peaks {peak_err:.1e}, {wall:.2f} s")
     # A wide factor box: the stiffness itself uncertain (variables="stiffness", factors far from 1), where the
     # stable step, not the steps per period, sets each march's step count.
-    wide = RotorProblem(response="runup", target="peak", degree=ns.degree, variables="stiffness")
-    fw = wide.factors(interval_points(wide.r))
+    wide, fw, rotor_w, ub_w, kw_w = interval_runup(ns.degree, variables="stiffness")
+    red_w = wide.reduced()
     wide_rows = []
     for method in ("etd", "etd-bands"):
         t0 = time.perf_counter()
-        x = runup(wide.reduced().rotor, wide.unbalances(wide.reduced().rotor), reduced=wide.reduced(),
-                  speed_end=1500.0, alpha=500.0, factors=fw, disc="disc1", method=method)
+        x = runup(rotor_w, ub_w, reduced=red_w, method=method, **kw_w)
         wide_rows.append({"method": method, "steps": int(x.steps), "seconds": time.perf_counter() - t0})
         print(f"wide box (stiffness factors {fw.min():.2f}-{fw.max():.2f}), {method}: {x.steps} steps, "
               f"{wide_rows[-1]['seconds']:.1f} s")
