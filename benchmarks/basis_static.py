@@ -17,7 +17,13 @@ default, uniform steps, and ``"etd-bands"``):
   largest error of the 126 peak amplitudes;
 * the step count and one wall time (informational: single runs).
 
-Writes the table as JSON (with the machine, the date and the load) and prints it (about 4 minutes).
+Then, for the converged configuration (``CONVERGED``: 24 modes and the sleeve vectors, the banded march), the same
+errors against the steps per period of the banded march (``STEPS_PER_PERIOD``: what a shorter run would cost in
+accuracy, single precision), and the step count and time of both bases and both marches on a wide factor box
+(``variables="stiffness"``, the fits' stiffness itself uncertain, factors far from 1), where the stability of the
+explicit sleeve term on the stiff Ritz vectors sets the step.
+
+Writes the tables as JSON (with the machine, the date and the load) and prints them (about 9 minutes).
 """
 
 import argparse
@@ -46,6 +52,10 @@ CASES = ([(k, s, d) for k in (20, 24, 28) for s, d in (((), False), (("sleeves",
          + [(32, (), False), (N_MODES, (), False)])
 #: The marches compared: the default and the banded one.
 MARCHES = (DEFAULT_METHOD, "etd-bands")
+#: The converged configuration of the study (modes, static, disc vectors) and its march.
+CONVERGED = (24, ("sleeves",), False)
+#: Steps per period of the banded march tried on the converged configuration (its default is 10).
+STEPS_PER_PERIOD = (7, 8, 9, 10, 12, 15, 20)
 
 
 def basis(rotor, prob, modes, static, discs):
@@ -86,13 +96,43 @@ def main(argv=None):
                   f"vectors, top {row['top_frequency']:.3g} rad/s), {method}: lambda {lam:.4%} "
                   f"({row['lambda_error']:+.2e}), envelope {row['envelope_error']:.2e}, peaks {row['peak_error']:.1e}, "
                   f"{res.steps} steps, {sec:.1f} s", flush=True)
-    out = {"schema": 1, "taken": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+    # The converged configuration against the banded march's step (single precision, as bench_runup.py times it).
+    red_c = basis(rotor, prob, *CONVERGED)
+    sweep = []
+    for spp in STEPS_PER_PERIOD:
+        t0 = time.perf_counter()
+        res = runup(rotor, ub, reduced=red_c, method="etd-bands", steps_per_period=spp, precision="single", **kw)
+        sec = time.perf_counter() - t0
+        sweep.append({"steps_per_period": spp, "steps": int(res.steps), "seconds": sec,
+                      "lambda_error": lambda_of(res.peak_amplitude) - lam_ref, "envelope_error": envelope_error(res, ref),
+                      "peak_error": float(np.abs(res.peak_amplitude / ref.peak_amplitude - 1).max())})
+        print(f"  converged configuration, etd-bands single, {spp} steps per period: {res.steps} steps, lambda "
+              f"{sweep[-1]['lambda_error']:+.2e}, envelope {sweep[-1]['envelope_error']:.2e}, {sec:.2f} s", flush=True)
+    # A wide factor box: the stability of the explicit sleeve term sets the step, and the stiff Ritz vectors of the
+    # sleeves make it short.
+    wide, fw, rotor_w, ub_w, kw_w = interval_runup(ns.degree, variables="stiffness")
+    wide_rows = []
+    for modes, static, discs in ((N_MODES, (), False), CONVERGED):
+        red_w = basis(rotor_w, wide, modes, static, discs)
+        for method in MARCHES:
+            t0 = time.perf_counter()
+            x = runup(rotor_w, ub_w, reduced=red_w, method=method, **kw_w)
+            wide_rows.append({"modes": modes, "static": list(static), "disc_vectors": bool(discs),
+                              "size": int(red_w.basis.shape[1]), "method": method, "steps": int(x.steps),
+                              "seconds": time.perf_counter() - t0})
+            print(f"  wide box (factors {fw.min():.2f}-{fw.max():.2f}), {modes} modes{' + sleeves' if static else ''}, "
+                  f"{method}: {x.steps} steps, {wide_rows[-1]['seconds']:.1f} s", flush=True)
+    out = {"schema": 2, "taken": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
            "machine": f"{platform.machine()}, {os.cpu_count()} cores, {platform.python_version()}",
            "load": [load0, os.getloadavg()[0]], "degree": ns.degree, "samples": int(f.shape[0]),
            "default_method": DEFAULT_METHOD, "n_modes_default": N_MODES,
            "reference": {"size": int(full.basis.shape[1]), "method": REFERENCE_METHOD, "dt": float(ref.dt),
                          "lambda": float(lam_ref), "steps": int(ref.steps), "seconds": t_ref},
-           "rows": rows}
+           "rows": rows,
+           "converged": {"modes": CONVERGED[0], "static": list(CONVERGED[1]), "disc_vectors": CONVERGED[2],
+                         "method": "etd-bands", "precision": "single", "steps_per_period": sweep},
+           "wide_box": {"variables": "stiffness", "factor_range": [float(fw.min()), float(fw.max())],
+                        "rows": wide_rows}}
     Path(ns.out).write_text(json.dumps(out, indent=1) + "\n")
     print(f"written to {ns.out}")
 

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from msds.solvers.runup import DEFAULT_METHOD, N_MODES, march_grid
+from msds.solvers.runup import DEFAULT_METHOD, ETD_BANDS_STEPS_PER_PERIOD, N_MODES, march_grid
 from msds.uncertainty import RotorProblem, interval_points
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -24,7 +24,7 @@ def study():
 
 
 def test_fields_the_page_reads(study):
-    assert study["schema"] == 1 and study["samples"] == 126 and study["default_method"] == DEFAULT_METHOD
+    assert study["schema"] == 2 and study["samples"] == 126 and study["default_method"] == DEFAULT_METHOD
     rows, ref = study["rows"], study["reference"]
     assert study["n_modes_default"] == N_MODES and ref["size"] > N_MODES
     assert sum(r["default"] for r in rows) == 1
@@ -39,6 +39,15 @@ def test_fields_the_page_reads(study):
         assert r["size"] >= r["modes"] and (r["size"] > r["modes"]) == bool(r["static"] or r["disc_vectors"])
         assert all(math.isfinite(r[k]) and r[k] >= 0 for k in ("envelope_error", "peak_error", "seconds",
                                                                   "top_frequency"))
+    conv = study["converged"]
+    sweep = conv["steps_per_period"]
+    assert ETD_BANDS_STEPS_PER_PERIOD in [s["steps_per_period"] for s in sweep]
+    assert [s["steps_per_period"] for s in sweep] == sorted(s["steps_per_period"] for s in sweep)
+    assert all(math.isfinite(s[k]) for s in sweep for k in ("lambda_error", "envelope_error", "seconds"))
+    wide = study["wide_box"]["rows"]
+    assert {(r["modes"], tuple(r["static"]), r["method"]) for r in wide} == {
+        (m, st, method) for m, st in ((N_MODES, ()), (conv["modes"], tuple(conv["static"])))
+        for method in (DEFAULT_METHOD, "etd-bands")}
 
 
 def test_stored_bases_and_steps_are_this_code_s(study):
@@ -57,6 +66,21 @@ def test_stored_bases_and_steps_are_this_code_s(study):
         grid = march_grid(red, speed_start=0.0, alpha=500.0, t_end=3.0, factors=f, method=r["method"])
         assert grid.n_steps == r["steps"], r
     assert np.isfinite(study["reference"]["lambda"])
+    conv = study["converged"]
+    red = basis(rotor, prob, conv["modes"], tuple(conv["static"]), conv["disc_vectors"])
+    for s in conv["steps_per_period"]:
+        grid = march_grid(red, speed_start=0.0, alpha=500.0, t_end=3.0, factors=f, method=conv["method"],
+                          steps_per_period=s["steps_per_period"])
+        assert grid.n_steps == s["steps"], s
+    wide = RotorProblem(response="runup", target="peak", degree=study["degree"], variables="stiffness")
+    rotor_w = wide.rotor()
+    fw = wide.factors(interval_points(3))
+    assert [fw.min(), fw.max()] == pytest.approx(study["wide_box"]["factor_range"], rel=1e-12)
+    for r in study["wide_box"]["rows"]:
+        red = basis(rotor_w, wide, r["modes"], tuple(r["static"]), r["disc_vectors"])
+        assert red.basis.shape[1] == r["size"], r
+        grid = march_grid(red, speed_start=0.0, alpha=500.0, t_end=3.0, factors=fw, method=r["method"])
+        assert grid.n_steps == r["steps"], r
 
 
 def test_the_problem_s_static_vectors_are_the_study_s():
