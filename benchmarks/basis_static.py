@@ -7,12 +7,12 @@ The run-up's cost grows with the square of the basis size (benchmarks page).  St
 fit's stiffness, and ``static_discs``, the static deflections under the unbalance forces and at the output disc)
 carry the quasi-static part of the truncated modes, so a few of them might replace many modes.  For fewer modes
 with and without those vectors, on the calibrated preset's interval run-up at a 90 % uncertain degree (the three
-fits, Chebyshev order 4: 125 + 1 run-ups, 0-1500 rad/s at 500 rad/s^2), with both exponential marches (the
-default, uniform steps, and ``"etd-bands"``):
+fits, Chebyshev order 4: 125 + 1 run-ups, 0-1500 rad/s at 500 rad/s^2), with both exponential marches (uniform
+steps, ``"etd"``, and the default, ``"etd-bands"``):
 
 * the basis size (modes plus vectors) and its highest Ritz frequency;
-* against a converged reference (every mode of the model, the uniform march with a tenth of the default basis's
-  step): the error of lambda of the peak amplitude, the largest envelope error over the 126 samples relative to
+* against a converged reference (every mode of the model, the uniform march with a tenth of its step on the
+  default basis): the error of lambda of the peak amplitude, the largest envelope error over the 126 samples relative to
   the reference's peak (the reference interpolated onto the march's own grid, as in ``bench_runup.py``), and the
   largest error of the 126 peak amplitudes;
 * the step count and one wall time (informational: single runs).
@@ -50,8 +50,8 @@ ROOT = Path(__file__).resolve().parent.parent
 CASES = ([(k, s, d) for k in (20, 24, 28) for s, d in (((), False), (("sleeves",), False), ((), True),
                                                           (("sleeves",), True))]
          + [(32, (), False), (N_MODES, (), False)])
-#: The marches compared: the default and the banded one.
-MARCHES = (DEFAULT_METHOD, "etd-bands")
+#: The marches compared: uniform steps and steps that follow the speed (the default, DEFAULT_METHOD, is one of them).
+MARCHES = ("etd", "etd-bands")
 #: The converged configuration of the study (modes, static, disc vectors) and its march.
 CONVERGED = (24, ("sleeves",), False)
 #: Steps per period of the banded march tried on the converged configuration (its default is 10).
@@ -71,7 +71,7 @@ def main(argv=None):
     ns = ap.parse_args(argv)
     prob, f, rotor, ub, kw = interval_runup(ns.degree)
     load0 = os.getloadavg()[0]
-    default = runup(rotor, ub, reduced=prob.reduced(), method=DEFAULT_METHOD, **kw)  # its step sets the reference's
+    default = runup(rotor, ub, reduced=prob.reduced(), method="etd", **kw)  # its step sets the reference's
     full, ref, t_ref = converged_reference(rotor, ub, default.dt, kw)
     lam_ref = lambda_of(ref.peak_amplitude)
     print(f"reference: every mode ({full.basis.shape[1]}), {ref.steps} steps (a tenth of the default's step): "

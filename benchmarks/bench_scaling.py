@@ -7,7 +7,9 @@ writes ``book/data/benchmarks.json`` (``--out`` another path), which the book's 
 (``notebooks/10_benchmarks.ipynb``) reads; the book build never re-runs the measurements.  After
 a new run, regenerate that notebook's test reference (``.venv/bin/python tests/regenerate_references.py 10``)
 and review it.  Measured on the calibrated paper preset (``RotorProblem(response="runup", target="peak",
-degree=0.9)``, the run-up of Fig. 5-7: 0-1500 rad/s at 500 rad/s^2, the exponential integrator):
+degree=0.9)``, the run-up of Fig. 5-7: 0-1500 rad/s at 500 rad/s^2; (a)-(c) with the exponential integrator on
+uniform steps, ``SCALING_METHOD``, whose step count does not depend on the batch and is set by one rule, so that
+the growth is the step's work):
 
 a. ``samples``: the run-up of a batch of 1 ... 126 samples (rows of the order-4 tensor grid plus
    the nominal, one common time step) -> log-log slope, and a straight line ``fixed + per_sample * N``;
@@ -16,10 +18,11 @@ b. ``basis``: the run-up of 27 samples on 12 ... 48 Ritz modes (each basis with 
 c. ``mesh``: every shaft element split into 1 ... 48 (``RotorModel.subdivided``): assembly, the
    Ritz reduction (a dense generalised eigen-solve of the whole model) and an 8-sample run-up on
    ``N_MODES`` modes (on some of the meshes) -> slopes against the DOFs (fitted from ``mesh_fit_from`` DOFs);
-e. ``march``: the full batch of (a) with each time march, the default ``"etd"`` (uniform steps),
-   the opt-in ``"etd-bands"`` (steps that follow the speed) in double and in single precision, their
-   steps and the lambda of the peak each gives, against a converged reference (every mode of the
-   model, a tenth of the default's step; computed once, not timed as a series);
+e. ``march``: the full batch of (a) with each time march, ``"etd"`` (uniform steps) and the default
+   ``"etd-bands"`` (steps that follow the speed) in double and in single precision, their steps, their
+   times relative to the uniform march's, and the lambda of the peak each gives, against a converged
+   reference (every mode of the model, a tenth of the uniform march's step; computed once, not timed as a
+   series);
 d. ``interval``: the deterministic solves of a tensor grid (order n) and of a sparse grid (level L) in
    r variables (``msds.uncertainty.n_evaluations``), the wall time of ``interval_analysis`` (fit and
    bounds) of a cheap analytic function and its surrogate's largest error, and for the rotor the
@@ -46,7 +49,7 @@ import numpy as np  # noqa: E402
 import scipy  # noqa: E402
 
 from msds.fe import assemble  # noqa: E402
-from msds.solvers.runup import N_MODES, reduce, runup, time_grid  # noqa: E402
+from msds.solvers.runup import DEFAULT_METHOD, N_MODES, reduce, runup, time_grid  # noqa: E402
 from msds.uncertainty import (RotorProblem, collocation_points, interval_analysis, interval_from_values,  # noqa: E402
                               interval_points, n_evaluations)
 
@@ -66,6 +69,8 @@ QUICK = dict(speed_end=300.0, samples=(1, 4, 9), basis=(12, 20), basis_samples=4
              rotor_r=(3,))
 ALPHA = 500.0
 DEGREE = 0.9
+#: The march of the scaling studies (a)-(c): uniform steps, one step rule for every size.
+SCALING_METHOD = "etd"
 
 
 def test_function(x):
@@ -134,7 +139,8 @@ def bench_samples(prob, red, ub, cfg, repeats):
     f_all = prob.factors(X)
     t_end = (cfg["speed_end"] - prob.speed_start) / ALPHA
     dt, steps = time_grid(red, speed_start=prob.speed_start, alpha=ALPHA, t_end=t_end, factors=f_all)
-    kw = dict(reduced=red, speed_start=prob.speed_start, speed_end=cfg["speed_end"], alpha=ALPHA, disc="disc1", dt=dt)
+    kw = dict(reduced=red, speed_start=prob.speed_start, speed_end=cfg["speed_end"], alpha=ALPHA, disc="disc1", dt=dt,
+              method=SCALING_METHOD)
     cases = []
     for n in cfg["samples"]:
         rows = np.unique(np.linspace(0, len(X) - 1, n).round().astype(int))
@@ -165,7 +171,7 @@ def bench_basis(prob, ub, cfg, repeats):
         red = reduce(rotor, max_frequency=0.0, n_modes=m)
         cases.append((f"{m} modes", lambda red=red: runup(rotor, ub, reduced=red, speed_start=prob.speed_start,
                                                           speed_end=cfg["speed_end"], alpha=ALPHA, factors=f,
-                                                          disc="disc1")))
+                                                          disc="disc1", method=SCALING_METHOD)))
     cases[0][1]()
     times, res = series(cases, repeats, "basis")
     med = medians(times)
@@ -203,7 +209,8 @@ def bench_mesh(prob, cfg, repeats):
     sub_run = list(cfg["runup_subdivisions"])
     run_dofs = [int(rotors[n].n_dof) for n in sub_run]
     run_cases = [(f"run-up {d}", lambda n=n: runup(rotors[n], unb[n], reduced=reds[n], speed_start=prob.speed_start,
-                                                   speed_end=cfg["speed_end"], alpha=ALPHA, factors=f, disc="disc1"))
+                                                   speed_end=cfg["speed_end"], alpha=ALPHA, factors=f, disc="disc1",
+                                                   method=SCALING_METHOD))
                  for n, d in zip(sub_run, run_dofs)]
     t_run, res = series(run_cases, repeats, "mesh (run-up)")
     m_as, m_red, m_run = medians(t_cheap[:k]), medians(t_cheap[k:]), medians(t_run)
@@ -236,16 +243,17 @@ def bench_march(prob, red, ub, cfg, repeats):
     f = prob.factors(X)
     kw = dict(reduced=red, speed_start=prob.speed_start, speed_end=cfg["speed_end"], alpha=ALPHA, disc="disc1",
               factors=f)
-    marches = (("etd", {}), ("etd-bands", {"method": "etd-bands"}),
+    marches = (("etd", {"method": "etd"}), ("etd-bands", {"method": "etd-bands"}),
                ("etd-bands single", {"method": "etd-bands", "precision": "single"}))
     cases = [(name, lambda m=m: runup(red.rotor, ub, **kw, **m)) for name, m in marches]
     times, res = series(cases, repeats, "march")
     med = medians(times)
     full = reduce(red.rotor, max_frequency=np.inf)
-    t_ref, ref = timed(lambda: runup(red.rotor, ub, **{**kw, "reduced": full}, dt=res[0].dt / 10, max_steps=10**7))
+    t_ref, ref = timed(lambda: runup(red.rotor, ub, **{**kw, "reduced": full}, method="etd", dt=res[0].dt / 10,
+                                 max_steps=10**7))
     lam_ref = lambda_of(ref.peak_amplitude)
     out = {"methods": [name for name, _ in marches], "n_samples": len(X), "times_s": times, "median_s": med,
-           "ratio_to_default": [m / med[0] for m in med], "steps": [int(r.steps) for r in res],
+           "ratio_to_uniform": [m / med[0] for m in med], "default": DEFAULT_METHOD, "steps": [int(r.steps) for r in res],
            "lambda_peak": [lambda_of(r.peak_amplitude) for r in res],
            "reference": {"n_modes": int(full.basis.shape[1]), "dt_s": float(ref.dt), "steps": int(ref.steps),
                          "lambda_peak": lam_ref, "time_s": float(t_ref)}}
@@ -328,7 +336,7 @@ def main(argv=None):
            "taken_utc": taken.strftime("%Y-%m-%dT%H:%M:%SZ"), "machine": info, "repeats": repeats,
            "runup": {"preset": "paper (calibrated)", "response": "run-up peak of disc1", "degree": DEGREE,
                      "speed_start": prob.speed_start, "speed_end": cfg["speed_end"], "alpha": ALPHA,
-                     "method": "etd", "n_dof": int(red.rotor.n_dof), "n_modes": int(red.basis.shape[1])},
+                     "method": SCALING_METHOD, "n_dof": int(red.rotor.n_dof), "n_modes": int(red.basis.shape[1])},
            "samples": samples, "basis": basis, "mesh": mesh, "march": march, "interval": interval,
            "duration_s": round(time.perf_counter() - start, 1)}
     a.out.parent.mkdir(parents=True, exist_ok=True)

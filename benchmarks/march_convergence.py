@@ -6,7 +6,7 @@ For each march (``"etd"``, uniform steps; ``"etd-bands"``, steps that follow the
 per period of the largest excitation frequency, on the calibrated preset's interval run-up at a 90 % uncertain
 degree (the three fits, Chebyshev order 4: 125 + 1 run-ups, 0-1500 rad/s at 500 rad/s^2, ``N_MODES`` Ritz modes):
 
-* lambda of the peak amplitude and its error against a reference on the same basis with a tenth of the default
+* lambda of the peak amplitude and its error against a reference on the same basis with a tenth of the uniform
   march's step (so only the time step differs; the basis truncation is the benchmarks page's subject);
 * the largest envelope error over the samples, relative to the reference's peak, with the reference
   interpolated onto the march's own grid (the same windows, so only the marches differ);

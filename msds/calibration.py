@@ -58,7 +58,7 @@ TARGET_LAMBDA = 0.05  #: Fig. 7, at a 90 % uncertain degree
 #: The run-up march of every calibration run-up (and so of :mod:`msds.identifiability`, which evaluates the
 #: calibration's candidates): the uniform-step exponential integrator the committed register was fitted with,
 #: named here so that the calibration and its record keep reproducing exactly whatever the package's default
-#: march (:data:`msds.solvers.runup.DEFAULT_METHOD`, today the same) becomes.
+#: march (:data:`msds.solvers.runup.DEFAULT_METHOD`, since 2026-12-12 the banded one) is.
 MARCH = "etd"
 
 #: The Fig. 4 case: unbalanced discs, eccentricity (m), acceleration (rad/s^2), end speed (rad/s).

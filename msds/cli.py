@@ -660,9 +660,9 @@ def _add_march_options(p):
     from .solvers.runup import DEFAULT_METHOD, METHODS
 
     p.add_argument("--method", choices=METHODS, default=DEFAULT_METHOD,
-                   help=f"time march (default {DEFAULT_METHOD}): etd, exponential RK4 on uniform steps; rk4, "
-                   "classical RK4 (the reference); etd-bands, opt-in, exponential RK4 whose steps follow the speed "
-                   "(about 4x faster; its trace is a dense output)")
+                   help=f"time march (default {DEFAULT_METHOD}): etd-bands, exponential RK4 whose steps follow the "
+                   "speed (its trace is a dense output); etd, the same on uniform steps (about 4x slower, a smaller "
+                   "error in the step); rk4, classical RK4 (the reference)")
     p.add_argument("--precision", choices=("double", "single"), default="double",
                    help="arithmetic of the etd-bands march (single: only with --method etd-bands)")
 

@@ -32,7 +32,7 @@ def test_fields_the_page_reads(study):
     assert (d["modes"], d["static"], d["disc_vectors"], d["size"], d["method"]) == (N_MODES, [], False, N_MODES,
                                                                                    DEFAULT_METHOD)
     cases = {(r["modes"], tuple(r["static"]), r["disc_vectors"]) for r in rows}
-    assert len(rows) == 2 * len(cases) and {r["method"] for r in rows} == {DEFAULT_METHOD, "etd-bands"}
+    assert len(rows) == 2 * len(cases) and {r["method"] for r in rows} == {"etd", "etd-bands"} >= {DEFAULT_METHOD}
     assert any(r["size"] < d["size"] for r in rows) and any(r["size"] == d["size"] and r["static"] for r in rows)
     for r in rows:
         assert r["lambda_error"] == pytest.approx(r["lambda"] - ref["lambda"], abs=1e-15)
@@ -47,7 +47,7 @@ def test_fields_the_page_reads(study):
     wide = study["wide_box"]["rows"]
     assert {(r["modes"], tuple(r["static"]), r["method"]) for r in wide} == {
         (m, st, method) for m, st in ((N_MODES, ()), (conv["modes"], tuple(conv["static"])))
-        for method in (DEFAULT_METHOD, "etd-bands")}
+        for method in ("etd", "etd-bands")}
 
 
 def test_stored_bases_and_steps_are_this_code_s(study):

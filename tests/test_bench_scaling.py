@@ -87,8 +87,9 @@ def check(d):
     assert len(ma["times_s"]) == len(ma["median_s"]) == len(ma["steps"]) == len(ma["lambda_peak"]) == 3
     for k, (t, med) in enumerate(zip(ma["times_s"], ma["median_s"])):
         _timed({"times_s": t, "median_s": med}, reps, f"march[{k}]")
-    assert ma["ratio_to_default"] == pytest.approx([m / ma["median_s"][0] for m in ma["median_s"]])
-    assert ma["steps"][0] == s["steps"]  # the default march is (a)'s
+    assert ma["ratio_to_uniform"] == pytest.approx([m / ma["median_s"][0] for m in ma["median_s"]])
+    assert ma["default"] in ma["methods"]
+    assert ma["steps"][0] == s["steps"]  # the uniform march is (a)'s
     assert ma["steps"][1] == ma["steps"][2] < ma["steps"][0]  # the banded march: fewer steps, either precision
     ref = ma["reference"]
     assert ref["n_modes"] > ru["n_modes"] and ref["steps"] >= 10 * ma["steps"][0] - 1

@@ -73,9 +73,12 @@ PROBES = [
     ("steady --speed 200 --delta 1", "--delta (m) must be in (0.0, 0.01], got 1.0"),
     ("runup --alpha 1e300", "--alpha (rad/s^2) must be in (0.0, 1000000.0], got 1e+300"),
     ("runup --speed-end 1e300", "--speed-end (rad/s) must be in [0.0, 100000.0], got 1e+300"),
-    ("runup --alpha 1e-3", "runup: 1.5e+06 s of run-up in steps of 0.000291 s needs at least 5,156,620,157 time steps, "
-                           "more than --max-steps 1,000,000; raise --alpha, lower --speed-end, or raise --max-steps"),
-    ("runup --max-memory 0.001", "runup: 16,117 time steps needs about 0.01"),
+    ("runup --alpha 1e-3", "runup: 1.5e+06 s of run-up in steps of at most 0.000698 s needs at least 2,148,591,732 time "
+                           "steps, more than --max-steps 1,000,000; raise --alpha, lower --speed-end, or raise --max-steps"),
+    ("runup --method etd --alpha 1e-3", "runup: 1.5e+06 s of run-up in steps of 0.000291 s needs at least 5,156,620,157 "
+                                        "time steps, more than --max-steps 1,000,000"),
+    ("runup --max-memory 0.001", "runup: 4,642 time steps needs about 0.00404 GiB"),
+    ("runup --method etd --max-memory 0.001", "runup: 16,117 time steps needs about 0.01"),
     ("runup --subdivide 64", f"--subdivide 64: the model would have 2568 DOFs, more than the {MAX_DOFS}"),
     ("runup --subdivide 65", "--subdivide must be in [1, 64], got 65"),
     ("runup --model {d}/one.toml --delta 1e-5", "--delta: the model has no AMB sleeves"),
@@ -86,8 +89,10 @@ PROBES = [
                                                      "more than --max-solves 2000"),
     ("interval steady --uncertainty 0.5 --max-solves 100", "the study needs 126 deterministic solves (5^3 + 1)"),
     ("interval steady --uncertainty 0.5 --grid sparse --level 6 --max-solves 100", "(level 6 in 3 variables)"),
-    ("interval runup --uncertainty 0.5 --order 8 --speed-end 5000", "interval runup: 114,592 time steps for 730 "
-                                                                    "samples needs about 3.19 GiB, more than --max-memory 2 GiB"),
+    ("interval runup --uncertainty 0.5 --order 8 --speed-end 5000", "interval runup: 51,578 time steps for 730 "
+                                                                    "samples needs about 7.59 GiB, more than --max-memory 2 GiB"),
+    ("interval runup --uncertainty 0.5 --order 8 --speed-end 5000 --method etd", "interval runup: 114,592 time steps "
+                                                                    "for 730 samples needs about 3.19 GiB"),
     ("interval steady --uncertainty 0.5 --speed-ratio 1e300", "--speed-ratio must be in (0.0, 100.0], got 1e+300"),
     ("interval steady --uncertainty 0.5 --eccentricity 0", "--eccentricity (m) must be in (0.0, 1.0], got 0.0"),
     ("interval steady --uncertainty 0.5 --disc nope", "--disc: unknown disc 'nope'"),
@@ -212,18 +217,19 @@ def test_json_never_holds_nan_or_infinity(payload, path, capsys):
 
 
 def test_work_guards_report_their_estimate():
-    """The run-up estimate is the solver's own step rule: the paper case's steps, exactly as the run takes them."""
+    """The run-up estimate is the solver's own step rule: the paper case's steps, exactly as the run takes them
+    (the uniform march, whose step and memory rules are simple to state)."""
     from msds.cli import _runup_work
     from msds.fe import assemble
     from msds.presets.paper_rotor import paper_model, paper_stiffness
 
     rotor = assemble(paper_model(), **paper_stiffness())
-    steps, nbytes, t_end, dt = _runup_work(rotor, 0.0, 1500.0, 500.0, 1)
+    steps, nbytes, t_end, dt = _runup_work(rotor, 0.0, 1500.0, 500.0, 1, method="etd")
     assert t_end == 3.0 and dt == pytest.approx(t_end / steps, rel=1e-12)
     assert dt <= 2 * math.pi / (1800 * 12) * (1 + 1e-12)  # at least 12 steps per period of the top frequency
     assert 1e6 < nbytes < 1e8
-    assert _runup_work(rotor, 0.0, 1500.0, 500.0, 101)[1] - nbytes == 8.0 * steps * 5 * 100  # each sample's history
-    r = json.loads(run("runup", "--json").stdout)
+    assert _runup_work(rotor, 0.0, 1500.0, 500.0, 101, method="etd")[1] - nbytes == 8.0 * steps * 5 * 100  # histories
+    r = json.loads(run("runup", "--method", "etd", "--json").stdout)
     assert r["steps"] == steps and r["dt"] == pytest.approx(dt, rel=1e-12)  # the solver took the estimated steps
     from msds.uncertainty import n_evaluations, sparse_points
 
@@ -235,7 +241,7 @@ def test_work_guards_report_their_estimate():
         interval_analysis(lambda x: x[:, 0], 3, order=20)
 
 
-@pytest.mark.parametrize("method", ["rk4", "etd-bands"])
+@pytest.mark.parametrize("method", ["rk4", "etd", "etd-bands"])
 def test_work_estimate_follows_the_method(method):
     """The pre-check takes the grid of the march the run will use: its steps are the solver's, and its memory
     covers the solver's own output trace (the dense output's points for etd-bands, not the step count)."""
@@ -243,7 +249,7 @@ def test_work_estimate_follows_the_method(method):
     from msds.fe import assemble
     from msds.presets.paper_rotor import paper_model, paper_stiffness
     from msds.solvers.harmonic import unbalance_set
-    from msds.solvers.runup import min_steps, runup
+    from msds.solvers.runup import DEFAULT_METHOD, min_steps, runup
 
     rotor = assemble(paper_model(), **paper_stiffness())
     steps, nbytes, t_end, _ = _runup_work(rotor, 0.0, 400.0, 500.0, 1, method=method)
@@ -253,8 +259,10 @@ def test_work_estimate_follows_the_method(method):
     extra = _runup_work(rotor, 0.0, 400.0, 500.0, 101, method=method)[1] - nbytes
     assert extra >= 100 * (16 * res.t.size + (48 * (res.steps + 1) if method == "etd-bands" else 0))
     assert min_steps(rotor, speed_start=0.0, alpha=500.0, t_end=t_end, method=method) <= steps
-    default_steps = _runup_work(rotor, 0.0, 400.0, 500.0, 1)[0]
-    assert (steps > 2 * default_steps) if method == "rk4" else (steps < default_steps)
+    uniform = _runup_work(rotor, 0.0, 400.0, 500.0, 1, method="etd")[0]
+    assert {"rk4": steps > 2 * uniform, "etd": steps == uniform, "etd-bands": steps < uniform}[method]
+    assert _runup_work(rotor, 0.0, 400.0, 500.0, 1)[0] == _runup_work(rotor, 0.0, 400.0, 500.0, 1,
+                                                                      method=DEFAULT_METHOD)[0]
 
 
 def test_max_steps_refuses_an_rk4_run_the_default_rule_would_let_through():

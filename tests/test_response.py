@@ -138,7 +138,7 @@ def test_energy_conserved_without_damping():
     r = assemble(model)
     red = reduce(r)
     q0 = np.linalg.solve(r.K, np.eye(r.n_dof)[4 * 4])  # static deflection under a unit force at the disc
-    res = transient(r, [], speed_start=800.0, alpha=0.0, t_end=0.05, reduced=red, dt=5e-6, disc="d",
+    res = transient(r, [], speed_start=800.0, alpha=0.0, t_end=0.05, reduced=red, dt=5e-6, disc="d", method="etd",
                     initial_state=(q0, np.zeros_like(q0)))
     n = red.basis.shape[1]
 
@@ -153,7 +153,8 @@ def test_energy_conserved_without_damping():
 def test_static_enrichment_options(paper_rotor, ub):
     """Static correction vectors: the "basis" option (unit loads at the loaded and output discs) adds 6 vectors;
     the sleeve and bearing vectors of ``reduce(static=...)`` bring a 12-mode basis within 0.5 % of the exact
-    steady amplitude at constant speed, where 12 modes alone are 1 % off."""
+    steady amplitude at constant speed, where 12 modes alone are 1 % off.  On the uniform march: the banded one's
+    dense output overshoots between its steps where the start excites the stiff static vectors (see ``reduce``)."""
     ss = steady_state(paper_rotor, 580.0, ub, points_per_rev=400)
     tr = transient(paper_rotor, ub, speed_start=580.0, alpha=0.0, t_end=0.1, initial="steady", n_modes=12,
                    static_correction="basis")
@@ -161,7 +162,8 @@ def test_static_enrichment_options(paper_rotor, ub):
     plain = transient(paper_rotor, ub, speed_start=580.0, alpha=0.0, t_end=0.1, initial="steady",
                       reduced=reduce(paper_rotor, max_frequency=0.0, n_modes=12))
     red = reduce(paper_rotor, max_frequency=0.0, n_modes=12, static=("sleeves", "bearings"))
-    rich = transient(paper_rotor, ub, speed_start=580.0, alpha=0.0, t_end=0.1, initial="steady", reduced=red)
+    rich = transient(paper_rotor, ub, speed_start=580.0, alpha=0.0, t_end=0.1, initial="steady", reduced=red,
+                     method="etd")
     assert abs(plain.radius.max() / ss.amplitude - 1) > 0.005
     assert rich.radius.max() == pytest.approx(ss.amplitude, rel=0.005)
 

@@ -1,7 +1,8 @@
-"""The opt-in banded exponential integrator (``method="etd-bands"``) against the default solver.
+"""The banded exponential integrator (``method="etd-bands"``, the default march) against the uniform one
+(``method="etd"``) and converged references.
 
 Timings are never asserted here (benchmarks/bench_runup.py measures them); these tests check the grid, the
-agreement with the default solver and with converged references, the order, and the validation.
+agreement with the uniform march and with converged references, the order, and the validation.
 """
 
 import numpy as np
@@ -10,8 +11,8 @@ from scipy.interpolate import CubicSpline
 
 from msds._validate import ParameterError
 from msds.solvers.harmonic import unbalance_set
-from msds.solvers.runup import (ETD_BANDS, ETD_BANDS_STEPS_PER_PERIOD, _dense_output, reduce, runup, speed_bands,
-                                time_grid, transient)
+from msds.solvers.runup import (DEFAULT_METHOD, ETD_BANDS, ETD_BANDS_STEPS_PER_PERIOD, _dense_output, reduce, runup,
+                                speed_bands, time_grid, transient)
 from msds.uncertainty import RotorProblem, collocation_points, interval_from_values, interval_points
 
 
@@ -61,14 +62,14 @@ def test_steps_follow_the_phase(preset):
         assert band["h"] <= 2 * np.pi / (ETD_BANDS_STEPS_PER_PERIOD * w_top) * (1 + 1e-9)
 
 
-def test_agrees_with_the_default_and_a_fine_step(preset):
-    """Through the 577 rad/s peak (0-800 rad/s, 9 samples): the banded integrator against the default solver
+def test_agrees_with_the_uniform_march_and_a_fine_step(preset):
+    """Through the 577 rad/s peak (0-800 rad/s, 9 samples): the banded integrator against the uniform march
     at its own step and against it with a 4x finer step (same basis): trace and peak."""
     red, ub, f = preset
     kw = dict(speed_start=0.0, speed_end=800.0, alpha=500.0, factors=f, disc="disc1", reduced=red)
     fast = runup(red.rotor, ub, method="etd-bands", **kw)
-    default = runup(red.rotor, ub, **kw)
-    fine = runup(red.rotor, ub, steps_per_period=48, **kw)
+    default = runup(red.rotor, ub, method="etd", **kw)
+    fine = runup(red.rotor, ub, method="etd", steps_per_period=48, **kw)
     r_fine, _, _ = _on(fine, fast.t)
     peak = r_fine.max()
     assert np.abs(fast.radius - r_fine).max() < 5e-4 * peak  # measured 2.4e-4 on the full run-up
@@ -76,7 +77,7 @@ def test_agrees_with_the_default_and_a_fine_step(preset):
     np.testing.assert_allclose(fast.peak_amplitude, default.peak_amplitude, rtol=5e-4)
     np.testing.assert_allclose(fast.peak_speed, default.peak_speed, atol=0.5)
     assert 540 < fast.peak_speed.min() and fast.peak_speed.max() < 620
-    # The default solver itself is this close to the fine step.
+    # The uniform march itself is this close to the fine step.
     assert np.abs(_on(default, fast.t)[0] - r_fine).max() < 5e-4 * peak
 
 
@@ -126,14 +127,15 @@ def test_dense_output_is_sixth_order():
 
 def test_lambda_of_the_peak_against_every_mode(preset):
     """lambda of the peak over the 126 collocation points, 0-800 rad/s (through the peak), against every mode of
-    the model with the default solver at 3x its steps: within 1e-3 (the full 0-1500 rad/s run-up is in
+    the model with the uniform march at 3x its steps: within 1e-3 (the full 0-1500 rad/s run-up is in
     benchmarks/bench_runup.py)."""
     red, ub, _ = preset
     prob = RotorProblem(response="runup", target="peak", degree=0.9)
     f = prob.factors(interval_points(3))
     kw = dict(speed_start=0.0, speed_end=800.0, alpha=500.0, factors=f, disc="disc1")
     fast = runup(red.rotor, ub, reduced=red, method="etd-bands", precision="single", **kw)
-    ref = runup(red.rotor, ub, reduced=reduce(red.rotor, max_frequency=np.inf), steps_per_period=36, **kw)
+    ref = runup(red.rotor, ub, reduced=reduce(red.rotor, max_frequency=np.inf), method="etd", steps_per_period=36,
+                **kw)
 
     def lam(p):
         return interval_from_values(p, 3).lambda_peak
@@ -151,22 +153,23 @@ def test_sample_independent_of_batch(preset):
     np.testing.assert_allclose(batch.x[2], one.x, rtol=0, atol=1e-12 * np.abs(one.x).max())
 
 
-def test_constant_speed_matches_the_default(paper_rotor, ub):
+def test_constant_speed_matches_the_uniform_march(paper_rotor, ub):
     """alpha = 0: one band, the gyroscopic term wholly in the exact linear part."""
     kw = dict(speed_start=580.0, alpha=0.0, t_end=0.05, initial="steady")
     fast = transient(paper_rotor, ub, method="etd-bands", **kw)
-    default = transient(paper_rotor, ub, steps_per_period=48, **kw)
+    default = transient(paper_rotor, ub, method="etd", steps_per_period=48, **kw)
     r, _, _ = _on(default, fast.t)
     assert np.abs(fast.radius - r).max() < 2e-4 * r.max()
 
 
 @pytest.mark.parametrize("kw,needle", [
     (dict(method="etd-fast"), "method must be one of 'etd', 'rk4', 'etd-bands'; got 'etd-fast'"),
-    (dict(n_bands=4), "n_bands is used only with method='etd-bands'"),
+    (dict(method="etd", n_bands=4), "n_bands is used only with method='etd-bands'"),
     (dict(method="etd-bands", n_bands=0), "n_bands must be an integer in \\[1, inf\\], got 0"),
     (dict(method="etd-bands", n_bands=2.5), "n_bands must be an integer"),
     (dict(method="etd-bands", precision="half"), "precision must be one of 'double', 'single'; got 'half'"),
-    (dict(precision="single"), "precision is used only with method='etd-bands'"),
+    (dict(method="etd", precision="single"), "precision is used only with method='etd-bands'"),
+    (dict(dt=1e-4), "dt cannot be set with method='etd-bands'"),
     (dict(method="etd-bands", dt=1e-4), "dt cannot be set with method='etd-bands'"),
     (dict(method="etd-bands", steps_per_period=0), "steps_per_period must be > 0"),
 ])
@@ -180,12 +183,12 @@ def test_bad_input(paper_rotor, ub, kw, needle):
 
 def test_rotor_problem_passes_the_march_on():
     """RotorProblem(method="etd-bands") runs the banded march: its time axis is the dense output's, the
-    envelope target follows it, and the peak's lambda agrees with the default march's within 1e-3."""
+    envelope target follows it, and the peak's lambda agrees with the uniform march's within 1e-3."""
     from msds.uncertainty import RotorProblem, interval_analysis
 
     kw = dict(response="runup", target="peak", degree=0.9, speed_end=800.0)
     fast = RotorProblem(method="etd-bands", precision="single", **kw)
-    slow = RotorProblem(**kw)
+    slow = RotorProblem(method="etd", **kw)
     lam_fast = interval_analysis(fast, 3).lambda_peak
     lam_slow = interval_analysis(slow, 3).lambda_peak
     assert abs(lam_fast - lam_slow) < 1e-3, (lam_fast, lam_slow)
@@ -198,7 +201,7 @@ def test_rotor_problem_passes_the_march_on():
 
 @pytest.mark.parametrize("kw, needle", [({"method": "newmark"}, "method"),
                                         ({"precision": "half", "method": "etd-bands"}, "precision"),
-                                        ({"precision": "single"}, "precision")])
+                                        ({"precision": "single", "method": "etd"}, "precision")])
 def test_rotor_problem_rejects_a_bad_march(kw, needle):
     from msds.uncertainty import RotorProblem
 
@@ -215,10 +218,11 @@ def test_cli_method_option():
     assert r.returncode == 0, r.stderr
     d = json.loads(r.stdout)
     assert d["method"] == "etd-bands" and d["steps"] < d["time_points"] - 1
-    ref = json.loads(run("runup", "--speed-end", "600", "--json").stdout)
-    assert ref["steps"] == ref["time_points"] - 1
+    ref = json.loads(run("runup", "--method", "etd", "--speed-end", "600", "--json").stdout)
+    assert ref["method"] == "etd" and ref["steps"] == ref["time_points"] - 1
     assert d["peak_amplitude"] == pytest.approx(ref["peak_amplitude"], rel=5e-4)
-    assert_usage_error(run("runup", "--precision", "single"), "--precision")
+    assert json.loads(run("runup", "--speed-end", "600", "--json").stdout)["method"] == DEFAULT_METHOD
+    assert_usage_error(run("runup", "--method", "etd", "--precision", "single"), "--precision")
     r = run("interval", "runup", "--uncertainty", "0.3", "--speed-end", "400", "--target", "peak",
             "--method", "etd-bands", "--json")
     assert r.returncode == 0, r.stderr

@@ -28,29 +28,30 @@ the perturbed ones), so a sample's response does not depend on its batch;
 ``cutoff=numpy.inf`` keeps every mode and is exact (a test checks it against
 ``scipy.integrate.solve_ivp``).
 
-*Time march.* By default (``method="etd"``, :data:`DEFAULT_METHOD`) an exponential fourth-order
+*Time march.* An exponential fourth-order
 Runge-Kutta scheme (Krogstad 2005): the nominal linear part (stiffness with every
 sleeve factor 1, bearing damping) is integrated exactly through its matrix
 exponential and :math:`\varphi`-functions, and the forcing, the gyroscopic term
 and each sample's sleeve-stiffness deviation explicitly.  The step gives the
 largest excitation frequency :data:`ETD_STEPS_PER_PERIOD` steps and is shortened
 until the free one-step map is stable (:func:`etd_growth`); stiff, heavily damped
-modes cost nothing in step size.  The reference (``method="rk4"``) is classical
+modes cost nothing in step size.  On uniform steps it is ``method="etd"``; the default
+(:data:`DEFAULT_METHOD`) is the same scheme on steps that follow the speed (below).  The reference (``method="rk4"``) is classical
 fourth-order Runge-Kutta with a step inside its stability region for every
 eigenvalue of the reduced, damped, spinning system (:func:`stable_step`).  Every
 stage is a handful of matrix products over the whole batch of samples; both
 methods' observed order is 4 (a test checks it).
 
-*Banded steps (opt-in).* ``method="etd-bands"`` (:func:`speed_bands`) runs the same scheme with a step
+*Banded steps (the default).* ``method="etd-bands"`` (:func:`speed_bands`) runs the same scheme with a step
 that follows the excitation frequency: the run is cut into speed bands, each with a constant step set by
 its top speed (:data:`ETD_BANDS_STEPS_PER_PERIOD` steps per period) and its own matrices, computed from
 one eigendecomposition of a linear part that also holds the gyroscopic term at the band's middle speed
 (so only the small remainder is explicit and the high-speed stability limit goes away).  The step count
 follows the accumulated phase instead of the top speed times the duration: on the preset's 0-1500 rad/s
-run-up 0.29x the default's steps.  The trace between the steps is the quintic Hermite interpolant of the
+run-up 0.29x the uniform march's steps.  The trace between the steps is the quintic Hermite interpolant of the
 output disc's displacement, velocity and acceleration (:func:`_dense_output`), so the peak and the
-envelope are read on a grid about as fine as the default's.  ``precision="single"`` marches it in float32.
-The default method, step and basis are unchanged (see :data:`DEFAULT_METHOD` for why).
+envelope are read on a grid about as fine as the uniform march's.  ``precision="single"`` marches it in float32.
+See :data:`DEFAULT_METHOD` for why it is the default.
 
 *Envelope and peak.* The result is the time trace of the output disc.  Its
 peak (:attr:`RunUp.peak_speed`, :attr:`RunUp.peak_amplitude`) is the largest
@@ -84,12 +85,15 @@ ETD_STEPS_PER_PERIOD = 12
 METHODS = ("etd", "rk4", "etd-bands")
 
 #: The default time march of :func:`transient` and of everything built on it (the interval problems, the
-#: command line): the exponential integrator on uniform steps.  ``"etd-bands"`` (steps that follow the speed,
-#: about 4x faster on the preset's interval run-up) is opt-in: in the convergence study in the step
-#: (benchmarks/march_convergence.py, on the book's benchmarks page) it meets 1e-3 in lambda and the envelope
-#: but its error in the step is about ten times this march's, and on a wide factor box (the stiffness itself
-#: uncertain, factors 0.14-1.86) stability sets both step counts and its advantage shrinks to about 0.8x.
-DEFAULT_METHOD = "etd"
+#: command line): the exponential integrator on steps that follow the speed, about 4x faster than on uniform
+#: steps on the preset's interval run-up.  In the convergence study in the step (benchmarks/march_convergence.py,
+#: on the book's benchmarks page) its error in the step is within the 1e-3 asked of a converged run-up (3e-4 in
+#: lambda, 2e-4 of the peak in the envelope) though about ten times the uniform march's, and below the error of
+#: the default basis itself (about 1.7e-3 of the peak in the envelope, benchmarks/basis_static.py); on a wide
+#: factor box (the stiffness itself uncertain, factors 0.14-1.86) it still takes 0.8x the uniform march's steps.
+#: ``"etd"`` (uniform steps) stays for the smaller error in the step; the calibration pins it
+#: (:data:`msds.calibration.MARCH`), so that the assumptions register reproduces what it was fitted with.
+DEFAULT_METHOD = "etd-bands"
 
 __all__ = ["N_MODES", "ETD_DEVIATION", "ETD_STEPS_PER_PERIOD", "ETD_BANDS", "ETD_BANDS_STEPS_PER_PERIOD",
            "ETD_OUTPUT_PER_PERIOD", "METHODS", "DEFAULT_METHOD", "RunUp", "Envelope", "ReducedRotor", "MarchGrid",
@@ -915,10 +919,11 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
     progress : callable, optional
         Called as ``progress(fraction)`` about 50 times during the march (0 < fraction <= 1).
     method : {"etd", "rk4", "etd-bands"}
-        ``"etd"`` (default, :data:`DEFAULT_METHOD`): exponential fourth-order Runge-Kutta (Krogstad), the
-        nominal linear part exact, so damping and stiff modes do not limit the step.  ``"rk4"``: classical RK4
-        with a step inside its stability region (:func:`stable_step`), the reference method.  ``"etd-bands"``
-        (opt-in, faster): the same scheme with a step that follows the excitation frequency, constant in each of
+        ``"etd"``: exponential fourth-order Runge-Kutta (Krogstad) on uniform steps, the nominal linear part
+        exact, so damping and stiff modes do not limit the step.  ``"rk4"``: classical RK4 with a step inside
+        its stability region (:func:`stable_step`), the reference method.  ``"etd-bands"`` (the default,
+        :data:`DEFAULT_METHOD`, about 4x faster than ``"etd"``): the same scheme with a step that follows the
+        excitation frequency, constant in each of
         ``n_bands`` speed bands, the gyroscopic term at each band's middle speed in the exact linear part
         (:func:`speed_bands`); its result's ``t`` is non-uniform and ``dt`` is the largest step.  ``dt`` can be
         set only for the uniform marches.

@@ -82,9 +82,10 @@ class RotorProblem:
         are within 1e-3 of every mode in lambda and in the envelope, where the default 36 modes are off by
         about 1.7e-3 of the peak in the envelope (the benchmarks page, ``benchmarks/basis_static.py``).
     method : {"etd", "rk4", "etd-bands"}
-        Time march of the run-ups (:func:`msds.solvers.runup.transient`; default ``"etd"``, uniform steps).
-        ``"etd-bands"`` is the opt-in faster march whose steps follow the speed (its trace is a dense output on
-        a non-uniform time grid).
+        Time march of the run-ups (:func:`msds.solvers.runup.transient`; default
+        :data:`~msds.solvers.runup.DEFAULT_METHOD`, ``"etd-bands"``, whose steps follow the speed: its trace is a
+        dense output on a non-uniform time grid).  ``"etd"`` is the same scheme on uniform steps, about 4x slower
+        and with a smaller error in the step.
     precision : {"double", "single"}
         Arithmetic of the ``"etd-bands"`` march (``"single"`` only with that method).
     speed : float
