@@ -21,10 +21,6 @@ for a in "$@"; do
     *) ARGS+=("$a") ;;
   esac
 done
-# The generated code's check (about 15 s of SymPy) runs beside the notebooks' execution; its result is
-# waited for before the build.
-"$VENV/bin/python" -m msds.symbolic.codegen --check &
-CHECK=$!
 # The paper's studies (msds.reproduce.compute) are shared by notebooks 03-06 and the reproduction page:
 # computed once per build and kept under _build/, keyed by a digest of msds's source and presets.
 export MSDS_CACHE_DIR="${MSDS_CACHE_DIR:-$ROOT/_build/.msds-cache}"
@@ -37,10 +33,15 @@ if [ "${MSDS_BOOK_JOBS:-}" != 0 ]; then
   "$VENV/bin/python" "$ROOT/scripts/execute_book.py" --cache-path "$CACHE" ${KEEP:+--keep}
   export MSDS_BOOK_EXECUTE=cache MSDS_BOOK_CACHE_PATH="$CACHE"
 fi
-wait "$CHECK" || { echo "msds: msds/generated is not what msds.symbolic.codegen writes (see above)" >&2; exit 1; }
+# The generated code's check (about 15 s of SymPy) runs beside the build, which is one process and leaves the
+# other core idle (beside the notebooks' execution it would take a core from them); its result is waited for
+# after the build, and a failure fails the command.
+"$VENV/bin/python" -m msds.symbolic.codegen --check &
+CHECK=$!
 # -W: warnings are errors.  Without the pre-pass (MSDS_BOOK_JOBS=0) execution is forced in _config.yml
 # (book/_ext/execution.py reads MSDS_BOOK_EXECUTE).
 "$VENV/bin/jupyter-book" build . --all --toc book/_toc.yml --config _config.yml -W --keep-going --quiet ${ARGS[@]+"${ARGS[@]}"}
+wait "$CHECK" || { echo "msds: msds/generated is not what msds.symbolic.codegen writes (see above)" >&2; exit 1; }
 if [ -n "${CACHE:-}" ]; then  # the executed notebooks, with their outputs (see scripts/execute_book.py)
   "$VENV/bin/python" "$ROOT/scripts/execute_book.py" --cache-path "$CACHE" --write-executed "$ROOT/_build/jupyter_execute"
 fi
