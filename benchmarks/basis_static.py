@@ -104,7 +104,8 @@ def main(argv=None):
         res = runup(rotor, ub, reduced=red_c, method="etd-bands", steps_per_period=spp, precision="single", **kw)
         sec = time.perf_counter() - t0
         sweep.append({"steps_per_period": spp, "steps": int(res.steps), "seconds": sec,
-                      "lambda_error": lambda_of(res.peak_amplitude) - lam_ref, "envelope_error": envelope_error(res, ref),
+                      "lambda_error": lambda_of(res.peak_amplitude) - lam_ref,
+                      "envelope_error": envelope_error(res, ref),
                       "peak_error": float(np.abs(res.peak_amplitude / ref.peak_amplitude - 1).max())})
         print(f"  converged configuration, etd-bands single, {spp} steps per period: {res.steps} steps, lambda "
               f"{sweep[-1]['lambda_error']:+.2e}, envelope {sweep[-1]['envelope_error']:.2e}, {sec:.2f} s", flush=True)

@@ -253,7 +253,8 @@ def bench_march(prob, red, ub, cfg, repeats):
                                  max_steps=10**7))
     lam_ref = lambda_of(ref.peak_amplitude)
     out = {"methods": [name for name, _ in marches], "n_samples": len(X), "times_s": times, "median_s": med,
-           "ratio_to_uniform": [m / med[0] for m in med], "default": DEFAULT_METHOD, "steps": [int(r.steps) for r in res],
+           "ratio_to_uniform": [m / med[0] for m in med], "default": DEFAULT_METHOD,
+           "steps": [int(r.steps) for r in res],
            "lambda_peak": [lambda_of(r.peak_amplitude) for r in res],
            "reference": {"n_modes": int(full.basis.shape[1]), "dt_s": float(ref.dt), "steps": int(ref.steps),
                          "lambda_peak": lam_ref, "time_s": float(t_ref)}}

@@ -36,9 +36,9 @@ and each sample's sleeve-stiffness deviation explicitly.  The step gives the
 largest excitation frequency :data:`ETD_STEPS_PER_PERIOD` steps and is shortened
 until the free one-step map is stable (:func:`etd_growth`); stiff, heavily damped
 modes cost nothing in step size.  On uniform steps it is ``method="etd"``; the default
-(:data:`DEFAULT_METHOD`) is the same scheme on steps that follow the speed (below).  The reference (``method="rk4"``) is classical
-fourth-order Runge-Kutta with a step inside its stability region for every
-eigenvalue of the reduced, damped, spinning system (:func:`stable_step`).  Every
+(:data:`DEFAULT_METHOD`) is the same scheme on steps that follow the speed (below).  The
+reference (``method="rk4"``) is classical fourth-order Runge-Kutta with a step inside its
+stability region for every eigenvalue of the reduced, damped, spinning system (:func:`stable_step`).  Every
 stage is a handful of matrix products over the whole batch of samples; both
 methods' observed order is 4 (a test checks it).
 
