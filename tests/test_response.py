@@ -8,7 +8,7 @@ from msds._validate import ParameterError
 from msds.fe import assemble
 from msds.parameters import Disc, LinearBearing, RotorModel, Shaft
 from msds.solvers.harmonic import Unbalance, harmonic_response, steady_state, unbalance_set
-from msds.solvers.runup import envelope, reduce, runup, transient
+from msds.solvers.runup import RunUp, envelope, reduce, runup, transient, window_centres
 
 
 @pytest.fixture(scope="module")
@@ -254,13 +254,22 @@ def test_unknown_disc_and_negative_eccentricity(paper_rotor):
 
 def test_envelope_follows_the_trace(paper_rotor, ub):
     """One-revolution windows: the envelope's maximum is the trace's largest radius, each window's value is a
-    sample of the trace at the instant it reports, and the windows tile the trace by whole revolutions."""
+    sample of the trace at the instant it reports or the radius interpolated at one of its edges, never below
+    its samples, and the windows tile the trace by whole revolutions."""
     res = runup(paper_rotor, ub, speed_start=0.0, speed_end=700.0, alpha=500.0)
     env = envelope(res)
     assert env.amplitude.max() == res.radius.max() == res.peak_amplitude
     assert res.peak_speed == res.speed[np.argmax(res.radius)]
-    at = np.searchsorted(res.speed, env.speed_at_max)
-    np.testing.assert_array_equal(res.radius[at], env.amplitude)
+    starts, ends, _ = window_centres(res.t, res.speed, res.phase)
+    np.testing.assert_array_equal(env.amplitude >= np.maximum.reduceat(res.radius, starts), True)
+    on_sample = np.isin(env.speed_at_max, res.speed)
+    at = np.searchsorted(res.speed, env.speed_at_max[on_sample])
+    np.testing.assert_array_equal(res.radius[at], env.amplitude[on_sample])
+    # The others are read at an edge: between the last sample of a window and the first of the next.
+    edges = res.speed[starts[1:] - 1], res.speed[starts[1:]]
+    for w in np.nonzero(~on_sample)[0]:
+        assert any(lo <= env.speed_at_max[w] <= hi for lo, hi in zip(*edges)), w
+    assert 0 < on_sample.mean() < 1  # both happen on this run-up
     n_rev = res.phase[-1] / (2 * np.pi)
     assert env.speed.size == int(np.floor(n_rev)) + 1
     # Window centres: the speed at the mean phase of each revolution (w = sqrt(2 alpha phi) from rest).
@@ -270,6 +279,27 @@ def test_envelope_follows_the_trace(paper_rotor, ub):
     env5 = envelope(res, revolutions=5)
     assert env5.amplitude.max() == env.amplitude.max()
     assert env5.speed.size == int(np.floor(n_rev / 5)) + 1
+
+
+def test_envelope_reads_a_window_at_its_edges():
+    """A radius that grows linearly in time on a coarse grid: each window's largest radius is at its end edge, which
+    falls between two samples; the envelope reads it there (exact for a linear radius), where the largest sample of
+    the window is up to a step's growth below it."""
+    alpha, h = 40.0, 0.013
+    t = np.arange(0.0, 2.0 + h / 2, h)
+    phase = 0.5 * alpha * t * t
+    rad = 1.0 + 0.5 * t
+    res = RunUp(t, alpha * t, rad * np.cos(3 * phase), rad * np.sin(3 * phase), h, 4, "d", phase=phase)
+    env = envelope(res)
+    n_edges = env.amplitude.size - 1
+    t_edge = np.sqrt(2 * 2 * np.pi * np.arange(1, n_edges + 1) / alpha)  # where the phase passes 2 pi k
+    # The edge's radius is linear in the phase between the samples, the radius linear in t: within (h omega)^2.
+    np.testing.assert_allclose(env.amplitude[:-1], 1.0 + 0.5 * t_edge, rtol=1e-4)
+    np.testing.assert_allclose(env.speed_at_max[:-1], alpha * t_edge, rtol=1e-3)
+    assert env.amplitude[-1] == rad[-1]  # the last window ends with the trace
+    starts, _, _ = window_centres(t, alpha * t, phase)
+    plain = np.maximum.reduceat(rad, starts)
+    assert np.all(env.amplitude[:-1] > plain[:-1])  # the samples alone read every window low
 
 
 def test_sample_independent_of_batch(paper_rotor, ub):

@@ -450,6 +450,14 @@ def envelope(result: RunUp, *, revolutions=1.0):
     radius itself to within its change over one revolution, for an elliptic one the semi-major
     axis, and for the two-frequency orbit of a dual rotor it follows the beat.  The largest value
     of the envelope is the largest radius of the trace exactly (:attr:`RunUp.peak_amplitude`).
+
+    A window's edges fall between the trace's samples.  Its value is the largest of its samples and of
+    the radius at its two edges, interpolated linearly in the phase between the samples on either side
+    (the radius varies slowly against the samples: it follows the beat, not the whirl), so that where
+    the radius rises or falls through a window its value is read at the edge and not at the last
+    sample before it.  On the preset's interval run-up this takes the envelope read on the march's own
+    grid from 8e-3 to 1.7e-3 of the peak off an all-mode reference with a tenth of the step (what is
+    left is the basis's truncation, the same as with the reference interpolated onto the grid).
     Longer windows (for example the common period of the two frequencies, 5 revolutions at
     :math:`r_u = 1.2`, see :func:`msds.solvers.harmonic.orbit_window`) smooth the beat away at the
     price of resolution: the envelope becomes a staircase as wide as the window.
@@ -469,7 +477,21 @@ def envelope(result: RunUp, *, revolutions=1.0):
     for w, (a, b) in enumerate(zip(starts, ends)):
         idx[..., w] = a + np.argmax(r[..., a:b], axis=-1)
     axis = result.t if np.ptp(result.speed) == 0 else result.speed
-    return Envelope(centre, amp, axis[idx], float(revolutions))
+    at = axis[idx]
+    if starts.size > 1:
+        # The radius at each edge (between samples a - 1 and a), linear in the phase; it belongs to both windows.
+        a = starts[1:]
+        phase = result.phase
+        edge = 2 * np.pi * revolutions * np.floor(phase[a] / (2 * np.pi * revolutions) + 1e-12)
+        dphi = phase[a] - phase[a - 1]
+        s = np.clip(np.where(dphi > 0, (edge - phase[a - 1]) / np.where(dphi > 0, dphi, 1.0), 1.0), 0.0, 1.0)
+        r_edge = r[..., a - 1] + s * (r[..., a] - r[..., a - 1])
+        at_edge = axis[a - 1] + s * (axis[a] - axis[a - 1])
+        for win in (slice(0, -1), slice(1, None)):  # each edge ends window w and starts window w + 1
+            higher = r_edge > amp[..., win]
+            amp[..., win] = np.where(higher, r_edge, amp[..., win])
+            at[..., win] = np.where(higher, at_edge, at[..., win])
+    return Envelope(centre, amp, at, float(revolutions))
 
 
 def _load_history(rotor, unbalances, th, speed_start, alpha, forcing):
