@@ -35,13 +35,19 @@ if [ "${MSDS_BOOK_JOBS:-}" != 0 ]; then
 fi
 # The generated code's check (about 15 s of SymPy) runs beside the build, which is one process and leaves the
 # other core idle (beside the notebooks' execution it would take a core from them); its result is waited for
-# after the build, and a failure fails the command.
-"$VENV/bin/python" -m msds.symbolic.codegen --check &
-CHECK=$!
+# after the build, and a failure fails the command.  MSDS_BOOK_CODEGEN_CHECK=0 skips it (the test suite's build
+# does: tests/test_codegen.py checks the same in that session).
+CHECK=""
+if [ "${MSDS_BOOK_CODEGEN_CHECK:-1}" != 0 ]; then
+  "$VENV/bin/python" -m msds.symbolic.codegen --check &
+  CHECK=$!
+fi
 # -W: warnings are errors.  Without the pre-pass (MSDS_BOOK_JOBS=0) execution is forced in _config.yml
 # (book/_ext/execution.py reads MSDS_BOOK_EXECUTE).
 "$VENV/bin/jupyter-book" build . --all --toc book/_toc.yml --config _config.yml -W --keep-going --quiet ${ARGS[@]+"${ARGS[@]}"}
-wait "$CHECK" || { echo "msds: msds/generated is not what msds.symbolic.codegen writes (see above)" >&2; exit 1; }
+if [ -n "$CHECK" ]; then
+  wait "$CHECK" || { echo "msds: msds/generated is not what msds.symbolic.codegen writes (see above)" >&2; exit 1; }
+fi
 if [ -n "${CACHE:-}" ]; then  # the executed notebooks, with their outputs (see scripts/execute_book.py)
   "$VENV/bin/python" "$ROOT/scripts/execute_book.py" --cache-path "$CACHE" --write-executed "$ROOT/_build/jupyter_execute"
 fi

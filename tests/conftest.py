@@ -105,6 +105,7 @@ def _build_book(root, capture):
     import subprocess
 
     env = {k: v for k, v in os.environ.items() if k not in ("MPLBACKEND", "MSDS_BOOK_EXECUTE")}
+    env["MSDS_BOOK_CODEGEN_CHECK"] = "0"  # tests/test_codegen.py checks the generated code in this session
     with capture.global_and_fixture_disabled():
         _say("\nmsds: building the book once for this test session (bash scripts/book.sh) ...")
         proc = subprocess.Popen(["bash", str(root / "scripts" / "book.sh")], cwd=root, env=env,
