@@ -75,11 +75,16 @@ def converged_reference(rotor, ub, dt, kw):
     return full, ref, time.perf_counter() - t0
 
 
+def reference_on_grid(x, ref):
+    """The reference run-ups ``ref`` (uniform steps) interpolated onto the grid of ``x``, as a RunUp."""
+    return RunUp(x.t, x.speed, on_grid(ref.t, ref.x, x.t), on_grid(ref.t, ref.y, x.t), x.dt, ref.n_modes, x.disc,
+                 phase=x.phase)
+
+
 def envelope_error(x, ref):
     """Largest envelope error of the run-ups ``x`` relative to the reference's peak, with the reference ``ref``
     (uniform steps) interpolated onto ``x``'s grid: the same windows, so only the solvers differ."""
-    xr, yr = on_grid(ref.t, ref.x, x.t), on_grid(ref.t, ref.y, x.t)
-    er = envelope(RunUp(x.t, x.speed, xr, yr, x.dt, ref.n_modes, x.disc, phase=x.phase)).amplitude
+    er = envelope(reference_on_grid(x, ref)).amplitude
     return float(np.abs(envelope(x).amplitude - er).max() / er.max())
 
 
@@ -169,10 +174,10 @@ def main():
         n = min(e.shape[-1], e0.shape[-1])
         own = np.abs(e[:, :n] - e0[:, :n]).max() / e0.max()
         # The reference on this solver's grid: the same windows, so only the solvers differ.
-        xr, yr = on_grid(ref.t, ref.x, x.t), on_grid(ref.t, ref.y, x.t)
-        er = envelope(RunUp(x.t, x.speed, xr, yr, x.dt, ref.n_modes, x.disc, phase=x.phase)).amplitude
+        on = reference_on_grid(x, ref)
+        er = envelope(on).amplitude
         common = np.abs(e - er).max() / er.max()
-        trace = np.abs(x.radius - np.hypot(xr, yr)).max() / er.max()
+        trace = np.abs(x.radius - on.radius).max() / er.max()
         basis_note = "vs RK4 on its basis" if not name.startswith("conv") else f"vs RK4 on the {r}-mode basis"
         print(f"  {name:8s}: lambda {lm:.4%} ({lm - lam_ref:+.2e}; {lm - lam_rk:+.2e} {basis_note}), nominal "
               f"peak {pk:+.2e}, largest peak error {pks:.2e}, peak speed {x.peak_speed[-1]:.2f} vs "
@@ -181,7 +186,7 @@ def main():
               f"(reference on the same grid); trace {trace:.2e}")
     # The time-step error alone: the fast path against RK4 (its stable step, 3.5x the uniform march's steps) on one basis.
     for name, x in (("uniform", res), ("bands", fast["double"])):
-        rr = np.hypot(on_grid(rk.t, rk.x, x.t), on_grid(rk.t, rk.y, x.t))
+        rr = reference_on_grid(x, rk).radius
         print(f"  {name} vs RK4 on the same basis: trace {np.abs(x.radius - rr).max() / rr.max():.2e} of the peak, "
               f"largest peak error {np.abs(x.peak_amplitude / rk.peak_amplitude - 1).max():.2e}")
     st = []

@@ -424,6 +424,11 @@ class Envelope:
     revolutions: float
 
 
+def _window_index(phase, revolutions):
+    """The window each phase falls in: whole multiples of ``2 pi revolutions`` passed (the window's first edge)."""
+    return np.floor(phase / (2 * np.pi * revolutions) + 1e-12).astype(np.int64)
+
+
 def window_centres(t, speed, phase, revolutions=1.0):
     """Windows of ``revolutions`` reference revolutions on a trace: ``(starts, ends, centres)``.
 
@@ -432,7 +437,7 @@ def window_centres(t, speed, phase, revolutions=1.0):
     """
     v.positive("revolutions", revolutions)
     axis = t if np.ptp(speed) == 0 else speed
-    k = np.floor(phase / (2 * np.pi * revolutions) + 1e-12).astype(np.int64)
+    k = _window_index(phase, revolutions)
     starts = np.concatenate([[0], np.nonzero(np.diff(k))[0] + 1])
     ends = np.concatenate([starts[1:], [t.size]])
     mid_phase = 0.5 * (phase[starts] + phase[ends - 1])
@@ -480,11 +485,11 @@ def envelope(result: RunUp, *, revolutions=1.0):
     at = axis[idx]
     if starts.size > 1:
         # The radius at each edge (between samples a - 1 and a), linear in the phase; it belongs to both windows.
+        # The window index rises from a - 1 to a, so the phase does too: no division by zero.
         a = starts[1:]
         phase = result.phase
-        edge = 2 * np.pi * revolutions * np.floor(phase[a] / (2 * np.pi * revolutions) + 1e-12)
-        dphi = phase[a] - phase[a - 1]
-        s = np.clip(np.where(dphi > 0, (edge - phase[a - 1]) / np.where(dphi > 0, dphi, 1.0), 1.0), 0.0, 1.0)
+        edge = 2 * np.pi * revolutions * _window_index(phase[a], revolutions)
+        s = np.clip((edge - phase[a - 1]) / (phase[a] - phase[a - 1]), 0.0, 1.0)
         r_edge = r[..., a - 1] + s * (r[..., a] - r[..., a - 1])
         at_edge = axis[a - 1] + s * (axis[a] - axis[a - 1])
         for win in (slice(0, -1), slice(1, None)):  # each edge ends window w and starts window w + 1
