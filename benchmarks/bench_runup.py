@@ -14,14 +14,22 @@ Prints, from one run (this machine is noisy: read medians and ratios, not single
   sampling); and against RK4 on the same basis (the time-step error alone);
 * the converged configuration of the benchmarks page (``benchmarks/basis_static.py``): 24 modes plus the sleeves'
   static correction vectors (the default's 36 vectors), the banded march, double and single, in the same loop;
+  and single on both of the machine's cores: the same problem (``RotorProblem``) split over a pool of
+  ``--workers`` processes by the interval method's executor (``msds.uncertainty.evaluate``; each process
+  computes the basis and the step of the whole problem, so its samples are the in-process ones), with the
+  largest difference from the in-process peaks; and single with ``--few-steps`` steps per period (default 7, the
+  fewest of the benchmarks page's sweep that is converged by the criterion below; its step error is of about second
+  order in the samples whose sleeves deviate, fourth in the nominal one, so the margin shrinks fast below it);
 * the arithmetic of a step (multiply-adds per sample), the rate achieved, and the rate of one GEMM of
   the step's shape measured in the same run (the limit of this formulation on this machine);
 * 125 two-frequency steady states at 580 rad/s.
 """
 
 import argparse
+import multiprocessing
 import os
 import time
+from concurrent.futures import ProcessPoolExecutor
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
@@ -29,7 +37,7 @@ import numpy as np  # noqa: E402
 
 from msds.solvers.harmonic import harmonic_response  # noqa: E402
 from msds.solvers.runup import ETD_BANDS, RunUp, envelope, reduce, runup, speed_bands  # noqa: E402
-from msds.uncertainty import RotorProblem, interval_from_values, interval_points  # noqa: E402
+from msds.uncertainty import RotorProblem, evaluate, interval_from_values, interval_points  # noqa: E402
 
 
 def lambda_of(peaks):
@@ -104,13 +112,20 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--degree", type=float, default=0.9)
+    ap.add_argument("--few-steps", type=int, default=7, help="steps per period of the converged run with fewer steps")
+    ap.add_argument("--workers", type=int, default=2, help="processes of the pooled run (default 2, the cores here)")
     ns = ap.parse_args()
     prob, f, rotor, ub, kw = interval_runup(ns.degree)
     red = prob.reduced()
     X = interval_points(prob.r)
     # The converged configuration: the same size of basis, 24 modes and the sleeves' static vectors.
-    red_c = interval_runup(ns.degree, n_modes=24, static=("sleeves",))[0].reduced()
-    times, fast_times, conv_times = [], {"double": [], "single": []}, {"double": [], "single": []}
+    prob_c = interval_runup(ns.degree, n_modes=24, static=("sleeves",))[0]
+    red_c = prob_c.reduced()
+    prob_p = RotorProblem(**{**prob_c.__dict__, "precision": "single"})  # the pooled run: peaks, in single
+    # fork: the workers start with this process's imports (a spawned one would import msds in the timed call)
+    pool = ProcessPoolExecutor(ns.workers, mp_context=multiprocessing.get_context("fork"))
+    evaluate(prob_p, X[:2 * ns.workers], pool)  # starts the workers
+    times, fast_times, conv_times = [], {"double": [], "single": []}, {"double": [], "single": [], "pool": [], "few": []}
     for _ in range(ns.repeats):  # the uniform and the banded march alternate, so they see the same load
         t0 = time.perf_counter()
         res = runup(rotor, ub, reduced=red, method="etd", **kw)
@@ -123,6 +138,14 @@ def main():
             t0 = time.perf_counter()
             conv[prec] = runup(rotor, ub, reduced=red_c, method="etd-bands", precision=prec, **kw)
             conv_times[prec].append(time.perf_counter() - t0)
+        t0 = time.perf_counter()
+        conv["few"] = runup(rotor, ub, reduced=red_c, method="etd-bands", precision="single",
+                            steps_per_period=ns.few_steps, **kw)
+        conv_times["few"].append(time.perf_counter() - t0)
+        t0 = time.perf_counter()
+        pooled = evaluate(prob_p, X, pool)
+        conv_times["pool"].append(time.perf_counter() - t0)
+    pool.shutdown()
     load = os.getloadavg()
     t_etd = float(np.median(times))
     r = red.basis.shape[1]
@@ -154,7 +177,13 @@ def main():
     print(f"converged configuration (24 modes + the sleeves' static vectors, {red_c.basis.shape[1]} vectors; "
           f"etd-bands, {conv['double'].steps} steps):")
     for prec, ts in conv_times.items():
-        print(f"  {prec}: median {float(np.median(ts)):.2f} s of {ns.repeats} ({', '.join(f'{x:.2f}' for x in ts)})")
+        name = {"pool": f"single on {ns.workers} processes",
+                "few": f"single, {ns.few_steps} steps per period ({conv['few'].steps} steps)"}.get(prec, prec)
+        print(f"  {name}: median {float(np.median(ts)):.2f} s of {ns.repeats} ({', '.join(f'{x:.2f}' for x in ts)})")
+    diff = np.abs(pooled / conv["single"].peak_amplitude - 1).max()
+    print(f"  pooled peaks against the in-process single run's: largest relative difference {diff:.1e}; "
+          f"{np.median(conv_times['single']) / np.median(conv_times['pool']):.2f}x the in-process speed "
+          f"(of the ideal {ns.workers}x)")
     t0 = time.perf_counter()
     rk = runup(rotor, ub, reduced=red, method="rk4", **kw)
     t_rk4 = time.perf_counter() - t0
@@ -166,7 +195,8 @@ def main():
     e0 = envelope(ref).amplitude
     print(f"converged reference ({full.basis.shape[1]} modes, dt/10; {t_ref:.0f} s): lambda {lam_ref:.4%}")
     for name, x in (("uniform", res), ("RK4", rk), ("bands", fast["double"]), ("bands32", fast["single"]),
-                    ("conv", conv["double"]), ("conv32", conv["single"])):
+                    ("conv", conv["double"]), ("conv32", conv["single"]),
+                    (f"conv32/{ns.few_steps}", conv["few"])):
         lm = lambda_of(x.peak_amplitude)
         pk = x.peak_amplitude[-1] / ref.peak_amplitude[-1] - 1
         pks = np.abs(x.peak_amplitude / ref.peak_amplitude - 1).max()
