@@ -24,6 +24,13 @@ done
 # The paper's studies (msds.reproduce.compute) are shared by notebooks 03-06 and the reproduction page:
 # computed once per build and kept under _build/, keyed by a digest of msds's source and presets.
 export MSDS_CACHE_DIR="${MSDS_CACHE_DIR:-$ROOT/_build/.msds-cache}"
+# Each notebook also writes its figure data (JSON) into MSDS_NOTEBOOK_DATA: the test suite compares them, and the
+# executed notebooks' figures (_build/jupyter_execute), with its references (tests/test_notebooks.py).  A build
+# that executes every page starts the default folder afresh.
+if [ -z "${MSDS_NOTEBOOK_DATA:-}" ]; then
+  export MSDS_NOTEBOOK_DATA="$ROOT/_build/notebook-data"
+  [ -z "$KEEP" ] && rm -rf "$MSDS_NOTEBOOK_DATA"
+fi
 if [ "${MSDS_BOOK_JOBS:-}" != 0 ]; then
   # A fresh cache of this build's own (every page executed), or, with --cache, the authors' cache kept.
   CACHE="$ROOT/_build/.jupyter_cache-build"

@@ -13,10 +13,15 @@ import pytest
 
 
 def pytest_collection_modifyitems(config, items):
-    """The tests that read the built book first: under pytest-xdist (``--dist loadfile``, as scripts/test.sh
-    runs the suite) its build, the longest single piece of the suite, then starts at once on one worker while
-    the other files fill both; in one process the order does not matter."""
-    items.sort(key=lambda item: "book_html" not in getattr(item, "fixturenames", ()))  # stable within a file
+    """The browser tests of the built book first, the tests of its executed notebooks last: under pytest-xdist
+    (``--dist loadfile``, as scripts/test.sh runs the suite) the build, the longest single piece of the suite,
+    then starts at once on one worker while the other files fill both, and the notebooks' checks come when the
+    build is done instead of holding the other worker waiting for it; in one process the order does not matter."""
+    def rank(item):
+        names = getattr(item, "fixturenames", ())
+        return 0 if "book_html" in names else 2 if "book_build" in names else 1
+
+    items.sort(key=rank)  # stable within a file
 
 
 def _say(line):
@@ -53,17 +58,25 @@ def preset_rotor(paper_model):
 
 @pytest.fixture(scope="session")
 def book_html(request):
-    """The built HTML book, built once per test session and shared by every test that needs it.
+    """The built HTML book for the browser tests (:func:`book_build`, once Playwright is known to be there)."""
+    from browser import require
+
+    require("playwright")  # before the 2-minute build: skips here, fails under CI
+    return request.getfixturevalue("book_build")
+
+
+@pytest.fixture(scope="session")
+def book_build(request):
+    """The built HTML book's folder, built once per test session and shared by every test that needs it.
 
     ``MSDS_BOOK_HTML=<folder>`` names an existing build to check instead.  Otherwise this runs
     ``bash scripts/book.sh`` (every notebook executed, warnings are errors) into ``_build/html``, with
-    its per-notebook progress lines shown live, and says where the book is.
+    its per-notebook progress lines shown live, and says where the book is.  Beside the HTML folder a build
+    leaves the executed notebooks (``jupyter_execute/``) and their figure data (``notebook-data/``), which
+    tests/test_notebooks.py reads.
     """
     from pathlib import Path
 
-    from browser import require
-
-    require("playwright")  # before the 3-minute build: skips here, fails under CI
     root = Path(__file__).resolve().parent.parent
     reporter = request.config.pluginmanager.get_plugin("terminalreporter")
     capture = request.config.pluginmanager.get_plugin("capturemanager")

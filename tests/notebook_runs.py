@@ -1,7 +1,9 @@
-"""Run the notebooks with their quick parameters; shared by the tests and the reference regeneration."""
+"""The notebooks as the book build executed them (their figures and figure data), and a papermill run of one;
+shared by the tests and the reference regeneration."""
 
 import base64
 import json
+import re
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -11,8 +13,29 @@ REFERENCE = Path(__file__).resolve().parent / "reference"
 VOLATILE = ("t_fig5", "t_sweep")
 
 
-def execute(nb, out_dir):
-    """Execute ``nb`` quick into ``out_dir``; return the executed notebook (dict). Data files land in out_dir."""
+def book_outputs(html):
+    """``(figure data folder, executed notebooks folder)`` of the book build whose HTML is in ``html``: what
+    ``bash scripts/book.sh`` leaves beside it (``notebook-data/``, from ``MSDS_NOTEBOOK_DATA``, and
+    ``jupyter_execute/notebooks/``)."""
+    build = Path(html).parent
+    return build / "notebook-data", build / "jupyter_execute" / "notebooks"
+
+
+def data_files(nb):
+    """The names of the figure data files notebook ``nb`` writes (``os.path.join(output_dir, "<name>.json")``)."""
+    return sorted(set(re.findall(r'os\.path\.join\(output_dir, \\?"(\w+\.json)\\?"\)', Path(nb).read_text())))
+
+
+def executed_in_book(nb, html):
+    """The executed notebook ``nb`` (dict) of the book build in ``html``."""
+    path = book_outputs(html)[1] / f"{Path(nb).stem}.ipynb"
+    assert path.is_file(), f"{path} is missing: the book build writes it (bash scripts/book.sh)"
+    return json.loads(path.read_text())
+
+
+def execute(nb, out_dir, parameters=None):
+    """Execute ``nb`` with papermill into ``out_dir`` (``parameters``, default its quick run); return the executed
+    notebook (dict). Data files land in out_dir."""
     import os
 
     import papermill
@@ -25,7 +48,7 @@ def execute(nb, out_dir):
     os.environ.setdefault("MSDS_CACHE_DIR", str(Path(tempfile.gettempdir()) / "msds-test-cache"))
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    papermill.execute_notebook(str(nb), str(out_dir / nb.name), parameters={"quick": True, "output_dir": str(out_dir)},
+    papermill.execute_notebook(str(nb), str(out_dir / nb.name), parameters={"quick": True, **(parameters or {}), "output_dir": str(out_dir)},
                                kernel_name="python3", progress_bar=False, cwd=str(nb.parent))
     return json.loads((out_dir / nb.name).read_text())
 

@@ -2,32 +2,48 @@
 
 With arguments, only the notebooks whose names start with them (e.g. ``03 04``).
 
-Runs every notebook with its quick parameters and writes tests/reference/<notebook>/: the figure data
-(JSON) each notebook writes and every figure it displays (fig_NN.png).  Review the diff before committing:
-a change of reference is a change of result.
+The references are what the book shows: this builds the book (``bash scripts/book.sh``, every notebook executed,
+about 2 minutes; ``MSDS_BOOK_HTML=<folder>`` reads an existing build of this code instead) and writes
+tests/reference/<notebook>/: the figure data (JSON) the notebook wrote (``MSDS_NOTEBOOK_DATA``, see
+scripts/book.sh) and every figure its executed notebook displays (fig_NN.png).  Review the diff before
+committing: a change of reference is a change of result.
 """
 
+import os
 import shutil
+import subprocess
 import sys
-import tempfile
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from notebook_runs import NOTEBOOKS, REFERENCE, execute, images  # noqa: E402
+from notebook_runs import NOTEBOOKS, REFERENCE, book_outputs, data_files, executed_in_book, images  # noqa: E402
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def build():
+    """The HTML folder of a fresh book build (or of ``MSDS_BOOK_HTML``)."""
+    given = os.environ.get("MSDS_BOOK_HTML")
+    if given:
+        return Path(given).resolve()
+    env = {k: v for k, v in os.environ.items() if k not in ("MPLBACKEND", "MSDS_BOOK_EXECUTE", "MSDS_NOTEBOOK_DATA")}
+    subprocess.run(["bash", str(ROOT / "scripts" / "book.sh")], cwd=ROOT, env=env, check=True)
+    return ROOT / "_build" / "html"
 
 
 def main(prefixes=()):
+    html = build()
+    data, _ = book_outputs(html)
     for nb in NOTEBOOKS:
         if prefixes and not nb.stem.startswith(tuple(prefixes)):
             continue
+        ex = executed_in_book(nb, html)
         dest = REFERENCE / nb.stem
         if dest.exists():
             shutil.rmtree(dest)
         dest.mkdir(parents=True)
-        with tempfile.TemporaryDirectory() as tmp:
-            ex = execute(nb, tmp)
-            for f in sorted(Path(tmp).glob("*.json")):
-                shutil.copy(f, dest / f.name)
+        for name in data_files(nb):
+            shutil.copy(data / name, dest / name)
         for k, png in enumerate(images(ex)):
             (dest / f"fig_{k:02d}.png").write_bytes(png)
         print(f"{nb.stem}: {len(list(dest.glob('*.json')))} data files, {len(list(dest.glob('*.png')))} images")

@@ -1,5 +1,7 @@
-"""Every notebook runs under papermill with its quick parameters; its figure data and figures match the
-reviewed references in tests/reference (regenerate with tests/regenerate_references.py)."""
+"""The notebooks as the book shows them: the test session's book build (``book_build`` in conftest.py, every
+notebook executed) leaves each notebook executed and its figure data, which must match the reviewed references in
+tests/reference (regenerate with tests/regenerate_references.py, from a book build); and one notebook runs
+under papermill with its parameters overridden."""
 
 import json
 import re
@@ -8,9 +10,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-pytest.importorskip("papermill")
-
-from notebook_runs import NOTEBOOKS, REFERENCE, VOLATILE, errors, execute, images  # noqa: E402
+from notebook_runs import (NOTEBOOKS, REFERENCE, VOLATILE, book_outputs, data_files, errors, executed_in_book,
+                           execute, images)
 
 ROOT = Path(__file__).resolve().parent.parent
 #: Relative tolerance on reference numbers (deterministic code; allows BLAS and libm differences).
@@ -20,14 +21,14 @@ IMAGE_RMS = 2.0
 
 
 @pytest.fixture(scope="session")
-def executed(tmp_path_factory):
-    """Run each notebook once per session; return ``run(nb) -> (out_dir, executed notebook)``."""
+def executed(book_build):
+    """``run(nb) -> (data folder, executed notebook)`` from the session's book build."""
+    data, _ = book_outputs(book_build)
     cache = {}
 
     def run(nb):
         if nb.stem not in cache:
-            d = tmp_path_factory.mktemp(nb.stem)
-            cache[nb.stem] = (d, execute(nb, d))
+            cache[nb.stem] = (data, executed_in_book(nb, book_build))
         return cache[nb.stem]
 
     return run
@@ -71,6 +72,7 @@ def test_notebook_data_matches_reference(nb, executed):
     ref = REFERENCE / nb.stem
     files = sorted(ref.glob("*.json"))
     assert files, f"no reference data for {nb.stem}; run tests/regenerate_references.py"
+    assert [f.name for f in files] == data_files(nb), "the references are not the files the notebook writes"
     for f in files:
         _close(json.loads((d / f.name).read_text()), json.loads(f.read_text()), f.name)
 
@@ -98,6 +100,19 @@ def test_notebook_figures_match_reference(nb, executed, tmp_path):
         actual.write_bytes(png)
         msg = compare_images(str(ref), str(actual), tol=IMAGE_RMS)
         assert msg is None, msg
+
+
+def test_papermill_overrides_a_notebook_s_parameters(tmp_path):
+    """A notebook is a parameterised script: papermill's values replace those of its ``parameters`` cell (here
+    notebook 01's quick run over a wider interference range), and its figure data follow them."""
+    pytest.importorskip("papermill")
+    nb = _by("01_")
+    ex = execute(nb, tmp_path, {"delta_max": 0.03e-3})
+    assert errors(ex) == []
+    assert any("injected-parameters" in c.get("metadata", {}).get("tags", []) for c in ex["cells"])
+    delta = np.array(json.loads((tmp_path / "fig3.json").read_text())["delta"])
+    assert delta.size == 7 and delta[0] == pytest.approx(0.005e-3) and delta[-1] == pytest.approx(0.03e-3)
+    assert len(images(ex)) == len(list((REFERENCE / nb.stem).glob("fig_*.png")))
 
 
 # ---- physics checks on the figure data (independent of the references)
@@ -153,7 +168,7 @@ def test_interval_notebooks_data(executed):
 
 
 # ---- notebook 09: the qualitative statements of its prose hold for the numbers it computes (so that a change of
-# the preset that makes the prose wrong fails here), on the same quick run as its reference check
+# the preset that makes the prose wrong fails here), on the book's run, as its reference check
 
 
 @pytest.fixture(scope="module")
@@ -171,8 +186,8 @@ def test_sensitivity_statements(beyond):
     # "AMB 3, on the outer shaft far from disc 1's mode, hardly matters": least variance and least strain energy
     assert np.argmin(T) == 2 and T[2] < 0.01 and np.argmin(s["energy_shares"]) == 2
     # The sampling check runs on the full model over its own speed range; compare with the surrogate's indices
-    # over that range. Jansen's estimators have a standard error of order 1/sqrt(n) (n = 64 in the quick run:
-    # 0.125), so the tolerance is 1.5/sqrt(n): a smoke test of the estimator, not a validation of the indices
+    # over that range. Jansen's estimators have a standard error of order 1/sqrt(n) (n = 256 in the book's run:
+    # 0.0625), so the tolerance is 1.5/sqrt(n): a smoke test of the estimator, not a validation of the indices
     # (tests/test_sensitivity.py checks those against closed forms and against n = 512).
     tol = 1.5 / np.sqrt(s["n_jansen"])
     np.testing.assert_allclose(s["jansen_total"], s["check_total"], atol=tol)
