@@ -19,7 +19,9 @@ steps, ``"etd"``, and the default, ``"etd-bands"``):
 
 Then, for the converged configuration (``CONVERGED``: 24 modes and the sleeve vectors, the banded march), the same
 errors against the steps per period of the banded march (``STEPS_PER_PERIOD``: what a shorter run would cost in
-accuracy, single precision), and the step count and time of both bases and both marches on a wide factor box
+accuracy, single precision), with the error of the step alone: each run's trace against the same basis marched
+with the reference's step (uniform, double), largest over the samples and for the nominal sample (whose sleeves are
+at their nominal stiffness, so that the explicit sleeve term vanishes), relative to the peak; and the step count and time of both bases and both marches on a wide factor box
 (``variables="stiffness"``, the fits' stiffness itself uncertain, factors far from 1), where the stability of the
 explicit sleeve term on the stiff Ritz vectors sets the step.
 
@@ -41,7 +43,7 @@ import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_runup import (REFERENCE_METHOD, converged_reference, envelope_error, interval_runup, lambda_of,  # noqa: E402
-                         output_disc)
+                         output_disc, reference_on_grid)
 
 from msds.solvers.runup import DEFAULT_METHOD, N_MODES, reduce, runup  # noqa: E402
 
@@ -98,17 +100,23 @@ def main(argv=None):
                   f"{res.steps} steps, {sec:.1f} s", flush=True)
     # The converged configuration against the banded march's step (single precision, as bench_runup.py times it).
     red_c = basis(rotor, prob, *CONVERGED)
+    # The same basis with the reference's step: what the banded march converges to as its step shrinks.
+    same = runup(rotor, ub, reduced=red_c, method=REFERENCE_METHOD, dt=ref.dt, max_steps=10**7, **kw)
     sweep = []
     for spp in STEPS_PER_PERIOD:
         t0 = time.perf_counter()
         res = runup(rotor, ub, reduced=red_c, method="etd-bands", steps_per_period=spp, precision="single", **kw)
         sec = time.perf_counter() - t0
+        on = reference_on_grid(res, same).radius
+        step_error = np.abs(res.radius - on).max(axis=-1) / on.max()  # per sample; the nominal is the last
         sweep.append({"steps_per_period": spp, "steps": int(res.steps), "seconds": sec,
                       "lambda_error": lambda_of(res.peak_amplitude) - lam_ref,
                       "envelope_error": envelope_error(res, ref),
-                      "peak_error": float(np.abs(res.peak_amplitude / ref.peak_amplitude - 1).max())})
+                      "peak_error": float(np.abs(res.peak_amplitude / ref.peak_amplitude - 1).max()),
+                      "step_error": float(step_error.max()), "step_error_nominal": float(step_error[-1])})
         print(f"  converged configuration, etd-bands single, {spp} steps per period: {res.steps} steps, lambda "
-              f"{sweep[-1]['lambda_error']:+.2e}, envelope {sweep[-1]['envelope_error']:.2e}, {sec:.2f} s", flush=True)
+              f"{sweep[-1]['lambda_error']:+.2e}, envelope {sweep[-1]['envelope_error']:.2e}, step error "
+              f"{step_error.max():.2e} (nominal sample {step_error[-1]:.2e}), {sec:.2f} s", flush=True)
     # A wide factor box: the stability of the explicit sleeve term sets the step, and the stiff Ritz vectors of the
     # sleeves make it short.
     wide, fw, rotor_w, ub_w, kw_w = interval_runup(ns.degree, variables="stiffness")
@@ -123,7 +131,7 @@ def main(argv=None):
                               "seconds": time.perf_counter() - t0})
             print(f"  wide box (factors {fw.min():.2f}-{fw.max():.2f}), {modes} modes{' + sleeves' if static else ''}, "
                   f"{method}: {x.steps} steps, {wide_rows[-1]['seconds']:.1f} s", flush=True)
-    out = {"schema": 2, "taken": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+    out = {"schema": 3, "taken": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
            "machine": f"{platform.machine()}, {os.cpu_count()} cores, {platform.python_version()}",
            "load": [load0, os.getloadavg()[0]], "degree": ns.degree, "samples": int(f.shape[0]),
            "default_method": DEFAULT_METHOD, "n_modes_default": N_MODES,
@@ -131,7 +139,8 @@ def main(argv=None):
                          "lambda": float(lam_ref), "steps": int(ref.steps), "seconds": t_ref},
            "rows": rows,
            "converged": {"modes": CONVERGED[0], "static": list(CONVERGED[1]), "disc_vectors": CONVERGED[2],
-                         "method": "etd-bands", "precision": "single", "steps_per_period": sweep},
+                         "method": "etd-bands", "precision": "single", "steps_per_period": sweep,
+                         "same_basis": {"method": REFERENCE_METHOD, "dt": float(same.dt), "steps": int(same.steps)}},
            "wide_box": {"variables": "stiffness", "factor_range": [float(fw.min()), float(fw.max())],
                         "rows": wide_rows}}
     Path(ns.out).write_text(json.dumps(out, indent=1) + "\n")

@@ -24,7 +24,7 @@ def study():
 
 
 def test_fields_the_page_reads(study):
-    assert study["schema"] == 2 and study["samples"] == 126 and study["default_method"] == DEFAULT_METHOD
+    assert study["schema"] == 3 and study["samples"] == 126 and study["default_method"] == DEFAULT_METHOD
     rows, ref = study["rows"], study["reference"]
     assert study["n_modes_default"] == N_MODES and ref["size"] > N_MODES
     assert sum(r["default"] for r in rows) == 1
@@ -44,6 +44,8 @@ def test_fields_the_page_reads(study):
     assert ETD_BANDS_STEPS_PER_PERIOD in [s["steps_per_period"] for s in sweep]
     assert [s["steps_per_period"] for s in sweep] == sorted(s["steps_per_period"] for s in sweep)
     assert all(math.isfinite(s[k]) for s in sweep for k in ("lambda_error", "envelope_error", "seconds"))
+    assert all(0 < s["step_error_nominal"] <= s["step_error"] for s in sweep)  # the nominal is one of the samples
+    assert conv["same_basis"]["dt"] == study["reference"]["dt"] and conv["same_basis"]["steps"] > sweep[-1]["steps"]
     wide = study["wide_box"]["rows"]
     assert {(r["modes"], tuple(r["static"]), r["method"]) for r in wide} == {
         (m, st, method) for m, st in ((N_MODES, ()), (conv["modes"], tuple(conv["static"])))
