@@ -839,12 +839,19 @@ def _march_etd_bands(red, low_rank, F, wh, z, out, bands, progress, dtype=np.flo
         Acc = np.vstack([-K1.T @ out, -(red.C + w_lin * red.G).T @ out])
         E2a = cast(np.concatenate([m["E2"], Acc], axis=1))
         A1o = cast(np.concatenate([m["A1"], out], axis=1))
-        dl = wh - w_lin
+        ndl = (w_lin - wh).astype(dtype)  # minus the gyroscopic remainder's speed, on the half-step grid
 
+        # The sums below accumulate in place into each product's result: the same operations in the same order
+        # (the results are bit for bit those of the plain expressions), without a temporary per operation, which
+        # takes about a tenth of the march's time off at this size (the stacked products were slower).
         def nl(j, u):
-            g = F[j] - (u[:, r:] @ Gt) * dtype(dl[j])
+            g = u[:, r:] @ Gt
+            g *= ndl[j]
+            g += F[j]
             if nu:
-                g -= ((u[:, :r] @ U_all) * fm1) @ V_all
+                p = u[:, :r] @ U_all
+                p *= fm1
+                g -= p @ V_all
             return g
 
         for k in range(band["k0"], band["k0"] + band["n"]):
@@ -853,21 +860,31 @@ def _march_etd_bands(red, low_rank, F, wh, z, out, bands, progress, dtype=np.flo
             j = 2 * k
             pv = z[:, r:] @ Gto
             pu = z[:, :r] @ Uo
-            Nu = F[j] - pv[:, :r] * dtype(dl[j])
+            Nu = pv[:, :r] * ndl[j]
+            Nu += F[j]
             if nu:
-                Nu -= (pu[:, :nu] * fm1) @ V_all
+                p = pu[:, :nu] * fm1
+                Nu -= p @ V_all
             pva[k, 0] = pu[:, nu:]
             pva[k, 1] = pv[:, r:]
-            a2 = z @ E2a + Nu @ A1o
+            a2 = z @ E2a
+            a2 += Nu @ A1o
             pva[k, 2] = a2[:, 2 * r:]
             a = a2[:, :2 * r]
             Na = nl(j + 1, a)
-            b = a + (Na - Nu) @ B2
+            b = (Na - Nu) @ B2
+            b += a
             Nb = nl(j + 1, b)
             zE = z @ E
-            c = zE + Nu @ C1 + (Nb - Nu) @ C2
+            c = Nu @ C1
+            c += zE
+            c += (Nb - Nu) @ C2
             Nc = nl(j + 2, c)
-            z = zE + Nu @ b1 + (Na + Nb) @ b2 + Nc @ b4
+            Na += Nb
+            z = Nu @ b1
+            z += zE
+            z += Na @ b2
+            z += Nc @ b4
     pva[n_steps, 0] = z[:, :r] @ out_c
     pva[n_steps, 1] = z[:, r:] @ out_c
     pva[n_steps, 2] = z @ cast(Acc) + nl(2 * n_steps, z) @ out_c
