@@ -626,16 +626,28 @@ def _etd_matrices(red, h, L=None):
 
 
 def _etd_step(m, nl, z, j):
-    """One Krogstad step from ``z`` at half-step index ``j`` (``nl(j, u)`` is the explicit part)."""
+    """One Krogstad step from ``z`` at half-step index ``j`` (``nl(j, u)`` is the explicit part, a new array).
+
+    The sums accumulate in place into each product's result, in the order of the plain expression
+    ``zE + Nu b1 + (Na + Nb) b2 + Nc b4`` (bit for bit the same), as in :func:`_march_etd_bands`."""
     Nu = nl(j, z)
-    a = z @ m["E2"] + Nu @ m["A1"]
+    a = z @ m["E2"]
+    a += Nu @ m["A1"]
     Na = nl(j + 1, a)
-    b = a + (Na - Nu) @ m["B2"]
+    b = (Na - Nu) @ m["B2"]
+    b += a
     Nb = nl(j + 1, b)
     zE = z @ m["E"]
-    c = zE + Nu @ m["C1"] + (Nb - Nu) @ m["C2"]
+    c = Nu @ m["C1"]
+    c += zE
+    c += (Nb - Nu) @ m["C2"]
     Nc = nl(j + 2, c)
-    return zE + Nu @ m["b1"] + (Na + Nb) @ m["b2"] + Nc @ m["b4"]
+    Na += Nb
+    out = Nu @ m["b1"]
+    out += zE
+    out += Na @ m["b2"]
+    out += Nc @ m["b4"]
+    return out
 
 
 def _etd_explicit(red, low_rank, F, wh):
@@ -646,9 +658,13 @@ def _etd_explicit(red, low_rank, F, wh):
     fm1 = f_cols - 1.0
 
     def nl(j, u):
-        g = F[j] - wh[j] * (u[:, r:] @ Gt)
+        g = u[:, r:] @ Gt
+        g *= -wh[j]
+        g += F[j]
         if U_all.shape[1]:
-            g = g - ((u[:, :r] @ U_all) * fm1) @ V_all
+            p = u[:, :r] @ U_all
+            p *= fm1
+            g -= p @ V_all
         return g
 
     return nl
