@@ -40,7 +40,7 @@ if [ "${MSDS_BOOK_JOBS:-}" != 0 ]; then
   "$VENV/bin/python" "$ROOT/scripts/execute_book.py" --cache-path "$CACHE" ${KEEP:+--keep}
   export MSDS_BOOK_EXECUTE=cache MSDS_BOOK_CACHE_PATH="$CACHE"
 fi
-# The generated code's check (about 15 s of SymPy) runs beside the build, which is one process and leaves the
+# The generated code's check (about 8 s of SymPy) runs beside the build, which is one process and leaves the
 # other core idle (beside the notebooks' execution it would take a core from them); its result is waited for
 # after the build, and a failure fails the command.  MSDS_BOOK_CODEGEN_CHECK=0 skips it (the test suite's build
 # does: tests/test_codegen.py checks the same in that session).

@@ -21,7 +21,7 @@ ROOT = Path(__file__).resolve().parent.parent
 
 @pytest.fixture(scope="module")
 def generated():
-    """One in-process generation (about 15 s), shared: under this process's own hash seed."""
+    """One in-process generation (about 8 s), shared: under this process's own hash seed."""
     return codegen.generate()
 
 

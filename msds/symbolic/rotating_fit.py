@@ -36,6 +36,8 @@ interference.  The fit opens at :math:`\Delta(\omega) = \delta`.
 
 from __future__ import annotations
 
+from functools import cache
+
 import sympy as sp
 
 __all__ = ["symbols", "annulus_fields", "fit_fields", "contact_pressure", "interference_loss", "loss_coefficient",
@@ -55,6 +57,12 @@ def symbols():
                 c=c, E1=E1, nu1=nu1, rho1=rho1, E2=E2, nu2=nu2, rho2=rho2, delta=delta, P=P)
 
 
+# The derivations take no arguments and return immutable SymPy expressions (tuples of them), and each builds on
+# the last: computed once per process (``cache``) instead of once per caller, which took the generated code's
+# derivation (msds.symbolic.codegen) from 5 solutions of the same ODE and its boundary conditions to 1.
+
+
+@cache
 def _general_displacement():
     """General solution ``u(r)`` of the rotating plane-stress annulus, with its two constants ``(C1, C2)``."""
     s = symbols()
@@ -66,6 +74,7 @@ def _general_displacement():
     return sp.expand(sol), C1, C2
 
 
+@cache
 def annulus_fields():
     r"""``(sigma_r, sigma_theta, u)`` of a spinning annulus ``r_in <= r <= r_out`` with surface pressures.
 
@@ -85,18 +94,25 @@ def annulus_fields():
 def fit_fields():
     """``(sigma_r, sigma_theta, u)`` of the shaft (``a..b``) and of the sleeve (``b..c``) as functions of ``P``.
 
-    Returns ``{"shaft": (...), "sleeve": (...)}`` in the symbols of :func:`symbols` (``r`` the radius).
+    Returns ``{"shaft": (...), "sleeve": (...)}`` in the symbols of :func:`symbols` (``r`` the radius); a new dict
+    at every call.
     """
+    shaft, sleeve = _fit_fields()
+    return {"shaft": shaft, "sleeve": sleeve}
+
+
+@cache
+def _fit_fields():
     s = symbols()
     f = annulus_fields()
     sh = {s["r_in"]: s["a"], s["r_out"]: s["b"], s["p_in"]: 0, s["p_out"]: s["P"], s["E"]: s["E1"],
           s["nu"]: s["nu1"], s["rho"]: s["rho1"]}
     sl = {s["r_in"]: s["b"], s["r_out"]: s["c"], s["p_in"]: s["P"], s["p_out"]: 0, s["E"]: s["E2"],
           s["nu"]: s["nu2"], s["rho"]: s["rho2"]}
-    return {"shaft": tuple(x.subs(sh, simultaneous=True) for x in f),
-            "sleeve": tuple(x.subs(sl, simultaneous=True) for x in f)}
+    return tuple(x.subs(sh, simultaneous=True) for x in f), tuple(x.subs(sl, simultaneous=True) for x in f)
 
 
+@cache
 def contact_pressure():
     """``P(delta, omega)`` from :math:`u_{sleeve}(b) - u_{shaft}(b) = \\delta` (Pa; <= 0 once the fit has opened)."""
     s = symbols()
@@ -105,6 +121,7 @@ def contact_pressure():
     return sp.factor(sp.solve(sp.Eq(gap, s["delta"]), s["P"], dict=True)[0][s["P"]])
 
 
+@cache
 def interference_loss():
     r""":math:`\Delta(\omega)`: the free centrifugal growth of the sleeve bore minus that of the shaft surface (m).
 
