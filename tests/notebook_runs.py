@@ -48,8 +48,9 @@ def execute(nb, out_dir, parameters=None):
     os.environ.setdefault("MSDS_CACHE_DIR", str(Path(tempfile.gettempdir()) / "msds-test-cache"))
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    papermill.execute_notebook(str(nb), str(out_dir / nb.name), parameters={"quick": True, **(parameters or {}), "output_dir": str(out_dir)},
-                               kernel_name="python3", progress_bar=False, cwd=str(nb.parent))
+    values = {"quick": True, **(parameters or {}), "output_dir": str(out_dir)}
+    papermill.execute_notebook(str(nb), str(out_dir / nb.name), parameters=values, kernel_name="python3",
+                               progress_bar=False, cwd=str(nb.parent))
     return json.loads((out_dir / nb.name).read_text())
 
 
