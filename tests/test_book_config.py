@@ -269,8 +269,7 @@ def test_the_parallel_prepass_executes_every_page_once_for_the_build(tmp_path):
     assert "executing 2 of 2 notebook pages" in r.stderr
     r = _prepass(src, cache, "--keep")
     assert "2 notebook pages, all current in the cache" in r.stderr, r.stderr
-    r = _prepass(src, cache, "--jobs", "1")
-    assert r.returncode == 0 and "executing 2 of 2 notebook pages on 1 processes" in r.stderr, r.stderr
+    # One process: tested with a failing page below (the same pool, without executing both pages again here).
 
 
 def test_a_failing_page_stops_the_prepass_with_its_traceback(tmp_path):
@@ -281,6 +280,7 @@ def test_a_failing_page_stops_the_prepass_with_its_traceback(tmp_path):
     # One process: the page after the failing one never starts.
     r = _prepass(_prepass_book(tmp_path / "one", failing=True), tmp_path / "cache1", "--jobs", "1")
     assert r.returncode == 1 and "notebooks/page FAILED" in r.stderr and "notebooks/myst" not in r.stderr, r.stderr
+    assert "executing 2 of 2 notebook pages on 1 processes" in r.stderr, r.stderr
     r = _prepass(_prepass_book(tmp_path / "b"), tmp_path / "cache2", "--jobs", "0")
     assert r.returncode == 2 and "--jobs must be >= 1, got 0" in r.stderr
     base = {k: v for k, v in os.environ.items() if k != "MSDS_CACHE_DIR"}
