@@ -652,14 +652,19 @@ def _etd_step(m, nl, z, j):
 
 def _etd_explicit(red, low_rank, F, wh):
     """The explicit part ``N(j, u)``: forcing, gyroscopic and sleeve-perturbation terms (lower half)."""
-    r = red.basis.shape[1]
     U_all, V_all, f_cols = low_rank
-    Gt = red.G.T
-    fm1 = f_cols - 1.0
+    return _explicit_part(red.G.T, U_all, V_all, f_cols - 1.0, F, wh)
+
+
+def _explicit_part(Gt, U_all, V_all, fm1, F, speed):
+    """``N(j, u) = F[j] - speed[j] (v G^T) - ((eta U) * fm1) V`` (``u = [eta, v]``, a new array), with the arrays
+    as given (their dtype is the march's): of :func:`_etd_explicit`, and of each band of :func:`_march_etd_bands`
+    with ``speed`` the remainder of the band's linearisation speed."""
+    r = Gt.shape[0]
 
     def nl(j, u):
         g = u[:, r:] @ Gt
-        g *= -wh[j]
+        g *= -speed[j]
         g += F[j]
         if U_all.shape[1]:
             p = u[:, :r] @ U_all
@@ -855,20 +860,11 @@ def _march_etd_bands(red, low_rank, F, wh, z, out, bands, progress, dtype=np.flo
         Acc = np.vstack([-K1.T @ out, -(red.C + w_lin * red.G).T @ out])
         E2a = cast(np.concatenate([m["E2"], Acc], axis=1))
         A1o = cast(np.concatenate([m["A1"], out], axis=1))
-        ndl = (w_lin - wh).astype(dtype)  # minus the gyroscopic remainder's speed, on the half-step grid
-
+        dl = cast(wh - w_lin)  # the gyroscopic remainder's speed, on the half-step grid
+        nl = _explicit_part(Gt, U_all, V_all, fm1, F, dl)
         # The sums below accumulate in place into each product's result: the same operations in the same order
         # (the results are bit for bit those of the plain expressions), without a temporary per operation, which
         # takes about a tenth of the march's time off at this size (the stacked products were slower).
-        def nl(j, u):
-            g = u[:, r:] @ Gt
-            g *= ndl[j]
-            g += F[j]
-            if nu:
-                p = u[:, :r] @ U_all
-                p *= fm1
-                g -= p @ V_all
-            return g
 
         for k in range(band["k0"], band["k0"] + band["n"]):
             if progress is not None and k % every == 0:
@@ -876,7 +872,7 @@ def _march_etd_bands(red, low_rank, F, wh, z, out, bands, progress, dtype=np.flo
             j = 2 * k
             pv = z[:, r:] @ Gto
             pu = z[:, :r] @ Uo
-            Nu = pv[:, :r] * ndl[j]
+            Nu = pv[:, :r] * -dl[j]
             Nu += F[j]
             if nu:
                 p = pu[:, :nu] * fm1
