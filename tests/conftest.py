@@ -16,12 +16,19 @@ def pytest_collection_modifyitems(config, items):
     """The browser tests of the built book first, the tests of its executed notebooks last: under pytest-xdist
     (``--dist loadfile``, as scripts/test.sh runs the suite) the build, the longest single piece of the suite,
     then starts at once on one worker while the other files fill both, and the notebooks' checks come when the
-    build is done instead of holding the other worker waiting for it; in one process the order does not matter."""
+    build is done instead of holding the other worker waiting for it; in one process the order does not matter.
+
+    The rank is a file's (xdist hands out whole files, in the order of their first test): a file with a browser
+    test first, one with a notebook test (and none of the browser's) last, whatever its other tests use."""
     def rank(item):
         names = getattr(item, "fixturenames", ())
         return 0 if "book_html" in names else 2 if "book_build" in names else 1
 
-    items.sort(key=rank)  # stable within a file
+    by_file = {}
+    for item in items:
+        r, f = rank(item), item.nodeid.split("::")[0]
+        by_file[f] = r if f not in by_file else (0 if 0 in (r, by_file[f]) else max(r, by_file[f]))
+    items.sort(key=lambda item: by_file[item.nodeid.split("::")[0]])  # stable within a file
 
 
 def _say(line):
@@ -117,7 +124,9 @@ def book_build(request):
 def _build_book(root, capture):
     import subprocess
 
-    env = {k: v for k, v in os.environ.items() if k not in ("MPLBACKEND", "MSDS_BOOK_EXECUTE")}
+    from notebook_runs import book_build_env
+
+    env = book_build_env()
     env["MSDS_BOOK_CODEGEN_CHECK"] = "0"  # tests/test_codegen.py checks the generated code in this session
     with capture.global_and_fixture_disabled():
         _say("\nmsds: building the book once for this test session (bash scripts/book.sh) ...")

@@ -21,6 +21,15 @@ def book_outputs(html):
     return build / "notebook-data", build / "jupyter_execute" / "notebooks"
 
 
+def book_build_env():
+    """The environment for ``bash scripts/book.sh`` from a test or the reference regeneration: without a matplotlib
+    backend (the kernels need their inline one), an execution mode, or a figure data folder, so that the build
+    executes every page and leaves its figure data where :func:`book_outputs` looks."""
+    import os
+
+    return {k: v for k, v in os.environ.items() if k not in ("MPLBACKEND", "MSDS_BOOK_EXECUTE", "MSDS_NOTEBOOK_DATA")}
+
+
 def data_files(nb):
     """The names of the figure data files notebook ``nb`` writes (``os.path.join(output_dir, "<name>.json")``)."""
     return sorted(set(re.findall(r'os\.path\.join\(output_dir, \\?"(\w+\.json)\\?"\)', Path(nb).read_text())))

@@ -16,7 +16,8 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from notebook_runs import NOTEBOOKS, REFERENCE, book_outputs, data_files, executed_in_book, images  # noqa: E402
+from notebook_runs import (NOTEBOOKS, REFERENCE, book_build_env, book_outputs, data_files, executed_in_book,  # noqa: E402
+                           images)
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -26,8 +27,7 @@ def build():
     given = os.environ.get("MSDS_BOOK_HTML")
     if given:
         return Path(given).resolve()
-    env = {k: v for k, v in os.environ.items() if k not in ("MPLBACKEND", "MSDS_BOOK_EXECUTE", "MSDS_NOTEBOOK_DATA")}
-    subprocess.run(["bash", str(ROOT / "scripts" / "book.sh")], cwd=ROOT, env=env, check=True)
+    subprocess.run(["bash", str(ROOT / "scripts" / "book.sh")], cwd=ROOT, env=book_build_env(), check=True)
     return ROOT / "_build" / "html"
 
 
