@@ -26,6 +26,7 @@ Prints, from one run (this machine is noisy: read medians and ratios, not single
 """
 
 import argparse
+import dataclasses
 import multiprocessing
 import os
 import time
@@ -121,7 +122,7 @@ def main():
     # The converged configuration: the same size of basis, 24 modes and the sleeves' static vectors.
     prob_c = interval_runup(ns.degree, n_modes=24, static=("sleeves",))[0]
     red_c = prob_c.reduced()
-    prob_p = RotorProblem(**{**prob_c.__dict__, "precision": "single"})  # the pooled run: peaks, in single
+    prob_p = dataclasses.replace(prob_c, precision="single")  # the pooled run: peaks, in single
     # fork: the workers start with this process's imports (a spawned one would import msds in the timed call)
     pool = ProcessPoolExecutor(ns.workers, mp_context=multiprocessing.get_context("fork"))
     evaluate(prob_p, X[:2 * ns.workers], pool)  # starts the workers
