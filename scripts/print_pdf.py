@@ -12,7 +12,7 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests"))
-from browser import CHROMIUM, browser, serve  # noqa: E402  (the helpers the browser tests use)
+from browser import CHROMIUM, browser, serve, wait_for_math  # noqa: E402  (the helpers the browser tests use)
 
 FOOTER = ('<div style="font-size:8px;width:100%;text-align:center;color:#666">'
           '<span class="pageNumber"></span> / <span class="totalPages"></span></div>')
@@ -50,8 +50,10 @@ def main(folder, out):
 
         page.route("**/*", offline)
         page.goto(f"{base}/{start_page(folder)}", wait_until="load", timeout=120000)
-        page.wait_for_function("() => !window.MathJax || (MathJax.Hub && MathJax.Hub.queue && "
-                               "MathJax.Hub.queue.pending === 0)", timeout=300000)
+        if page.query_selector(".math"):
+            why = wait_for_math(page, 300000)
+            if why:
+                sys.exit(f"msds: {why}")
         page.wait_for_function("() => [...document.images].every(i => i.complete)", timeout=120000)
         page.emulate_media(media="print")
         page.pdf(path=str(out), format="A4", print_background=True, display_header_footer=True,

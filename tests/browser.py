@@ -63,6 +63,25 @@ def serve(directory):
         srv.server_close()
 
 
+#: Resolves with "" once MathJax 3 has typeset the page (its startup promise), else with why not: MathJax absent
+#: (the page has no math, or its script did not load), nothing typeset, or not done within ``ms`` milliseconds.
+_MATH_TYPESET = """async (ms) => {
+  if (!(window.MathJax && MathJax.startup && MathJax.startup.promise)) return 'MathJax 3 is not loaded';
+  const late = new Promise(done => setTimeout(() => done(`MathJax did not finish typesetting in ${ms} ms`), ms));
+  const typeset = MathJax.startup.promise.then(
+    () => document.querySelector('mjx-container') ? '' : 'MathJax typeset nothing');
+  return await Promise.race([typeset, late]);
+}"""
+
+
+def wait_for_math(page, timeout_ms=60000):
+    """Wait until MathJax has typeset the loaded ``page``; returns "" when it has, else the reason it has not.
+
+    MathJax 3 (loaded with ``defer``) typesets after the page's "load" event, and moves the layout while it does,
+    so a check of the layout, or a click, waits for it first."""
+    return page.evaluate(_MATH_TYPESET, timeout_ms)
+
+
 @contextlib.contextmanager
 def browser():
     """A headless Chromium (Debian's) under Playwright."""

@@ -12,7 +12,10 @@ Layout checks, on every page at 1280 px and at 390 px wide (``TOL`` px of roundi
 * no such block scrolls sideways inside its own box (scrollWidth <= clientWidth): code and printed
   lines wrap, tables fit (on a phone as stacked cards).  The one exception is a figure at a width
   below ``FIGURE_SCROLL_BELOW``: when the column is narrower than the figure's legible width, the
-  figure keeps that width and its own box scrolls; the test lists those figures;
+  figure keeps that width and its own box scrolls; the test lists those figures.  Likewise a display
+  equation wider than the column at such a width scrolls in its own line (MathJax 3 does not break
+  lines; MathJax 2, the book's renderer before, clipped its boxes so that the browser did not report
+  their width), and the test lists those equations;
 * every figure image is legible: text of 10 pt (matplotlib's default, the smallest size it draws
   unless a notebook asks for less) at the dpi recorded in the PNG, scaled by displayed width /
   natural width, is at least ``LEGIBLE_PX`` CSS px tall;
@@ -25,7 +28,7 @@ from urllib.parse import unquote, urlparse
 
 import pytest
 
-from browser import browser, require, serve
+from browser import browser, require, serve, wait_for_math
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -49,6 +52,9 @@ LAYOUT_JS = """(tol) => {
     const text = (el.innerText || el.getAttribute('alt') || el.getAttribute('src') || '').trim().replace(/\\s+/g, ' ');
     return el.tagName.toLowerCase() + cls + ' "' + text.slice(0, 60) + '"';
   };
+  const tex = new Map();  // each typeset equation's TeX source, to name it
+  if (window.MathJax && MathJax.startup && MathJax.startup.document)
+    for (const m of MathJax.startup.document.math) tex.set(m.typesetRoot, m.math);
   const page = document.documentElement.scrollWidth;
   if (page > window.innerWidth + tol) problems.push(`the page scrolls sideways: ${page} px wide in a ${window.innerWidth} px window`);
   const scrollsX = (el) => el.scrollWidth > el.clientWidth + tol;
@@ -57,7 +63,7 @@ LAYOUT_JS = """(tol) => {
     return null;
   };
   const blocks = col.querySelectorAll(
-    'table, pre, div.highlight, div.cell_output, div.output, div.math, .MathJax_Display, figure, img, .pst-scrollable-table-container');
+    'table, pre, div.highlight, div.cell_output, div.output, div.math, mjx-container[display="true"], figure, img, .pst-scrollable-table-container');
   for (const el of blocks) {
     if (!el.getClientRects().length || el.closest('details:not([open])')) continue;  // not displayed
     const box = scrollBox(el) || el;
@@ -70,7 +76,10 @@ LAYOUT_JS = """(tol) => {
       const legible = figs.some(i => Math.abs(i.getBoundingClientRect().width - parseFloat(getComputedStyle(i).minWidth)) <= tol
                                       && i.getBoundingClientRect().width >= el.scrollWidth - 4 * 16);
       const name = figs.map(i => i.src.split('/').pop().slice(0, 12) + ` (${i.naturalWidth} px)`).join(', ');
-      if (legible && window.innerWidth < %(FIGURE_SCROLL_BELOW)d) scrolling.push(`${name} shown ${Math.round(widest)} px wide in ${el.clientWidth} px`);
+      const narrow = window.innerWidth < %(FIGURE_SCROLL_BELOW)d;
+      if (legible && narrow) scrolling.push(`${name} shown ${Math.round(widest)} px wide in ${el.clientWidth} px`);
+      else if (narrow && el.matches('mjx-container[display="true"]'))
+        scrolling.push(`equation ${(tex.get(el) || '').trim().replace(/\\s+/g, ' ').slice(0, 40)} ... ${el.scrollWidth} px wide in ${el.clientWidth} px`);
       else problems.push(`${describe(el)} scrolls sideways: ${el.scrollWidth} px of content in ${el.clientWidth} px`);
     }
   }
@@ -86,10 +95,6 @@ LAYOUT_JS = """(tol) => {
   }
   return {problems, images, scrolling};
 }""" % {"FIGURE_SCROLL_BELOW": FIGURE_SCROLL_BELOW}
-
-MATHJAX_DONE = ("() => window.MathJax && MathJax.Hub && MathJax.Hub.queue && MathJax.Hub.queue.pending === 0 "
-                "&& document.querySelectorAll('.MathJax, .MathJax_Display').length > 0")
-
 
 def pages(html):
     skip = {"genindex.html", "search.html", "py-modindex.html", "index.html"}  # index.html: a redirect stub
@@ -148,8 +153,9 @@ def test_every_page_in_a_real_browser(book_html, device):
                 "img", "els => els.filter(e => !(e.complete && e.naturalWidth > 0)).map(e => e.src)")
             assert broken == [], (rel, broken)
             if page.query_selector(".math"):
-                page.wait_for_function(MATHJAX_DONE, timeout=60000)
-                assert page.query_selector_all(".merror, .MathJax_Error") == [], rel
+                assert wait_for_math(page) == "", rel
+                errors = page.eval_on_selector_all("mjx-merror", "els => els.map(e => e.textContent)")
+                assert errors == [], (rel, errors[:3])  # a TeX error is typeset in place of its formula
             text = page.inner_text("body")
             assert "Traceback (most recent call last)" not in text, rel
             assert page.query_selector_all(".output.traceback, .output.error") == [], rel
@@ -164,7 +170,7 @@ def test_every_page_in_a_real_browser(book_html, device):
             page.close()
         context.close()
     if scrolling:
-        print(f"\n{device} ({width} px): figures wider than the column at a legible size scroll in their own box:")
+        print(f"\n{device} ({width} px): figures (at a legible size) and display equations wider than the column scroll in their own box:")
         for rel, items in scrolling.items():
             print(f"  {rel}: " + "; ".join(items))
     assert layout == {}, f"{device} ({width} px): " + "\n".join(f"{rel}: {p}" for rel, ps in layout.items() for p in ps)
@@ -194,7 +200,7 @@ def test_solutions_are_hidden_until_opened(book_html):
         for path in with_solutions:
             page.goto(f"{base}/{path.relative_to(book_html).as_posix()}", wait_until="load")
             if page.query_selector(".math"):  # MathJax typesets after "load" and moves the page under a click
-                page.wait_for_function(MATHJAX_DONE, timeout=60000)
+                assert wait_for_math(page) == "", path.name
             solutions = page.query_selector_all("div.solution")
             for sol in solutions:
                 body = sol.query_selector(":scope > :not(.admonition-title)")
