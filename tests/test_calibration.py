@@ -17,9 +17,15 @@ from msds.presets import load_preset
 from msds.presets.paper_rotor import paper_model
 
 
-def test_register_values_meet_both_targets():
+@pytest.fixture(scope="module")
+def register_check():
+    """The quick re-run of the calibration's targets with the register's values (about 8 s), shared."""
+    return check()
+
+
+def test_register_values_meet_both_targets(register_check):
     """The quick re-run: disc 1's run-up peak within 1 % of 580 rad/s and lambda(90 %) within 10 % of 5 %."""
-    out = check()
+    out = register_check
     assert out["success"]
     assert abs(out["peak_speed"] / TARGET_PEAK - 1) <= 0.01
     assert abs(out["lambda_peak"] / TARGET_LAMBDA - 1) <= 0.1
@@ -117,11 +123,11 @@ def test_mode_behind_a_jeffcott_resonance():
     assert mb.shaft_energy_fraction > 0.5 and mb.share == pytest.approx(1.0, abs=0.05)
 
 
-def test_the_preset_peak_is_a_forward_bending_mode(preset_rotor):
+def test_the_preset_peak_is_a_forward_bending_mode(preset_rotor, register_check):
     from msds.solvers.harmonic import unbalance_set
     from msds.solvers.participation import mode_behind
 
-    mb = mode_behind(preset_rotor, check()["peak_speed"], unbalance_set(preset_rotor, ("disc2", "disc3"), 2e-5))
+    mb = mode_behind(preset_rotor, register_check["peak_speed"], unbalance_set(preset_rotor, ("disc2", "disc3"), 2e-5))
     assert mb.whirl == "forward" and mb.excitation == "inner" and mb.shaft_energy_fraction > 0.5
     assert mb.frequency < TARGET_PEAK  # the run-up peak lags the mode behind it
     assert 0 < mb.sleeve_energy_fraction < mb.shaft_energy_fraction
