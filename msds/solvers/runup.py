@@ -98,7 +98,7 @@ DEFAULT_METHOD = "etd-bands"
 __all__ = ["N_MODES", "ETD_DEVIATION", "ETD_STEPS_PER_PERIOD", "ETD_BANDS", "ETD_BANDS_STEPS_PER_PERIOD",
            "ETD_OUTPUT_PER_PERIOD", "METHODS", "DEFAULT_METHOD", "RunUp", "Envelope", "ReducedRotor", "MarchGrid",
            "reduce", "time_grid", "march_grid", "min_steps", "speed_bands", "dense_times", "stable_step",
-           "etd_growth", "window_centres", "runup", "transient", "envelope"]
+           "etd_growth", "window_centres", "runup", "transient", "envelope", "ETD_VERIFIED", "StepAccuracyWarning"]
 
 
 @dataclass(frozen=True)
@@ -191,6 +191,19 @@ def reduce(rotor: AssembledRotor, *, max_frequency=np.inf, n_modes=None, static_
     return ReducedRotor(X, w_kept, P(rotor.K_base), K_sl, P(rotor.C), P(rotor.gyroscopic(1.0)), rotor)
 
 
+class StepAccuracyWarning(UserWarning):
+    """An exponential march ran sleeve factors outside :data:`ETD_VERIFIED`, where its step is set by the
+    stability of the explicit sleeve term rather than by its accuracy: compare with ``method="rk4"``."""
+
+
+#: Sleeve factors within which the exponential marches' accuracy is verified (the convergence studies of the
+#: benchmarks page run 0.91-1.23; single samples at 0.5 and 1.5 are within 0.6 % of RK4 on the run-up peak).
+#: Beyond it the explicit sleeve term is large: a single sample at factors (1.53, 0.14, 1.0) of the stiffness
+#: reading's wide box peaks 33 % below RK4's, while the same sample inside the whole 126-sample batch (whose step
+#: the other samples' stability shortens) is within 1e-4 of it.
+ETD_VERIFIED = (0.5, 1.5)
+
+
 def time_grid(red: ReducedRotor, *, speed_start, alpha, t_end, factors=None, method="etd", steps_per_period=None,
               dt=None):
     """The time step and step count of a march: ``(dt, n_steps)`` with ``n_steps * dt == t_end``.
@@ -199,7 +212,8 @@ def time_grid(red: ReducedRotor, *, speed_start, alpha, t_end, factors=None, met
     ``steps_per_period`` steps (default :data:`ETD_STEPS_PER_PERIOD` for ``"etd"``, 20 for ``"rk4"``),
     within the stability limit of ``method``: for ``"rk4"`` :func:`stable_step`; for ``"etd"`` the
     step is shortened until the free one-step map is stable (:func:`etd_growth`) at rest and at the
-    top speed for the corners of the factor box.  An explicit ``dt`` is checked, not changed.
+    top speed for the corners of the factor box, and for each sample of a batch wider than
+    ``1 +/- ETD_DEVIATION`` (see :func:`_rows_to_check`).  An explicit ``dt`` is checked, not changed.
     """
     rotor = red.rotor
     fb = np.ones((1, len(rotor.sleeve_names))) if factors is None else np.atleast_2d(np.asarray(factors, float))
@@ -222,9 +236,8 @@ def time_grid(red: ReducedRotor, *, speed_start, alpha, t_end, factors=None, met
         n_steps = int(np.ceil(t_end / dt - 1e-9))
         return t_end / n_steps, n_steps
     # The corners of the factor box, widened to 1 +/- ETD_DEVIATION so that every batch inside it gets the
-    # same step; shorten the step until the free one-step map is stable there.
-    corners = np.vstack([np.minimum(fb.min(axis=0), 1 - ETD_DEVIATION),
-                         np.maximum(fb.max(axis=0), 1 + ETD_DEVIATION)])
+    # same step (and a wider batch's own samples); shorten the step until the free one-step map is stable there.
+    corners, rows = _box_corners(fb), _rows_to_check(fb)
     explicit = dt is not None
     dt = 2 * np.pi / (w_max * spp) if dt is None else dt
     v.positive("dt", dt)
@@ -233,7 +246,9 @@ def time_grid(red: ReducedRotor, *, speed_start, alpha, t_end, factors=None, met
                                f"excitation frequency, {w_max:.4g} rad/s), got {dt!r}")
     n_steps = int(np.ceil(t_end / dt - 1e-9))
     for _ in range(40):
-        if etd_growth(red, t_end / n_steps, corners, (speed_start, w_top)) <= 1 + 1e-9:
+        m = _etd_matrices(red, t_end / n_steps)
+        if (_etd_growth_m(red, m, corners, (speed_start, w_top)) <= 1 + 1e-9
+                and (not rows.size or _etd_growth_m(red, m, rows, (speed_start, w_top)) <= 1 + 1e-9)):
             return t_end / n_steps, n_steps
         if explicit:
             raise v.ParameterError(f"dt={dt!r} is unstable for the exponential integrator with these modes and "
@@ -678,16 +693,7 @@ def _explicit_part(Gt, U_all, V_all, fm1, F, speed):
 def etd_growth(red: ReducedRotor, h, factors, speeds):
     """Largest spectral radius of the free (unforced) one-step map of :func:`_march_etd` over the
     rows of ``factors`` and the reference speeds ``speeds`` (held constant over the step); <= 1 is stable."""
-    r = red.basis.shape[1]
-    m = _etd_matrices(red, h)
-    rho = 0.0
-    for row in np.atleast_2d(factors):
-        low = _sleeve_low_rank(red, np.repeat(row[None, :], 2 * r, axis=0))
-        for w in np.atleast_1d(speeds):
-            nl = _etd_explicit(red, low, np.zeros((3, r)), np.full(3, float(w)))
-            T = _etd_step(m, nl, np.eye(2 * r), 0)
-            rho = max(rho, float(np.max(np.abs(np.linalg.eigvals(T)))))
-    return rho
+    return _etd_growth_m(red, _etd_matrices(red, h), np.atleast_2d(np.asarray(factors, float)), speeds)
 
 
 def _march_etd(red, low_rank, F, wh, z, out, h, n_steps, progress):
@@ -771,7 +777,8 @@ def speed_bands(red: ReducedRotor, *, speed_start, alpha, t_end, factors=None, s
     ``L_b = [[0, I], [-K(1), -(C + w_b G)]]``) and only the remainder ``(w - w_b) G`` explicitly, with a constant
     step giving the largest excitation frequency at the band's top speed ``steps_per_period`` steps (default
     :data:`ETD_BANDS_STEPS_PER_PERIOD`), shortened until the free one-step map is stable (:func:`etd_growth`) at the
-    band's two end speeds for the corners of the factor box (widened as in :func:`time_grid`).  The step count
+    band's two end speeds for the corners of the factor box (widened as in :func:`time_grid`), and for each sample
+    of a batch wider than that box (see :func:`_rows_to_check`).  The step count
     thus follows the accumulated phase of the excitation instead of ``w_max * t_end``.  The slowest band's
     reference frequency is at least the lowest natural frequency of the basis.
 
@@ -785,9 +792,7 @@ def speed_bands(red: ReducedRotor, *, speed_start, alpha, t_end, factors=None, s
     n_bands = ETD_BANDS if n_bands is None else v.integer("n_bands", n_bands, 1)
     if alpha == 0:
         n_bands = 1
-    corners = np.vstack([np.minimum(fb.min(axis=0), 1 - ETD_DEVIATION),
-                         np.maximum(fb.max(axis=0), 1 + ETD_DEVIATION)])
-    corner_low = [_sleeve_low_rank(red, np.repeat(row[None, :], 2 * red.basis.shape[1], axis=0)) for row in corners]
+    corners, rows = _box_corners(fb), _rows_to_check(fb)
     ratio = max(rotor.speed_ratios.max(), 1.0)
     w_floor = max(float(red.frequencies.min()), 1.0)
     edges = np.linspace(0.0, t_end, n_bands + 1)
@@ -804,7 +809,8 @@ def speed_bands(red: ReducedRotor, *, speed_start, alpha, t_end, factors=None, s
         # after 20 small increments the step shrinks geometrically, as in time_grid.
         for it in range(60):
             m = _etd_matrices_eig(red, (tb - ta) / n, w_lin)
-            if _etd_growth_m(red, m, corner_low, (wa, wb), w_lin) <= 1 + 1e-9:
+            if (_etd_growth_m(red, m, corners, (wa, wb), w_lin) <= 1 + 1e-9
+                    and (not rows.size or _etd_growth_m(red, m, rows, (wa, wb), w_lin) <= 1 + 1e-9)):
                 break
             n = int(np.ceil(n * (1.03 if it < 20 else 1.25)))
         else:
@@ -817,17 +823,39 @@ def speed_bands(red: ReducedRotor, *, speed_start, alpha, t_end, factors=None, s
     return np.concatenate(ts), bands
 
 
-def _etd_growth_m(red, m, lows, speeds, w_lin=0.0):
+def _box_corners(fb, widen=ETD_DEVIATION):
+    """The two corners of the box of factor rows ``fb`` (B, n_sleeves) where every sleeve is softest or stiffest,
+    the box widened to ``1 +/- widen`` so that every batch inside that box gets the same step: (2, n_sleeves)."""
+    return np.vstack([np.minimum(fb.min(axis=0), 1 - widen), np.maximum(fb.max(axis=0), 1 + widen)])
+
+
+def _rows_to_check(fb, widen=ETD_DEVIATION):
+    """The batch's own distinct factor rows when its box is wider than ``1 +/- widen``, else an empty (0, n) array.
+
+    Inside the widened box the step is set by the forcing and the physical damping keeps every sample's map
+    contracting (tests/test_runup_fast.py checks each of the preset's interval samples); the two corners suffice.
+    Beyond it the explicit sleeve term is large, and the map's instabilities come in narrow windows of the
+    factors as well as of the step: on the wide box of the stiffness reading a step stable at every corner of
+    the box let an interior sample (one sleeve stiffer, one softer) grow by e^37 over one band.  So a wide batch
+    is checked sample by sample."""
+    if np.all((fb >= 1 - widen) & (fb <= 1 + widen)):
+        return fb[:0]
+    return np.unique(fb, axis=0)
+
+
+def _etd_growth_m(red, m, rows, speeds, w_lin=0.0):
     """:func:`etd_growth` with given step matrices ``m`` whose linear part holds the gyroscopic term at ``w_lin``,
-    for the factor rows given by their low-rank sleeve terms ``lows`` (:func:`_sleeve_low_rank` of ``2r`` rows)."""
+    for the factor rows ``rows`` (n, n_sleeves): one batched step of the identity per speed gives every row's map,
+    and one batched eigenvalue solve their spectral radii."""
     r = red.basis.shape[1]
-    rho = 0.0
-    for low in lows:
-        for w in np.atleast_1d(speeds):
-            nl = _etd_explicit(red, low, np.zeros((3, r)), np.full(3, float(w) - w_lin))
-            T = _etd_step(m, nl, np.eye(2 * r), 0)
-            rho = max(rho, float(np.max(np.abs(np.linalg.eigvals(T)))))
-    return rho
+    n = rows.shape[0]
+    low = _sleeve_low_rank(red, np.repeat(rows, 2 * r, axis=0))  # row block i: the map of factor row i
+    eye = np.tile(np.eye(2 * r), (n, 1))
+    maps = []
+    for w in np.atleast_1d(speeds):
+        nl = _etd_explicit(red, low, np.zeros((3, r)), np.full(3, float(w) - w_lin))
+        maps.append(_etd_step(m, nl, eye, 0).reshape(n, 2 * r, 2 * r))
+    return float(np.max(np.abs(np.linalg.eigvals(np.concatenate(maps)))))
 
 
 def _march_etd_bands(red, low_rank, F, wh, z, out, bands, progress, dtype=np.float64):
@@ -982,7 +1010,9 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
         excitation frequency, constant in each of
         ``n_bands`` speed bands, the gyroscopic term at each band's middle speed in the exact linear part
         (:func:`speed_bands`); its result's ``t`` is non-uniform and ``dt`` is the largest step.  ``dt`` can be
-        set only for the uniform marches.
+        set only for the uniform marches.  The exponential marches treat the sleeves' deviation from their nominal
+        stiffness explicitly: outside the factors :data:`ETD_VERIFIED` they warn (:class:`StepAccuracyWarning`),
+        and ``"rk4"`` is the method to use or to compare with there.
     n_bands : int, optional
         Speed bands of ``method="etd-bands"`` (default :data:`ETD_BANDS`); only with that method.
     precision : {"double", "single"}
@@ -1071,6 +1101,13 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
     fb = np.ones((1, len(rotor.sleeve_names))) if f is None else f.reshape(-1, f.shape[-1])
     grid = march_grid(red, speed_start=speed_start, alpha=alpha, t_end=t_end, factors=fb, method=method,
                       steps_per_period=steps_per_period, dt=dt, n_bands=n_bands)
+    if method != "rk4" and fb.size and (fb.min() < ETD_VERIFIED[0] or fb.max() > ETD_VERIFIED[1]):
+        import warnings
+
+        warnings.warn(f"sleeve factors from {fb.min():.3g} to {fb.max():.3g}, outside {ETD_VERIFIED[0]}-"
+                      f"{ETD_VERIFIED[1]} where the accuracy of method={method!r} is verified (its step is set "
+                      "there by the stability of the explicit sleeve term, not by its accuracy); compare with "
+                      "method='rk4'", StepAccuracyWarning, stacklevel=2)
     t, bands, dt, n_steps, n_points = grid.t, grid.bands, grid.dt, grid.n_steps, grid.n_points
     B = fb.shape[0]
     need = 16 * B * (n_points + 1)  # the x, y traces of every sample, bytes
