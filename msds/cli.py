@@ -754,6 +754,11 @@ def _reading_label(st):
             "dimensionally inconsistent")
 
 
+def _warning_line(message, category, filename, lineno, file=None, line=None):
+    """A library warning (e.g. :class:`msds.solvers.runup.StepAccuracyWarning`) as one line on stderr."""
+    print(f"warning: {message}", file=sys.stderr)
+
+
 def _air_gap_warnings(rotor, radius, where):
     """Warnings when a radius (m) exceeds the smallest AMB air gap of the model (the linearised bearing's limit)."""
     gaps = [dict(b.physics)["air_gap"] for b in rotor.model.bearings if getattr(b, "physics", ())]
@@ -1190,6 +1195,7 @@ def main(argv=None):
         with np.errstate(over="raise", invalid="raise", divide="raise", under="ignore"), \
                 warnings.catch_warnings():
             warnings.simplefilter("error", RuntimeWarning)
+            warnings.showwarning = _warning_line  # restored on leaving catch_warnings
             ns.run(ns)
     except _UsageError as exc:
         msg = str(exc)

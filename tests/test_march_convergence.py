@@ -50,6 +50,11 @@ def test_stored_steps_are_this_code_s(study):
     wide = RotorProblem(response="runup", target="peak", degree=study["degree"], variables="stiffness")
     f = wide.factors(interval_points(wide.r))
     assert study["wide_box"]["factor_range"] == pytest.approx([f.min(), f.max()], rel=1e-12)
-    for r in study["wide_box"]["rows"]:  # the banded march found no stable step here before its search grew
-        assert _steps(wide, r["method"]) == r["steps"], r["method"]
+    # The wide box's grids (seconds each) on this basis are those of the basis study's default-basis rows, which
+    # tests/test_basis_static.py recomputes: the same counts here (the same reduction, N_MODES modes, no vectors).
+    other = json.loads((STORED.parent / "basis_static.json").read_text())["wide_box"]
+    assert other["factor_range"] == pytest.approx(study["wide_box"]["factor_range"], rel=1e-12)
+    same = {r["method"]: r["steps"] for r in other["rows"] if (r["modes"], r["static"]) == (study["n_modes"], [])}
+    assert wide.n_modes == study["n_modes"] and wide.static == ()
+    assert {r["method"]: r["steps"] for r in study["wide_box"]["rows"]} == same
     assert np.isfinite(study["reference"]["lambda"])

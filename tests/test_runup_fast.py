@@ -227,3 +227,35 @@ def test_cli_method_option():
             "--method", "etd-bands", "--json")
     assert r.returncode == 0, r.stderr
     assert json.loads(r.stdout)["time_march"] == {"method": "etd-bands", "precision": "double"}
+
+
+def test_exponential_marches_warn_outside_their_verified_factors(preset):
+    """Outside ETD_VERIFIED the exponential marches' step is set by stability, not accuracy: they warn (a single
+    sample at (1.53, 0.14, 1.0) of the stiffness reading's box peaked 33 % below RK4); RK4 does not."""
+    import warnings
+
+    from msds.solvers.runup import ETD_VERIFIED, StepAccuracyWarning
+
+    red, ub_, _ = preset
+    kw = dict(speed_start=0.0, speed_end=150.0, alpha=500.0, reduced=red)
+    lo, hi = ETD_VERIFIED
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", StepAccuracyWarning)
+        runup(red.rotor, ub_, factors=[[lo, hi, 1.0]], **kw)  # the ends of the range are inside it
+        runup(red.rotor, ub_, factors=[[0.9 * lo, 1.0, 1.0]], method="rk4", **kw)
+    for method in ("etd", "etd-bands"):
+        with pytest.warns(StepAccuracyWarning, match=r"outside 0\.5-1\.5 .*method='rk4'"):
+            runup(red.rotor, ub_, factors=[[1.0, 0.9 * lo, 1.0]], method=method, **kw)
+        with pytest.warns(StepAccuracyWarning):
+            runup(red.rotor, ub_, factors=[[1.0, 1.0, 1.1 * hi]], method=method, **kw)
+
+
+def test_cli_prints_the_accuracy_warning_on_one_line():
+    from cli_helpers import run
+
+    r = run("interval", "runup", "--uncertainty", "0.9", "--variables", "stiffness", "--order", "1",
+            "--speed-end", "150", "--target", "peak", "--json")
+    assert r.returncode == 0, r.stderr
+    warned = [line for line in r.stderr.splitlines() if "warning" in line.lower()]
+    assert len(warned) == 1 and warned[0].startswith("warning: sleeve factors from "), r.stderr
+    assert "method='rk4'" in warned[0] and "runup.py" not in r.stderr  # one line, not Python's two with the source
