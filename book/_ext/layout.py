@@ -82,6 +82,13 @@ def _rewrite(app, pagename, templatename, context, doctree):
 
 
 def setup(app):
+    # myst-nb gives its collapsible code cells (the "hide-input" tag) visitors for the html builder only; once another
+    # extension (sphinx-exercise) registers visitors for singlehtml, Sphinx looks up singlehtml's alone, and the
+    # single-page build (scripts/pdf.sh) stops at the first such cell.  The same visitors for singlehtml:
+    from myst_nb.sphinx_ import HideCodeCellNode, depart_HideCellInput, visit_HideCellInput
+
+    app.add_node(HideCodeCellNode, override=True, html=(visit_HideCellInput, depart_HideCellInput),
+                 singlehtml=(visit_HideCellInput, depart_HideCellInput))
     app.connect("builder-inited", _add_static)
     app.connect("html-page-context", _rewrite, priority=400)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
