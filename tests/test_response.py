@@ -8,7 +8,7 @@ from msds._validate import ParameterError
 from msds.fe import assemble
 from msds.parameters import Disc, LinearBearing, RotorModel, Shaft
 from msds.solvers.harmonic import Unbalance, harmonic_response, steady_state, unbalance_set
-from msds.solvers.runup import RunUp, envelope, reduce, runup, transient, window_centres
+from msds.solvers.runup import RunUp, StepAccuracyWarning, envelope, reduce, runup, transient, window_centres
 
 
 @pytest.fixture(scope="module")
@@ -201,12 +201,25 @@ def test_two_frequency_orbit_period(paper_rotor, ub):
 
 
 def test_batched_equals_looped(paper_rotor, ub):
-    f = np.array([[1.0, 1.0, 1.0], [0.6, 1.3, 0.9], [1.4, 0.7, 1.1]])
+    """Inside 1 +/- ETD_DEVIATION a sample's run-up does not depend on its batch (one grid, one linear part for
+    every such batch); outside it a lone sample's exponential march is linearised at its own factors (no explicit
+    sleeve term) and the batch's at the middle of its box (here 1): both within the two marches' step errors of
+    the RK4 reference (7e-4 on the nominal sample of this short run-up)."""
+    f = np.array([[1.0, 1.0, 1.0], [0.8, 1.2, 0.9], [1.2, 0.8, 1.1]])
     kw = dict(speed_start=400.0, speed_end=450.0, alpha=500.0)
     batch = runup(paper_rotor, ub, factors=f, **kw)
     for i in range(3):
         one = runup(paper_rotor, ub, factors=f[i], **kw)
         np.testing.assert_allclose(batch.x[i], one.x, rtol=1e-10, atol=1e-18)
+    wide = np.array([[1.0, 1.0, 1.0], [0.6, 1.3, 0.9], [1.4, 0.7, 1.1]])
+    with pytest.warns(StepAccuracyWarning):
+        batch = runup(paper_rotor, ub, factors=wide, **kw)
+    ref = runup(paper_rotor, ub, factors=wide, method="rk4", **kw)
+    for i in range(3):
+        one = runup(paper_rotor, ub, factors=wide[i], **kw)
+        assert one.peak_amplitude == pytest.approx(ref.peak_amplitude[i], rel=1.5e-3), i
+        assert batch.peak_amplitude[i] == pytest.approx(ref.peak_amplitude[i], rel=1.5e-3), i
+    f = wide
     hb = harmonic_response(paper_rotor, [580.0, 600.0], ub, f)
     for i in range(3):
         h1 = harmonic_response(paper_rotor, [580.0, 600.0], ub, f[i])

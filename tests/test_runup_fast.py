@@ -230,8 +230,8 @@ def test_cli_method_option():
 
 
 def test_exponential_marches_warn_outside_their_verified_factors(preset):
-    """Outside ETD_VERIFIED the exponential marches' step is set by stability, not accuracy: they warn (a single
-    sample at (1.53, 0.14, 1.0) of the stiffness reading's box peaked 33 % below RK4); RK4 does not."""
+    """Outside ETD_VERIFIED, relative to the march's linear part, the exponential marches warn; a lone sample far
+    from 1 is linearised at itself (no warning), RK4 never warns."""
     import warnings
 
     from msds.solvers.runup import ETD_VERIFIED, StepAccuracyWarning
@@ -242,12 +242,11 @@ def test_exponential_marches_warn_outside_their_verified_factors(preset):
     with warnings.catch_warnings():
         warnings.simplefilter("error", StepAccuracyWarning)
         runup(red.rotor, ub_, factors=[[lo, hi, 1.0]], **kw)  # the ends of the range are inside it
-        runup(red.rotor, ub_, factors=[[0.9 * lo, 1.0, 1.0]], method="rk4", **kw)
+        runup(red.rotor, ub_, factors=[[1.0, 0.3, 1.0]], **kw)  # a lone sample: its own linear part
+        runup(red.rotor, ub_, factors=[[0.9 * lo, 1.0, 1.0], [1.1 * hi, 1.0, 1.0]], method="rk4", **kw)
     for method in ("etd", "etd-bands"):
-        with pytest.warns(StepAccuracyWarning, match=r"outside 0\.5-1\.5 .*method='rk4'"):
-            runup(red.rotor, ub_, factors=[[1.0, 0.9 * lo, 1.0]], method=method, **kw)
-        with pytest.warns(StepAccuracyWarning):
-            runup(red.rotor, ub_, factors=[[1.0, 1.0, 1.1 * hi]], method=method, **kw)
+        with pytest.warns(StepAccuracyWarning, match=r"outside 0\.75-1\.25 .*method='rk4'"):
+            runup(red.rotor, ub_, factors=[[1.0, 0.9 * lo, 1.0], [1.0, 1.1 * hi, 1.0]], method=method, **kw)
 
 
 def test_cli_prints_the_accuracy_warning_on_one_line():

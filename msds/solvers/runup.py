@@ -62,7 +62,7 @@ shaft, which follows the peaks of the trace without steps.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import scipy.linalg as sla
@@ -192,16 +192,15 @@ def reduce(rotor: AssembledRotor, *, max_frequency=np.inf, n_modes=None, static_
 
 
 class StepAccuracyWarning(UserWarning):
-    """An exponential march ran sleeve factors outside :data:`ETD_VERIFIED`, where its step is set by the
-    stability of the explicit sleeve term rather than by its accuracy: compare with ``method="rk4"``."""
+    """An exponential march ran sleeve factors outside :data:`ETD_VERIFIED` (relative to its linear part), where
+    the explicit sleeve term's error exceeds the checked range: compare with ``method="rk4"``."""
 
 
-#: Sleeve factors within which the exponential marches' accuracy is verified (the convergence studies of the
-#: benchmarks page run 0.91-1.23; single samples at 0.5 and 1.5 are within 0.6 % of RK4 on the run-up peak).
-#: Beyond it the explicit sleeve term is large: a single sample at factors (1.53, 0.14, 1.0) of the stiffness
-#: reading's wide box peaks 33 % below RK4's, while the same sample inside the whole 126-sample batch (whose step
-#: the other samples' stability shortens) is within 1e-4 of it.
-ETD_VERIFIED = (0.5, 1.5)
+#: Sleeve factors (relative to the exponential march's linear part, see :func:`_linearised`) within which its
+#: accuracy is checked: at the default step the run-up peak is within 1.7e-3 of RK4's at every corner of this box
+#: (the soft corner (0.75, 0.75, 0.75) the farthest), and within 2.1e-4 over the book's interval studies (0.91-1.23,
+#: the benchmarks page).  Beyond it the explicit sleeve term grows: 1 % at (0.6, 0.6, 0.6), 2.5 % at (0.5, 0.5, 0.5).
+ETD_VERIFIED = (0.75, 1.25)
 
 
 def time_grid(red: ReducedRotor, *, speed_start, alpha, t_end, factors=None, method="etd", steps_per_period=None,
@@ -823,6 +822,23 @@ def speed_bands(red: ReducedRotor, *, speed_start, alpha, t_end, factors=None, s
     return np.concatenate(ts), bands
 
 
+def _linearised(red, fb, widen=ETD_DEVIATION):
+    """The reduced rotor and factor rows an exponential march runs on: ``(red, fb)`` itself for a batch inside
+    ``1 +/- widen`` (its linear part at the nominal stiffness, the same for every such batch), else the linear part
+    at the middle ``f_m`` of the batch's box, with the factors measured relative to it.
+
+    ``K(f) = K_base + sum_j f_j K_j = K_base + sum_j (f_j / f_mj) (f_mj K_j)``: the march on the sleeve stiffnesses
+    ``f_m K`` and the factors ``f / f_m`` is the same model, with an explicit sleeve term ``(f - f_m) K`` instead of
+    ``(f - 1) K``: none for a single sample, half the box's width for a box far from 1 on one side, unchanged for a
+    box centred on 1 (the interval method's)."""
+    if not fb.size or np.all((fb >= 1 - widen) & (fb <= 1 + widen)):
+        return red, fb
+    mid = 0.5 * (fb.min(axis=0) + fb.max(axis=0))
+    if np.allclose(mid, 1.0, rtol=0.0, atol=1e-12):
+        return red, fb
+    return replace(red, K_sleeves=red.K_sleeves * mid[:, None, None]), fb / mid
+
+
 def _box_corners(fb, widen=ETD_DEVIATION):
     """The two corners of the box of factor rows ``fb`` (B, n_sleeves) where every sleeve is softest or stiffest,
     the box widened to ``1 +/- widen`` so that every batch inside that box gets the same step: (2, n_sleeves)."""
@@ -1099,15 +1115,20 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
         v.positive("factors", f)
     batch = () if f is None else f.shape[:-1]
     fb = np.ones((1, len(rotor.sleeve_names))) if f is None else f.reshape(-1, f.shape[-1])
-    grid = march_grid(red, speed_start=speed_start, alpha=alpha, t_end=t_end, factors=fb, method=method,
+    red_m, fb_m = red, fb  # the march's: the exponential marches' linear part may be moved (below)
+    if method != "rk4":
+        red_m, fb_m = _linearised(red, fb)
+    grid = march_grid(red_m, speed_start=speed_start, alpha=alpha, t_end=t_end, factors=fb_m, method=method,
                       steps_per_period=steps_per_period, dt=dt, n_bands=n_bands)
-    if method != "rk4" and fb.size and (fb.min() < ETD_VERIFIED[0] or fb.max() > ETD_VERIFIED[1]):
+    if method != "rk4" and fb_m.size and (fb_m.min() < ETD_VERIFIED[0] or fb_m.max() > ETD_VERIFIED[1]):
         import warnings
 
-        warnings.warn(f"sleeve factors from {fb.min():.3g} to {fb.max():.3g}, outside {ETD_VERIFIED[0]}-"
-                      f"{ETD_VERIFIED[1]} where the accuracy of method={method!r} is verified (its step is set "
-                      "there by the stability of the explicit sleeve term, not by its accuracy); compare with "
-                      "method='rk4'", StepAccuracyWarning, stacklevel=2)
+        warnings.warn(f"sleeve factors from {fb.min():.3g} to {fb.max():.3g} ({fb_m.min():.3g} to {fb_m.max():.3g} "
+                      f"of the exponential march's linear part), outside {ETD_VERIFIED[0]}-{ETD_VERIFIED[1]} where "
+                      f"the accuracy of method={method!r} is checked (the explicit sleeve term's error grows beyond, "
+                      "and a wide box's step is set by its stability, not its accuracy); compare with method='rk4'",
+                      StepAccuracyWarning,
+                      stacklevel=2)
     t, bands, dt, n_steps, n_points = grid.t, grid.bands, grid.dt, grid.n_steps, grid.n_points
     B = fb.shape[0]
     need = 16 * B * (n_points + 1)  # the x, y traces of every sample, bytes
@@ -1116,7 +1137,7 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
             f"the run-up needs {n_steps} time steps and {need / 2**30:.2f} GiB for {B} traces (limits: max_steps="
             f"{max_steps}, max_memory={max_memory / 2**30:.2f} GiB); shorten it, raise alpha, or raise the limits")
     r = red.basis.shape[1]
-    low_rank = _sleeve_low_rank(red, fb)
+    low_rank = _sleeve_low_rank(red_m, fb_m)
     if method == "etd-bands":
         th = np.empty(2 * n_steps + 1)  # half-step grid: the steps' ends and midpoints
         th[0::2] = t
@@ -1146,13 +1167,13 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
         z[:, :r] = q0 @ Mphi
         z[:, r:] = v0 @ Mphi
     if method == "etd-bands":
-        pva, z = _march_etd_bands(red, low_rank, F, wh, z, red.basis[rows].T, bands, progress,
+        pva, z = _march_etd_bands(red_m, low_rank, F, wh, z, red.basis[rows].T, bands, progress,
                                   np.float32 if precision == "single" else np.float64)
         t, (xs, ys) = _dense_output(t, bands, pva, grid.dt_out)
         march_steps, n_steps = n_steps, t.size - 1
     else:
         march = _march_rk4 if method == "rk4" else _march_etd
-        xy, z = march(red, low_rank, F, wh, z, red.basis[rows].T, dt, n_steps, progress)
+        xy, z = march(red_m, low_rank, F, wh, z, red.basis[rows].T, dt, n_steps, progress)
         march_steps = n_steps
         xs = np.ascontiguousarray(xy[:, :, 0].T)
         ys = np.ascontiguousarray(xy[:, :, 1].T)
