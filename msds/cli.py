@@ -996,13 +996,17 @@ def _run_interval(ns):
 
         ratios = sorted({1.0, ns.speed_ratio})
         _guard_memory(ns, _steady_bytes(rotor, n, common_period(ratios), 64, ratios), f"interval steady: {n} solves")
-    by_target = {}
+    by_target, axis = {}, None
     if ns.kind == "runup" and ns.grid == "tensor" and points == ns.order + 1:
         # One batch of run-ups gives every reading of Eq. (17): the envelope, x(t) and the peak itself.
         from .uncertainty import runup_bands
 
         bands = runup_bands(prob, order=ns.order, targets=tuple(dict.fromkeys(("peak", ns.target))))
         res = bands[ns.target]
+        # The abscissa of the runs themselves: beyond 1 +/- ETD_DEVIATION a batch's time grid depends on its samples
+        # (each is checked for stability), so the problem's own grid (RotorProblem.time, from the box's vertices)
+        # need not be theirs.
+        axis = bands["trace_speed"] if ns.target == "trace" else bands["speed"]
         by_target = {k: bands[k].alternatives[ns.bounds]["lambda_peak"] for k in bands if k in ("peak", ns.target)}
         if ns.bounds != "scan":
             res = _with_bounds(res, ns.bounds)
@@ -1029,7 +1033,13 @@ def _run_interval(ns):
         human = f"run-up peak: lambda_peak = {res.lambda_peak:.4%} (bounds: {others}; {res.evaluations} solves)"
     else:
         lam = by_target.get("peak", res.lambda_peak)
-        payload = {"speed": prob.axis(), "nominal": res.nominal, "lower": res.lower, "upper": res.upper,
+        axis = prob.axis() if axis is None else axis
+        if np.shape(axis) != np.shape(res.nominal):
+            raise v.ParameterError(f"interval runup --target {ns.target}: the runs' time grid ({np.size(res.nominal)} "
+                                   f"points) is not the problem's ({np.size(axis)}): the sleeve factors reach beyond "
+                                   "the range where every batch shares one grid; use --grid tensor with --points = "
+                                   "--order + 1 (the default), which reports the runs' own grid")
+        payload = {"speed": axis, "nominal": res.nominal, "lower": res.lower, "upper": res.upper,
                    "lambda_peak": lam, "lambda_of_bands": res.lambda_peak, "lambda_max": res.lambda_max,
                    "lambda_by_target": by_target, "target": ns.target, "revolutions": ns.revolutions, **base}
         human = (f"run-up: lambda of the peak amplitude = {lam:.4%}; {ns.target} bands: peak of the bounds "

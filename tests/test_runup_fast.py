@@ -252,9 +252,14 @@ def test_exponential_marches_warn_outside_their_verified_factors(preset):
 def test_cli_prints_the_accuracy_warning_on_one_line():
     from cli_helpers import run
 
+    """Also: the trace's abscissa is the runs' own time grid, which on a wide box depends on the samples."""
+    import json
+
     r = run("interval", "runup", "--uncertainty", "0.9", "--variables", "stiffness", "--order", "1",
-            "--speed-end", "150", "--target", "peak", "--json")
+            "--speed-end", "150", "--target", "trace", "--json")
     assert r.returncode == 0, r.stderr
+    d = json.loads(r.stdout)
+    assert len(d["speed"]) == len(d["nominal"]) == len(d["upper"])
     warned = [line for line in r.stderr.splitlines() if "warning" in line.lower()]
     assert len(warned) == 1 and warned[0].startswith("warning: sleeve factors from "), r.stderr
     assert "method='rk4'" in warned[0] and "runup.py" not in r.stderr  # one line, not Python's two with the source

@@ -206,7 +206,11 @@ class RotorProblem:
 
     def time(self):
         """Time steps (s) and reference speeds (rad/s) of the run-ups, as :func:`run` computes them (for
-        ``method="etd-bands"`` the times of its dense output), from the march's own grid without a run."""
+        ``method="etd-bands"`` the times of its dense output), from the march's own grid without a run.
+
+        The same for every batch of the exponential marches whose sleeve factors lie within
+        ``1 +/- ETD_DEVIATION``; beyond it (and for ``"rk4"``) a batch's grid depends on its samples (each is
+        checked for stability), and the runs' own times (``RunUp.t``) are the ones to use."""
         red = self.reduced()
         t_end = (self.speed_end - self.speed_start) / self.alpha
         box = self.factors(vertices(self.r))
