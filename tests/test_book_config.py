@@ -2,8 +2,8 @@
 (repository.url in _config.yml), and the book's local extensions behave.
 
 These tests build a one-notebook book with the project's own _config.yml settings and book/_ext:
-for the launch buttons once with the repository URL unset and once set (the notebook not executed),
-and for the progress lines with the notebook executed.
+once with the repository URL unset and the notebook executed (for the launch buttons and the progress lines),
+once with the URL set (the notebook not executed), and twice in Jupyter Book's cache mode.
 """
 
 import json
@@ -65,8 +65,15 @@ def test_the_config_has_one_setting_for_launch_buttons():
     assert config["launch_buttons"]["binderhub_url"] and config["launch_buttons"]["colab_url"]
 
 
-def test_launch_buttons_follow_the_repository_url(tmp_path):
-    unset, _ = _mini_book(tmp_path / "unset", "")
+@pytest.fixture(scope="module")
+def forced_unset(tmp_path_factory):
+    """The one-notebook book with the repository URL unset and its notebook executed: (page HTML, stderr), shared
+    by the launch-button test (the URL unset) and the progress-line test (the execution)."""
+    return _mini_book(tmp_path_factory.mktemp("force"), "", execute="force")
+
+
+def test_launch_buttons_follow_the_repository_url(tmp_path, forced_unset):
+    unset, _ = forced_unset
     for wrong in ("mybinder.org", "colab.research.google.com", "executablebooks", "launch-buttons"):
         assert wrong not in unset, wrong
     url = "https://github.com/example-owner/msds-example"
@@ -77,10 +84,10 @@ def test_launch_buttons_follow_the_repository_url(tmp_path):
     assert "executablebooks" not in page
 
 
-def test_the_build_reports_each_notebook_and_no_kernel_warning(tmp_path):
+def test_the_build_reports_each_notebook_and_no_kernel_warning(tmp_path, forced_unset):
     """book/_ext/execution.py prints a line per executed notebook on stderr, even with --quiet; the
     kernel configuration that scripts/env.sh writes into .venv keeps the kernel's TCP warning away."""
-    _, err = _mini_book(tmp_path / "force", "", execute="force")
+    _, err = forced_unset
     assert "msds: 1 notebook pages to read (execution mode: force)" in err
     assert re.search(r"msds: \[1/1\] notebooks/page executed in \d+\.\d s", err), err
     assert "without encryption" not in err
