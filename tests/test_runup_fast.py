@@ -263,3 +263,16 @@ def test_cli_prints_the_accuracy_warning_on_one_line():
     warned = [line for line in r.stderr.splitlines() if "warning" in line.lower()]
     assert len(warned) == 1 and warned[0].startswith("warning: sleeve factors from "), r.stderr
     assert "method='rk4'" in warned[0] and "runup.py" not in r.stderr  # one line, not Python's two with the source
+
+
+def test_the_narrow_box_s_samples_contract_in_every_band(preset):
+    """Inside 1 +/- ETD_DEVIATION the banded march checks the box's two corners only: every sample of the preset's
+    interval run-up (here the nominal and the extremes of the Chebyshev grid, the farthest from the linear part)
+    has a contracting one-step map in every band of that grid, at both of the band's end speeds."""
+    from msds.solvers.runup import _etd_growth_m
+
+    red, _, f = preset
+    t, bands = speed_bands(red, speed_start=0.0, alpha=500.0, t_end=3.0, factors=f)
+    for b in bands:
+        half = 0.5 * 500.0 * b["h"] * b["n"]
+        assert _etd_growth_m(red, b["m"], f, (b["w"] - half, b["w"] + half), b["w"]) < 1.0, b["w"]

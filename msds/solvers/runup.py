@@ -849,7 +849,8 @@ def _rows_to_check(fb, widen=ETD_DEVIATION):
     """The batch's own distinct factor rows when its box is wider than ``1 +/- widen``, else an empty (0, n) array.
 
     Inside the widened box the step is set by the forcing and the physical damping keeps every sample's map
-    contracting (tests/test_runup_fast.py checks each of the preset's interval samples); the two corners suffice.
+    contracting (measured for all 126 samples of the preset's interval run-up at 90 %, on the default and the
+    converged basis; tests/test_runup_fast.py checks its nominal and extreme samples); the two corners suffice.
     Beyond it the explicit sleeve term is large, and the map's instabilities come in narrow windows of the
     factors as well as of the step: on the wide box of the stiffness reading a step stable at every corner of
     the box let an interior sample (one sleeve stiffer, one softer) grow by e^37 over one band.  So a wide batch
@@ -864,14 +865,18 @@ def _etd_growth_m(red, m, rows, speeds, w_lin=0.0):
     for the factor rows ``rows`` (n, n_sleeves): one batched step of the identity per speed gives every row's map,
     and one batched eigenvalue solve their spectral radii."""
     r = red.basis.shape[1]
-    n = rows.shape[0]
-    low = _sleeve_low_rank(red, np.repeat(rows, 2 * r, axis=0))  # row block i: the map of factor row i
-    eye = np.tile(np.eye(2 * r), (n, 1))
-    maps = []
-    for w in np.atleast_1d(speeds):
-        nl = _etd_explicit(red, low, np.zeros((3, r)), np.full(3, float(w) - w_lin))
-        maps.append(_etd_step(m, nl, eye, 0).reshape(n, 2 * r, 2 * r))
-    return float(np.max(np.abs(np.linalg.eigvals(np.concatenate(maps)))))
+    rho = 0.0
+    for i in range(0, rows.shape[0], 128):  # chunks of rows: bounded memory for a large batch
+        chunk = rows[i:i + 128]
+        n = chunk.shape[0]
+        low = _sleeve_low_rank(red, np.repeat(chunk, 2 * r, axis=0))  # row block k: the map of factor row k
+        eye = np.tile(np.eye(2 * r), (n, 1))
+        maps = []
+        for w in np.atleast_1d(speeds):
+            nl = _etd_explicit(red, low, np.zeros((3, r)), np.full(3, float(w) - w_lin))
+            maps.append(_etd_step(m, nl, eye, 0).reshape(n, 2 * r, 2 * r))
+        rho = max(rho, float(np.max(np.abs(np.linalg.eigvals(np.concatenate(maps))))))
+    return rho
 
 
 def _march_etd_bands(red, low_rank, F, wh, z, out, bands, progress, dtype=np.float64):
