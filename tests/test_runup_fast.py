@@ -245,8 +245,9 @@ def test_exponential_marches_warn_outside_their_verified_factors(preset):
         runup(red.rotor, ub_, factors=[[1.0, 0.3, 1.0]], **kw)  # a lone sample: its own linear part
         runup(red.rotor, ub_, factors=[[0.9 * lo, 1.0, 1.0], [1.1 * hi, 1.0, 1.0]], method="rk4", **kw)
     for method in ("etd", "etd-bands"):
-        with pytest.warns(StepAccuracyWarning, match=r"outside 0\.75-1\.25 .*method='rk4'"):
+        with pytest.warns(StepAccuracyWarning, match=r"outside 0\.75-1\.25 .*method='rk4'") as rec:
             runup(red.rotor, ub_, factors=[[1.0, 0.9 * lo, 1.0], [1.0, 1.1 * hi, 1.0]], method=method, **kw)
+        assert rec[0].filename == __file__  # attributed to the caller, not to a line inside msds
 
 
 def test_cli_prints_the_accuracy_warning_on_one_line():

@@ -822,6 +822,20 @@ def speed_bands(red: ReducedRotor, *, speed_start, alpha, t_end, factors=None, s
     return np.concatenate(ts), bands
 
 
+def _warn_caller(message, category):
+    """``warnings.warn`` attributed to the first caller outside the msds package (the user's script or notebook),
+    however deep inside msds (runup, an interval problem's run) the warning arises."""
+    import os
+    import sys
+    import warnings
+
+    package = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    frame, level = sys._getframe(1), 2  # stacklevel 1 is this function, 2 its caller
+    while frame is not None and os.path.abspath(frame.f_code.co_filename).startswith(package + os.sep):
+        frame, level = frame.f_back, level + 1
+    warnings.warn(message, category, stacklevel=level)
+
+
 def _linearised(red, fb, widen=ETD_DEVIATION):
     """The reduced rotor and factor rows an exponential march runs on: ``(red, fb)`` itself for a batch inside
     ``1 +/- widen`` (its linear part at the nominal stiffness, the same for every such batch), else the linear part
@@ -1126,14 +1140,11 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
     grid = march_grid(red_m, speed_start=speed_start, alpha=alpha, t_end=t_end, factors=fb_m, method=method,
                       steps_per_period=steps_per_period, dt=dt, n_bands=n_bands)
     if method != "rk4" and fb_m.size and (fb_m.min() < ETD_VERIFIED[0] or fb_m.max() > ETD_VERIFIED[1]):
-        import warnings
-
-        warnings.warn(f"sleeve factors from {fb.min():.3g} to {fb.max():.3g} ({fb_m.min():.3g} to {fb_m.max():.3g} "
-                      f"of the exponential march's linear part), outside {ETD_VERIFIED[0]}-{ETD_VERIFIED[1]} where "
-                      f"the accuracy of method={method!r} is checked (the explicit sleeve term's error grows beyond, "
-                      "and a wide box's step is set by its stability, not its accuracy); compare with method='rk4'",
-                      StepAccuracyWarning,
-                      stacklevel=2)
+        _warn_caller(f"sleeve factors from {fb.min():.3g} to {fb.max():.3g} ({fb_m.min():.3g} to {fb_m.max():.3g} "
+                     f"of the exponential march's linear part), outside {ETD_VERIFIED[0]}-{ETD_VERIFIED[1]} where "
+                     f"the accuracy of method={method!r} is checked (the explicit sleeve term's error grows beyond, "
+                     "and a wide box's step is set by its stability, not its accuracy); compare with method='rk4'",
+                     StepAccuracyWarning)
     t, bands, dt, n_steps, n_points = grid.t, grid.bands, grid.dt, grid.n_steps, grid.n_points
     B = fb.shape[0]
     need = 16 * B * (n_points + 1)  # the x, y traces of every sample, bytes
