@@ -245,9 +245,7 @@ def time_grid(red: ReducedRotor, *, speed_start, alpha, t_end, factors=None, met
                                f"excitation frequency, {w_max:.4g} rad/s), got {dt!r}")
     n_steps = int(np.ceil(t_end / dt - 1e-9))
     for _ in range(40):
-        m = _etd_matrices(red, t_end / n_steps)
-        if (_etd_growth_m(red, m, corners, (speed_start, w_top)) <= 1 + 1e-9
-                and (not rows.size or _etd_growth_m(red, m, rows, (speed_start, w_top)) <= 1 + 1e-9)):
+        if _contracts(red, _etd_matrices(red, t_end / n_steps), (corners, rows), (speed_start, w_top)):
             return t_end / n_steps, n_steps
         if explicit:
             raise v.ParameterError(f"dt={dt!r} is unstable for the exponential integrator with these modes and "
@@ -808,8 +806,7 @@ def speed_bands(red: ReducedRotor, *, speed_start, alpha, t_end, factors=None, s
         # after 20 small increments the step shrinks geometrically, as in time_grid.
         for it in range(60):
             m = _etd_matrices_eig(red, (tb - ta) / n, w_lin)
-            if (_etd_growth_m(red, m, corners, (wa, wb), w_lin) <= 1 + 1e-9
-                    and (not rows.size or _etd_growth_m(red, m, rows, (wa, wb), w_lin) <= 1 + 1e-9)):
+            if _contracts(red, m, (corners, rows), (wa, wb), w_lin):
                 break
             n = int(np.ceil(n * (1.03 if it < 20 else 1.25)))
         else:
@@ -845,7 +842,7 @@ def _linearised(red, fb, widen=ETD_DEVIATION):
     ``f_m K`` and the factors ``f / f_m`` is the same model, with an explicit sleeve term ``(f - f_m) K`` instead of
     ``(f - 1) K``: none for a single sample, half the box's width for a box far from 1 on one side, unchanged for a
     box centred on 1 (the interval method's)."""
-    if not fb.size or np.all((fb >= 1 - widen) & (fb <= 1 + widen)):
+    if _inside(fb, 1 - widen, 1 + widen):
         return red, fb
     mid = 0.5 * (fb.min(axis=0) + fb.max(axis=0))
     if np.allclose(mid, 1.0, rtol=0.0, atol=1e-12):
@@ -869,9 +866,20 @@ def _rows_to_check(fb, widen=ETD_DEVIATION):
     factors as well as of the step: on the wide box of the stiffness reading a step stable at every corner of
     the box let an interior sample (one sleeve stiffer, one softer) grow by e^37 over one band.  So a wide batch
     is checked sample by sample."""
-    if np.all((fb >= 1 - widen) & (fb <= 1 + widen)):
+    if _inside(fb, 1 - widen, 1 + widen):
         return fb[:0]
     return np.unique(fb, axis=0)
+
+
+def _inside(fb, lo, hi):
+    """Whether every factor of the rows ``fb`` lies in ``[lo, hi]`` (True for a rotor without sleeves)."""
+    return bool(np.all((fb >= lo) & (fb <= hi)))
+
+
+def _contracts(red, m, row_sets, speeds, w_lin=0.0):
+    """Whether the free one-step maps with matrices ``m`` contract (spectral radius <= 1 + 1e-9) for every row of
+    each array in ``row_sets`` (the box's corners, then the rows to check; an empty array is skipped), in turn."""
+    return all(_etd_growth_m(red, m, rows, speeds, w_lin) <= 1 + 1e-9 for rows in row_sets if rows.shape[0])
 
 
 def _etd_growth_m(red, m, rows, speeds, w_lin=0.0):
@@ -1139,7 +1147,7 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
         red_m, fb_m = _linearised(red, fb)
     grid = march_grid(red_m, speed_start=speed_start, alpha=alpha, t_end=t_end, factors=fb_m, method=method,
                       steps_per_period=steps_per_period, dt=dt, n_bands=n_bands)
-    if method != "rk4" and fb_m.size and (fb_m.min() < ETD_VERIFIED[0] or fb_m.max() > ETD_VERIFIED[1]):
+    if method != "rk4" and not _inside(fb_m, *ETD_VERIFIED):
         _warn_caller(f"sleeve factors from {fb.min():.3g} to {fb.max():.3g} ({fb_m.min():.3g} to {fb_m.max():.3g} "
                      f"of the exponential march's linear part), outside {ETD_VERIFIED[0]}-{ETD_VERIFIED[1]} where "
                      f"the accuracy of method={method!r} is checked (the explicit sleeve term's error grows beyond, "
