@@ -78,16 +78,12 @@ def test_stored_bases_and_steps_are_this_code_s(study):
     rotor_w = wide.rotor()
     fw = wide.factors(interval_points(3))
     assert [fw.min(), fw.max()] == pytest.approx(study["wide_box"]["factor_range"], rel=1e-12)
-    # The wide box's grids take seconds each (every sample's one-step map is checked in every band): the default
-    # basis's two here, the converged configuration's are the same code on another basis.
-    for r in study["wide_box"]["rows"]:
-        if (r["modes"], r["static"]) != (N_MODES, []):
-            continue
+    for r in study["wide_box"]["rows"]:  # seconds each: every sample's one-step map is checked in every band
         red = basis(rotor_w, wide, r["modes"], tuple(r["static"]), r["disc_vectors"])
         assert red.basis.shape[1] == r["size"], r
         grid = march_grid(red, speed_start=0.0, alpha=500.0, t_end=3.0, factors=fw, method=r["method"])
         assert grid.n_steps == r["steps"], r
-        if r["method"] == "etd-bands":
+        if (r["modes"], r["static"], r["method"]) == (N_MODES, [], "etd-bands"):
             wide_bands = red, grid.bands
     # Every sample of the wide box has a contracting one-step map in every band of its grid: at a step stable at the
     # box's corners, a sample with one sleeve stiffer and one softer (1.53, 0.14, *) grew by 1.012 per step in the

@@ -219,6 +219,13 @@ def test_batched_equals_looped(paper_rotor, ub):
         one = runup(paper_rotor, ub, factors=wide[i], **kw)
         assert one.peak_amplitude == pytest.approx(ref.peak_amplitude[i], rel=1.5e-3), i
         assert batch.peak_amplitude[i] == pytest.approx(ref.peak_amplitude[i], rel=1.5e-3), i
+    # A lone sample far from 1 (one sleeve stiffer, one much softer): linearised at itself it is within 1e-4 of RK4
+    # (6.6e-5 measured); linearised at 1, as before, its peak was 5 % low on this run (33 % on 0-1500 rad/s).
+    far = [[1.53, 0.144, 1.0]]
+    kw_far = dict(speed_start=0.0, speed_end=600.0, alpha=500.0)
+    one = runup(paper_rotor, ub, factors=far, **kw_far).peak_amplitude[0]
+    assert one == pytest.approx(runup(paper_rotor, ub, factors=far, method="rk4", **kw_far).peak_amplitude[0],
+                                rel=2e-4)
     f = wide
     hb = harmonic_response(paper_rotor, [580.0, 600.0], ub, f)
     for i in range(3):
