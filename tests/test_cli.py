@@ -4,13 +4,13 @@ import json
 
 import pytest
 
-from cli_helpers import assert_usage_error, run
+from cli_helpers import assert_usage_error, run, run_process
 
 from test_fit import shigley_pressure
 
 
 def test_stiffness_json_matches_textbook_for_echoed_inputs():
-    r = run("stiffness", "--delta", "1.5e-5", "--json")
+    r = run_process("stiffness", "--delta", "1.5e-5", "--json")  # the real entry point once; in-process elsewhere
     assert r.returncode == 0, r.stderr
     out = json.loads(r.stdout)
     i = out["inputs"]

@@ -13,7 +13,7 @@ import re
 import numpy as np
 import pytest
 
-from cli_helpers import assert_usage_error, run
+from cli_helpers import assert_usage_error, run, run_process
 from rotors import single_shaft_toml
 
 from msds._validate import ParameterError
@@ -133,8 +133,8 @@ def test_a_real_process_prints_one_line_and_no_warning(tmp_path):
     """Here the whole stderr is seen: a singular model (a shaft of radius 1e-200) reaches the solver."""
     p = tmp_path / "thin.toml"
     p.write_text(single_shaft_toml().replace("outer_radius = 0.02\n", "outer_radius = 1e-200\n", 1))
-    assert_usage_error(run("steady", "--speed", "100", "--model", str(p)), "the model's equations are singular")
-    assert_usage_error(run("stiffness", "--delta", "1e-5", "--sleeve-outer-radius", "1e80", "--json"),
+    assert_usage_error(run_process("steady", "--speed", "100", "--model", str(p)), "the model's equations are singular")
+    assert_usage_error(run_process("stiffness", "--delta", "1e-5", "--sleeve-outer-radius", "1e80", "--json"),
                        "--sleeve-outer-radius")
 
 

@@ -251,12 +251,13 @@ def test_exponential_marches_warn_outside_their_verified_factors(preset):
 
 
 def test_cli_prints_the_accuracy_warning_on_one_line():
-    from cli_helpers import run
-
-    """Also: the trace's abscissa is the runs' own time grid, which on a wide box depends on the samples."""
+    """In a real process (Python's own warning display would be two lines with the source). Also: the trace's
+    abscissa is the runs' own time grid, which on a wide box depends on the samples."""
     import json
 
-    r = run("interval", "runup", "--uncertainty", "0.9", "--variables", "stiffness", "--order", "1",
+    from cli_helpers import run_process
+
+    r = run_process("interval", "runup", "--uncertainty", "0.9", "--variables", "stiffness", "--order", "1",
             "--speed-end", "150", "--target", "trace", "--json")
     assert r.returncode == 0, r.stderr
     d = json.loads(r.stdout)
