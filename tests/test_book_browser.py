@@ -131,14 +131,34 @@ def check_layout(page, html):
     return problems, result["scrolling"]
 
 
-@pytest.mark.parametrize("device", list(VIEWPORTS))
-def test_every_page_in_a_real_browser(book_html, device):
+#: After a change of the viewport: MathJax measures the surrounding font again and typesets anew (its output is
+#: sized by the font it measured, which the theme makes larger on a phone), then the layout and the theme's CSS
+#: transitions (the sidebars sliding out of sight) finish.
+RESIZED_JS = """async () => {
+  const doc = window.MathJax && MathJax.startup && MathJax.startup.document;
+  if (doc && doc.math.length) await MathJax.startup.promise.then(() => doc.rerender(MathJax._.core.MathItem.STATE.METRICS));
+  await new Promise(done => requestAnimationFrame(() => requestAnimationFrame(done)));
+  await Promise.all(document.getAnimations().map(a => a.finished));
+  return true;
+}"""
+
+
+def test_every_page_in_a_real_browser(book_html):
+    """Each page is loaded once, at the first viewport, and its layout is checked at every viewport in turn: the
+    window resized, the math typeset again for the new font size (``RESIZED_JS``).  Compared with a page loaded at
+    the phone's width on every page of the book: the same position and size of every table, code block, output,
+    equation, figure and image in the text column, and the same layout check; the one load per page instead of one
+    per viewport takes about half the test's time off.  Last, on the pages with exercises: every solution
+    (sphinx-exercise) starts closed and the first opens on its button."""
     all_pages = pages(book_html)
     assert len(all_pages) >= 12  # intro, 7 notebooks, reference pages
-    width, height = VIEWPORTS[device]
-    layout, scrolling = {}, {}
+    with_solutions = [p.relative_to(book_html).as_posix() for p in all_pages if 'class="solution' in p.read_text()]
+    assert "book/notation.html" in with_solutions  # the demonstration exercise
+    layout = {device: {} for device in VIEWPORTS}
+    scrolling = {device: {} for device in VIEWPORTS}
+    first = next(iter(VIEWPORTS.values()))
     with serve(book_html) as base, browser() as b:
-        context = b.new_context(viewport={"width": width, "height": height})
+        context = b.new_context(viewport={"width": first[0], "height": first[1]})
         for path in all_pages:
             rel = path.relative_to(book_html).as_posix()
             page = context.new_page()
@@ -159,21 +179,39 @@ def test_every_page_in_a_real_browser(book_html, device):
             text = page.inner_text("body")
             assert "Traceback (most recent call last)" not in text, rel
             assert page.query_selector_all(".output.traceback, .output.error") == [], rel
+            for device, (width, height) in VIEWPORTS.items():
+                if (width, height) != first:
+                    page.set_viewport_size({"width": width, "height": height})
+                    page.evaluate(RESIZED_JS)
+                assert page.evaluate("[window.innerWidth, window.innerHeight]") == [width, height], (rel, device)
+                problems, scrolls = check_layout(page, book_html)
+                if problems:
+                    layout[device][rel] = problems
+                if scrolls:
+                    scrolling[device][rel] = scrolls
+            if rel in with_solutions:  # after the layout checks: opening a solution changes the layout
+                solutions = page.query_selector_all("div.solution")
+                assert solutions, rel
+                for sol in solutions:
+                    body = sol.query_selector(":scope > :not(.admonition-title)")
+                    assert body is not None and not body.is_visible(), (rel, sol.get_attribute("id"))
+                solutions[0].query_selector("button.toggle-button").click()
+                body = solutions[0].query_selector(":scope > :not(.admonition-title)")
+                body.wait_for_element_state("visible", timeout=5000)
             assert outside == [], (rel, outside[:5])
             assert failed == [], (rel, failed[:5])
             assert js_errors == [], (rel, js_errors[:3])
-            problems, scrolls = check_layout(page, book_html)
-            if problems:
-                layout[rel] = problems
-            if scrolls:
-                scrolling[rel] = scrolls
             page.close()
         context.close()
-    if scrolling:
-        print(f"\n{device} ({width} px): figures (at a legible size) and display equations wider than the column scroll in their own box:")
-        for rel, items in scrolling.items():
-            print(f"  {rel}: " + "; ".join(items))
-    assert layout == {}, f"{device} ({width} px): " + "\n".join(f"{rel}: {p}" for rel, ps in layout.items() for p in ps)
+    for device, (width, height) in VIEWPORTS.items():
+        if scrolling[device]:
+            print(f"\n{device} ({width} px): figures (at a legible size) and display equations wider than the column "
+                  "scroll in their own box:")
+            for rel, items in scrolling[device].items():
+                print(f"  {rel}: " + "; ".join(items))
+    assert layout == {device: {} for device in VIEWPORTS}, "\n".join(
+        f"{device} ({VIEWPORTS[device][0]} px): {rel}: {p}" for device in VIEWPORTS
+        for rel, ps in layout[device].items() for p in ps)
 
 
 def test_the_table_of_contents_drawer_opens_on_a_laptop(book_html):
@@ -189,25 +227,6 @@ def test_the_table_of_contents_drawer_opens_on_a_laptop(book_html):
         box = drawer.bounding_box()
         assert box["width"] > 200 and box["height"] > 300
         assert "Contents" in drawer.inner_text()
-
-
-def test_solutions_are_hidden_until_opened(book_html):
-    """Every exercise solution (sphinx-exercise) starts closed and opens on its button."""
-    with_solutions = [p for p in pages(book_html) if 'class="solution' in p.read_text()]
-    assert any(p.name == "notation.html" for p in with_solutions)  # the demonstration exercise
-    with serve(book_html) as base, browser() as b:
-        page = b.new_page(viewport={"width": 1280, "height": 800})
-        for path in with_solutions:
-            page.goto(f"{base}/{path.relative_to(book_html).as_posix()}", wait_until="load")
-            if page.query_selector(".math"):  # MathJax typesets after "load" and moves the page under a click
-                assert wait_for_math(page) == "", path.name
-            solutions = page.query_selector_all("div.solution")
-            for sol in solutions:
-                body = sol.query_selector(":scope > :not(.admonition-title)")
-                assert body is not None and not body.is_visible(), (path.name, sol.get_attribute("id"))
-            solutions[0].query_selector("button.toggle-button").click()
-            body = solutions[0].query_selector(":scope > :not(.admonition-title)")
-            body.wait_for_element_state("visible", timeout=5000)
 
 
 def test_index_redirects_to_the_introduction(book_html):

@@ -96,18 +96,23 @@ def test_heavy_damping_is_stable(ub):
     n = r.n_dof
     Minv = np.linalg.inv(r.M)
     ix = r.disc_dofs[0]
+    # z' = (A0 + w(t) A1) z + f(t), the matrices formed once (the right-hand side is called 50,000 times)
+    A0 = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ r.K, -Minv @ r.C]])
+    A1 = np.block([[np.zeros((n, n)), np.zeros((n, n))], [np.zeros((n, n)), -Minv @ r.gyroscopic(1.0)]])
+    mx, my = Minv[:, ix[0]], Minv[:, ix[1]]
 
     def rhs(t, z):
         w = 100.0 + 2000.0 * t
         ph = 100.0 * t + 1000.0 * t * t
-        F = np.zeros(n)
-        F[ix[0]] = m * 1e-5 * (w**2 * np.cos(ph) + 2000.0 * np.sin(ph))
-        F[ix[1]] = m * 1e-5 * (w**2 * np.sin(ph) - 2000.0 * np.cos(ph))
-        return np.concatenate([z[n:], Minv @ (F - (r.C + w * r.gyroscopic(1.0)) @ z[n:] - r.K @ z[:n])])
+        dz = A0 @ z + w * (A1 @ z)
+        dz[n:] += m * 1e-5 * ((w**2 * np.cos(ph) + 2000.0 * np.sin(ph)) * mx
+                              + (w**2 * np.sin(ph) - 2000.0 * np.cos(ph)) * my)
+        return dz
 
     resp = harmonic_response(r, [100.0], u)
     z0 = np.concatenate([np.real(resp[0][1][0]), np.real(1j * 100.0 * resp[0][1][0])])
-    sol = solve_ivp(rhs, (0, 0.1), z0, method="Radau", rtol=1e-10, atol=1e-16, t_eval=a.t)
+    # rtol 1e-8: within 6e-12 (relative to the peak) of the solution at 1e-10, far inside the 1e-4 compared below
+    sol = solve_ivp(rhs, (0, 0.1), z0, method="Radau", rtol=1e-8, atol=1e-16, t_eval=a.t)
     ref = sol.y[ix[0]]
     assert np.abs(a.x - ref).max() < 1e-4 * np.abs(ref).max()
     assert np.abs(np.interp(a.t, b.t, b.x) - ref).max() < 1e-4 * np.abs(ref).max()
@@ -169,17 +174,23 @@ def test_static_enrichment_options(paper_rotor, ub):
 
 
 def test_steady_state_matches_long_transient(paper_rotor, ub):
-    """From rest at constant speed, long enough for the slowest excited free mode to decay by e^-6."""
+    """From rest at constant speed, long enough for the slowest excited free mode to decay by e^-6 (21 s at
+    300 rad/s, 66 s at 580); at 900 rad/s that would be 213 s (730,000 steps, 13 s of the suite), so there the
+    march starts on the steady state and must keep it for 2 s (290 revolutions): a forcing or a phase that differs
+    from the harmonic solution's sets the slowly decaying free modes going, a beat far above the 1 %."""
     from msds.solvers import modes
 
-    for w in (300.0, 580.0, 900.0):
-        m = modes(paper_rotor, w)
-        low = m.natural_frequencies < 3000  # the modes a 0-1080 rad/s forcing excites
-        t_end = 6.0 / np.min(m.damping_ratios[low] * m.natural_frequencies[low])
+    for w, initial in ((300.0, "rest"), (580.0, "rest"), (900.0, "steady")):
+        if initial == "rest":
+            m = modes(paper_rotor, w)
+            low = m.natural_frequencies < 3000  # the modes a 0-1080 rad/s forcing excites
+            t_end = 6.0 / np.min(m.damping_ratios[low] * m.natural_frequencies[low])
+        else:
+            t_end = 2.0
         ss = steady_state(paper_rotor, w, ub, points_per_rev=400)
-        tr = transient(paper_rotor, ub, speed_start=w, alpha=0.0, t_end=t_end, initial="rest")
+        tr = transient(paper_rotor, ub, speed_start=w, alpha=0.0, t_end=t_end, initial=initial)
         late = tr.radius[tr.t > t_end - 10 * 2 * np.pi / w]  # the last 10 revolutions (two common periods)
-        assert late.max() == pytest.approx(ss.amplitude, rel=0.01)
+        assert late.max() == pytest.approx(ss.amplitude, rel=0.01), w
 
 
 def test_isotropic_synchronous_orbit_is_circular_and_forward(paper_rotor):
