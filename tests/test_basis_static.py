@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from msds.solvers import runup as runup_module
 from msds.solvers.runup import DEFAULT_METHOD, ETD_BANDS_STEPS_PER_PERIOD, N_MODES, _etd_growth_m, march_grid
 from msds.uncertainty import RotorProblem, interval_points
 
@@ -52,7 +53,7 @@ def test_fields_the_page_reads(study):
         for method in ("etd", "etd-bands")}
 
 
-def test_stored_bases_and_steps_are_this_code_s(study):
+def test_stored_bases_and_steps_are_this_code_s(study, monkeypatch):
     sys.path.insert(0, str(ROOT / "benchmarks"))
     try:
         from basis_static import basis
@@ -78,21 +79,37 @@ def test_stored_bases_and_steps_are_this_code_s(study):
     rotor_w = wide.rotor()
     fw = wide.factors(interval_points(3))
     assert [fw.min(), fw.max()] == pytest.approx(study["wide_box"]["factor_range"], rel=1e-12)
+    checks = []  # the banded grid's stability checks, as it makes them: (matrices, rows, speeds, w, spectral radius)
+
+    def recorded(red, m, rows, speeds, w_lin=0.0):
+        rho = _etd_growth_m(red, m, rows, speeds, w_lin)
+        checks.append((m, rows, speeds, w_lin, rho))
+        return rho
+
     for r in study["wide_box"]["rows"]:  # seconds each: every sample's one-step map is checked in every band
         red = basis(rotor_w, wide, r["modes"], tuple(r["static"]), r["disc_vectors"])
         assert red.basis.shape[1] == r["size"], r
-        grid = march_grid(red, speed_start=0.0, alpha=500.0, t_end=3.0, factors=fw, method=r["method"])
+        default = (r["modes"], r["static"], r["method"]) == (N_MODES, [], "etd-bands")
+        with monkeypatch.context() as mp:
+            if default:
+                mp.setattr(runup_module, "_etd_growth_m", recorded)
+            grid = march_grid(red, speed_start=0.0, alpha=500.0, t_end=3.0, factors=fw, method=r["method"])
         assert grid.n_steps == r["steps"], r
-        if (r["modes"], r["static"], r["method"]) == (N_MODES, [], "etd-bands"):
-            wide_bands = red, grid.bands
+        if default:
+            bands = grid.bands
     # Every sample of the wide box has a contracting one-step map in every band of its grid: at a step stable at the
     # box's corners, a sample with one sleeve stiffer and one softer (1.53, 0.14, *) grew by 1.012 per step in the
     # band about 330 rad/s, and its run-up peaked at 150 m (lambda of the peak 1.5e8 %, printed by chapter 4).
-    red, bands = wide_bands
+    # Read off the checks the grid made (recomputing them took 5 s): each band's own matrices were checked for all
+    # the box's distinct samples at the band's two end speeds, and contracted.
     rows = np.unique(fw, axis=0)
     for b in bands:
         half = 0.5 * 500.0 * b["h"] * b["n"]
-        assert _etd_growth_m(red, b["m"], rows, (b["w"] - half, b["w"] + half), b["w"]) <= 1 + 1e-9, b["w"]
+        mine = [c for c in checks if c[0] is b["m"] and c[1].shape == rows.shape and np.array_equal(c[1], rows)]
+        assert len(mine) == 1, b["w"]
+        _, _, speeds, w_lin, rho = mine[0]
+        assert w_lin == b["w"] and np.allclose(speeds, (b["w"] - half, b["w"] + half), rtol=1e-12), b["w"]
+        assert rho <= 1 + 1e-9, b["w"]
 
 
 def test_the_problem_s_static_vectors_are_the_study_s():
