@@ -72,19 +72,30 @@ def forced_unset(tmp_path_factory):
     return _mini_book(tmp_path_factory.mktemp("force"), "", execute="force")
 
 
-def test_launch_buttons_follow_the_repository_url(tmp_path, forced_unset):
+URL = "https://github.com/example-owner/msds-example"
+
+
+@pytest.fixture(scope="module")
+def cached_set(tmp_path_factory):
+    """The one-notebook book with the repository URL set, built twice in Jupyter Book's cache mode
+    (MSDS_BOOK_EXECUTE=cache, as ``bash scripts/book.sh --cache``): [(page HTML, stderr)] of the two builds, shared
+    by the launch-button test (the URL set) and the progress-line test (executed once, then reused)."""
+    src = tmp_path_factory.mktemp("cache")
+    return [_mini_book(src, URL, execute="force", env={"MSDS_BOOK_EXECUTE": "cache"}) for _ in range(2)]
+
+
+def test_launch_buttons_follow_the_repository_url(forced_unset, cached_set):
     unset, _ = forced_unset
     for wrong in ("mybinder.org", "colab.research.google.com", "executablebooks", "launch-buttons"):
         assert wrong not in unset, wrong
-    url = "https://github.com/example-owner/msds-example"
-    page, _ = _mini_book(tmp_path / "set", url)
+    page, _ = cached_set[0]
     assert "launch-buttons" in page
     assert "https://mybinder.org/v2/gh/example-owner/msds-example/main?urlpath=lab/tree/notebooks/page.ipynb" in page
     assert "https://colab.research.google.com/github/example-owner/msds-example/blob/main/notebooks/page.ipynb" in page
     assert "executablebooks" not in page
 
 
-def test_the_build_reports_each_notebook_and_no_kernel_warning(tmp_path, forced_unset):
+def test_the_build_reports_each_notebook_and_no_kernel_warning(forced_unset, cached_set):
     """book/_ext/execution.py prints a line per executed notebook on stderr, even with --quiet; the
     kernel configuration that scripts/env.sh writes into .venv keeps the kernel's TCP warning away."""
     _, err = forced_unset
@@ -92,10 +103,9 @@ def test_the_build_reports_each_notebook_and_no_kernel_warning(tmp_path, forced_
     assert re.search(r"msds: \[1/1\] notebooks/page executed in \d+\.\d s", err), err
     assert "without encryption" not in err
     # MSDS_BOOK_EXECUTE=cache (bash scripts/book.sh --cache): executed once, then reused.
-    _, err = _mini_book(tmp_path / "cache", "", execute="force", env={"MSDS_BOOK_EXECUTE": "cache"})
+    (_, err), (_, again) = cached_set
     assert "execution mode: cache" in err and "notebooks/page executed in" in err
-    _, err = _mini_book(tmp_path / "cache", "", execute="force", env={"MSDS_BOOK_EXECUTE": "cache"})
-    assert "notebooks/page reused from the cache" in err, err
+    assert "notebooks/page reused from the cache" in again, again
 
 
 def test_the_default_repository_of_jupyter_book_counts_as_unset():
