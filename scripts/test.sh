@@ -10,5 +10,5 @@ bash "$ROOT/scripts/browser.sh"
 # executed notebooks and figure data (a file needing the book waits for the same build: tests/conftest.py).
 # MSDS_TEST_WORKERS=0 runs everything in this one process.
 # --no-loadscope-reorder keeps the collection order (the book's browser tests first, its notebook tests last)
-# instead of the largest files first.
-exec "$VENV/bin/python" -m pytest -n "${MSDS_TEST_WORKERS:-2}" --dist loadfile --no-loadscope-reorder "$@"
+# instead of the largest files first.  --durations=15: the slowest tests are listed at the end (where the time goes).
+exec "$VENV/bin/python" -m pytest -n "${MSDS_TEST_WORKERS:-2}" --dist loadfile --no-loadscope-reorder --durations=15 "$@"
