@@ -32,7 +32,7 @@ from scipy.optimize import linear_sum_assignment
 
 from .. import _validate as v
 from ..fe.assembly import AssembledRotor
-from .modes import _classify, _count, _options, _solve
+from .modes import _classify, _count, _options, _solve, _workers
 
 __all__ = ["Campbell", "CriticalSpeed", "campbell", "critical_speeds", "first_bending_critical", "excitation_lines"]
 
@@ -191,7 +191,7 @@ def _track(freq, shapes, valid, n_track):
 
 
 def campbell(rotor: AssembledRotor, speeds, *, n_modes=8, factors=None, bending_threshold=0.5, min_frequency=1e-6,
-             rigid_body_tolerance=1e-10, extra_modes=4, keep_shapes=False) -> Campbell:
+             rigid_body_tolerance=1e-10, extra_modes=4, keep_shapes=False, workers=None) -> Campbell:
     """Track the lowest ``n_modes`` modes over ``speeds``.
 
     Parameters
@@ -212,6 +212,11 @@ def campbell(rotor: AssembledRotor, speeds, *, n_modes=8, factors=None, bending_
         above can be matched (>= 0).
     keep_shapes : bool
         Store the tracked shapes in ``Campbell.shapes``.
+    workers : int, optional
+        Threads that solve blocks of speeds at the same time (>= 1; at most one per speed).  Default
+        ``None``: 2, or 1 on a one-core machine.  ``workers=1`` solves everything on the calling thread.
+        The result does not depend on it, bit for bit (each speed's matrices are solved on their own);
+        use 1 when the caller already runs several solves in parallel.
 
     Returns
     -------
@@ -221,8 +226,9 @@ def campbell(rotor: AssembledRotor, speeds, *, n_modes=8, factors=None, bending_
     wanted = _count("n_modes", n_modes)
     extra = _count("extra_modes", extra_modes, low=0)
     _options(bending_threshold, min_frequency, rigid_body_tolerance)
+    workers = _workers(workers)
     sol = _solve(rotor, speeds, wanted + extra, factors, min_frequency=min_frequency,
-                 rigid_body_tolerance=rigid_body_tolerance)
+                 rigid_body_tolerance=rigid_body_tolerance, workers=workers)
     c = _classify(rotor, sol, bending_threshold, rigid_body_tolerance)
     avail = sol["valid"].sum(axis=1)
     n_track = int(min(wanted, avail.min()))

@@ -60,6 +60,8 @@ Mode type
 from __future__ import annotations
 
 import operator
+import os
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -366,8 +368,90 @@ def _circular_pairs(lam, phi, rtol=1e-7):
     return phi
 
 
-def _solve(rotor, speeds, n_keep, factors=None, *, min_frequency=1e-6, rigid_body_tolerance=1e-10):
+def _default_workers():
+    """Threads for a many-speed solve when none is asked for: 2, or 1 on a one-core machine (or CPU affinity mask).
+
+    Two, not every core: the gain was measured on two cores only, and a caller that already runs several solves in
+    parallel (processes, or its own threads) should not multiply them; ask for more with ``workers``.
+    """
+    try:
+        n = len(os.sched_getaffinity(0))
+    except AttributeError:  # not Linux
+        n = os.cpu_count() or 1
+    return min(2, n)
+
+
+def _workers(workers):
+    """``workers`` checked (a whole number >= 1), or the default for ``None``."""
+    return _default_workers() if workers is None else _count("workers", workers)
+
+
+def _in_parallel(fn, parts, workers):
+    """``[fn(p) for p in parts]``, the first part on this thread and the others on ``workers - 1`` more threads.
+
+    The pool lives for this call only (no threads outlive it, nothing is shared between calls); creating it costs
+    about 0.1 ms against the ~20 ms of work each part carries.  NumPy's linear algebra releases the GIL, so the parts
+    run at the same time.  An exception in any part is raised here (after every part has finished).
+    """
+    if workers <= 1 or len(parts) <= 1:
+        return [fn(p) for p in parts]
+    with ThreadPoolExecutor(max_workers=min(workers, len(parts)) - 1, thread_name_prefix="msds-modes") as pool:
+        rest = [pool.submit(fn, p) for p in parts[1:]]
+        first = fn(parts[0])
+        return [first] + [f.result() for f in rest]
+
+
+def _speed_blocks(n_speeds, workers):
+    """Contiguous, near-equal blocks of the speed indices, one per worker (at most one per speed)."""
+    return [b for b in np.array_split(np.arange(n_speeds), min(workers, n_speeds)) if b.size]
+
+
+def _block_modes(red, speeds, k_max, min_frequency, D_norm, K_norm):
+    """Eigenvalues, choice of the kept modes and their eigenvectors for a block of speeds (independent of the others).
+
+    Returns ``lam`` (s, k), ``valid`` (s, k), ``P`` (s, m, k) reduced eigenvectors and ``bad`` (s,) (a failed
+    residual check), with ``k = min(k_max, most modes found at one of these speeds)``.  Every number depends only on
+    its own speed (each matrix is solved on its own), so the blocks may be computed in any grouping, on any thread.
+    """
+    S, m, n_rb = speeds.size, red.K.shape[0], red.rigid.shape[1]
+    lam = _eigenvalues(red, speeds)
+    freq = np.abs(lam.imag) if red.isotropic else lam.imag
+    ok = freq > min_frequency
+    if n_rb:  # the rigid-body velocities: zeros to rounding
+        ok &= np.abs(lam) > 1e-10 * (np.sqrt(K_norm) + D_norm)[:, None]
+    k = int(min(k_max, ok.sum(axis=1).max()))
+    # Ascending frequency; of two (nearly) equal ones the backward first (an isotropic rotor at rest).
+    key = freq * (1 + 1e-9 * (lam.imag > 0)) if red.isotropic else freq
+    order = np.argsort(np.where(ok, key, np.inf), axis=1, kind="stable")[:, :k]
+    lam = np.take_along_axis(lam, order, axis=1)
+    valid = np.take_along_axis(ok, order, axis=1)
+    # Eigenvectors of the kept modes, in the reduced coordinates.
+    P = np.zeros((S, m, k), complex)
+    si, ji = np.nonzero(valid)
+    bad = np.zeros(S, bool)
+    for sl in _chunks(si.size, 3 * m * m):
+        s_, j_ = si[sl], ji[sl]
+        u, at = np.unique(s_, return_inverse=True)  # C + speed G once per speed, then gathered per mode
+        p, res = _inverse_iteration(red, lam[s_, j_], _damping(red, speeds[u])[at], D_norm[s_], K_norm)
+        P[s_, :, j_] = p
+        bad[s_[res > _RESIDUAL_TOL]] = True
+    return lam, valid, P, bad
+
+
+def _padded(a, k, fill):
+    """``a`` (s, ..., k_a) widened to ``k`` columns in its last axis with ``fill``."""
+    if a.shape[-1] == k:
+        return a
+    out = np.full(a.shape[:-1] + (k,), fill, a.dtype)
+    out[..., :a.shape[-1]] = a
+    return out
+
+
+def _solve(rotor, speeds, n_keep, factors=None, *, min_frequency=1e-6, rigid_body_tolerance=1e-10, workers=1):
     """Lowest ``n_keep`` modes at every speed.
+
+    The speeds are split into ``workers`` blocks solved at the same time on threads (see :func:`_block_modes`);
+    the result does not depend on ``workers``, bit for bit.
 
     Returns
     -------
@@ -380,32 +464,19 @@ def _solve(rotor, speeds, n_keep, factors=None, *, min_frequency=1e-6, rigid_bod
     red = _reduce(rotor, K, rigid_body_tolerance)
     S, n, m = speeds.size, rotor.n_dof, red.K.shape[0]
     n_rb = red.rigid.shape[1]
-    lam = _eigenvalues(red, speeds)
-    freq = np.abs(lam.imag) if red.isotropic else lam.imag
-    ok = freq > min_frequency
     # Frobenius norm of hat C + speed hat G, without forming it
     cc, cg, gg = (np.real(np.vdot(a, b)) for a, b in ((red.C, red.C), (red.C, red.G), (red.G, red.G)))
     D_norm = np.sqrt(np.maximum(cc + 2 * speeds * cg + speeds ** 2 * gg, 0.0))
     K_norm = np.linalg.norm(red.K)
-    if n_rb:  # the rigid-body velocities: zeros to rounding
-        ok &= np.abs(lam) > 1e-10 * (np.sqrt(K_norm) + D_norm)[:, None]
-    k_osc = int(min(max(n_keep - n_rb, 0), ok.sum(axis=1).max()))
-    # Ascending frequency; of two (nearly) equal ones the backward first (an isotropic rotor at rest).
-    key = freq * (1 + 1e-9 * (lam.imag > 0)) if red.isotropic else freq
-    order = np.argsort(np.where(ok, key, np.inf), axis=1, kind="stable")[:, :k_osc]
-    lam = np.take_along_axis(lam, order, axis=1)
-    valid = np.take_along_axis(ok, order, axis=1)
-
-    # Eigenvectors of the kept modes, in the reduced coordinates.
-    P = np.zeros((S, m, k_osc), complex)
-    si, ji = np.nonzero(valid)
-    bad = np.zeros(S, bool)
-    for sl in _chunks(si.size, 3 * m * m):
-        s_, j_ = si[sl], ji[sl]
-        u, at = np.unique(s_, return_inverse=True)  # C + speed G once per speed, then gathered per mode
-        p, res = _inverse_iteration(red, lam[s_, j_], _damping(red, speeds[u])[at], D_norm[s_], K_norm)
-        P[s_, :, j_] = p
-        bad[s_[res > _RESIDUAL_TOL]] = True
+    k_max = max(n_keep - n_rb, 0)
+    blocks = _in_parallel(lambda b: _block_modes(red, speeds[b], k_max, min_frequency, D_norm[b], K_norm),
+                          _speed_blocks(S, workers), workers)
+    # A block's columns past its own most modes are invalid at all its speeds: pad them as such (lam 0, P 0).
+    k_osc = max(b[0].shape[1] for b in blocks)
+    lam = np.concatenate([_padded(b[0], k_osc, 0.0) for b in blocks])
+    valid = np.concatenate([_padded(b[1], k_osc, False) for b in blocks])
+    P = np.concatenate([_padded(b[2], k_osc, 0.0) for b in blocks])
+    bad = np.concatenate([b[3] for b in blocks])
     lv = np.where(valid, lam, np.nan)
     diff = np.abs(lv[:, :, None] - lv[:, None, :])
     np.einsum("sii->si", diff)[...] = np.inf
