@@ -513,22 +513,33 @@ def _solve(rotor, speeds, n_keep, factors=None, *, min_frequency=1e-6, rigid_bod
     return {"lam": lam, "shapes": phi, "valid": valid, "rigid": rigid, "K": K, "R": red.rigid}
 
 
+_WHIRL = np.array(["backward", "forward", "none"], dtype=object)
+_MODE_TYPE = np.array(["rigid", "bending", "rigid-body"], dtype=object)
+
+
+def _unit_translation(phi):
+    """``phi`` (S, n, k) scaled so that in every shape the largest translation (x or y) is 1 (the first of equal
+    ones); a shape with no translation is scaled by its largest entry, an all-zero one is left zero."""
+    S, n, k = phi.shape
+    at = np.flatnonzero(np.arange(n) % 4 < 2)  # x and y of every node
+    amp = np.abs(phi[:, at])
+    idx = at[np.argmax(amp, axis=1)]
+    none = amp.max(axis=1) == 0
+    if none.any():  # rare (a pure tilt): only then the magnitudes of all DOFs
+        idx = np.where(none, np.argmax(np.abs(phi), axis=1), idx)
+    ref = np.take_along_axis(phi, idx[:, None, :], axis=1)
+    return phi / np.where(ref == 0, 1.0, ref)
+
+
 def _classify(rotor, sol, bending_threshold, rigid_body_tolerance):
     """Scale the shapes and derive frequencies, damping, whirl, energy shares and types; arrays (S, k)."""
-    lam, phi = sol["lam"], sol["shapes"]
+    lam, phi = sol["lam"], _unit_translation(sol["shapes"])
     S, n, k = phi.shape
-    trans = np.zeros(n, bool)
-    trans[0::4] = trans[1::4] = True
-    amp = np.abs(phi) * trans[None, :, None]
-    idx = np.where(amp.max(axis=1) > 0, np.argmax(amp, axis=1), np.argmax(np.abs(phi), axis=1))
-    ref = np.take_along_axis(phi, idx[:, None, :], axis=1)
-    phi = phi / np.where(ref == 0, 1.0, ref)
     flat = phi.transpose(1, 0, 2).reshape(n, S * k)
-
-    def quad(A):  # phi^H A phi for every speed and mode, (S, k)
-        return np.real(np.sum(flat.conj() * (A @ flat), axis=0)).reshape(S, k)
-
-    u_tot, u_b = quad(sol["K"]), quad(rotor.K_bearings)
+    # phi^H A phi for the stiffness and the bearings' part of it, every speed and mode: one product for both
+    KK = np.concatenate([sol["K"], rotor.K_bearings]).astype(complex)
+    AF = (KK @ flat).reshape(2, n, S * k)
+    u_tot, u_b = np.real(np.sum(flat.conj()[None] * AF, axis=1)).reshape(2, S, k)
     # Rigid-body content: the mass-weighted share of the shape in the rigid-body motions.
     R = sol["R"]
     if R.shape[1]:
@@ -548,8 +559,8 @@ def _classify(rotor, sol, bending_threshold, rigid_body_tolerance):
     mag = np.abs(lam)
     zeta = np.where(mag > 0, -lam.real / np.where(mag > 0, mag, 1.0), 0.0)
     zero = sol["rigid"][None, :] | (freq == 0)
-    whirl = np.where(zero, "none", np.where(ff > 0.5, "forward", "backward")).astype(object)
-    mtype = np.where(rigid_body, "rigid-body", np.where(share > bending_threshold, "bending", "rigid")).astype(object)
+    whirl = _WHIRL[np.where(zero, 2, ff > 0.5)]
+    mtype = _MODE_TYPE[np.where(rigid_body, 2, share > bending_threshold)]
     return {"eigenvalues": lam, "natural_frequencies": freq, "damping_ratios": zeta, "forward_fraction": ff,
             "whirl": whirl, "shaft_energy_fraction": share, "mode_type": mtype, "shapes": phi}
 
