@@ -274,6 +274,51 @@ def test_single_speed_campbell(paper_rotor):
             campbell(paper_rotor, bad)
 
 
+# ---------------------------------------------------------------- threads
+
+CAMPBELL_FIELDS = ("frequencies", "damping_ratios", "forward_fraction", "shaft_energy_fraction", "whirl", "mode_type",
+                   "eigenvalues", "shapes")
+
+
+def test_threaded_campbell_is_bit_identical_to_serial(paper_rotor):
+    """Blocks of speeds solved on threads give the serial result bit for bit: every speed's matrices are solved on
+    their own, whatever block (and thread) they fall in; also for uneven blocks and one speed per block."""
+    for n_speeds in (50, 7):
+        speeds = np.linspace(0.0, 1500.0, n_speeds)
+        serial = campbell(paper_rotor, speeds, n_modes=12, keep_shapes=True, workers=1)
+        for workers in (None, 2, 3, n_speeds, 2 * n_speeds):
+            threaded = campbell(paper_rotor, speeds, n_modes=12, keep_shapes=True, workers=workers)
+            for f in CAMPBELL_FIELDS:
+                assert np.array_equal(getattr(threaded, f), getattr(serial, f)), (n_speeds, workers, f)
+            assert threaded.warnings == serial.warnings
+
+
+def test_threaded_blocks_with_fewer_modes_are_padded_as_invalid():
+    """Heavily damped rigid rotor: at rest two of its four modes are overdamped, above it all four oscillate, so a
+    block holding only the first speed finds fewer modes than the others; its extra columns must come out exactly as
+    in one serial solve (invalid, zero)."""
+    from msds.solvers.modes import _solve
+
+    r = rigid_rotor(c=1000.0)
+    speeds = np.linspace(0.0, 3000.0, 41)
+    serial = _solve(r, speeds, 8, workers=1)
+    assert serial["valid"].sum(axis=1)[0] < serial["valid"].sum(axis=1)[1:].min()  # the case this test is about
+    for workers in (2, 41):
+        threaded = _solve(r, speeds, 8, workers=workers)
+        for f in ("lam", "shapes", "valid", "rigid"):
+            assert np.array_equal(threaded[f], serial[f]), (workers, f)
+
+
+def test_workers_is_checked_and_no_thread_outlives_the_call(paper_rotor):
+    import threading
+
+    for bad in (0, -2, 1.5, True, "2"):
+        with pytest.raises(ParameterError, match=f"workers must be a whole number >= 1, got {bad!r}"):
+            campbell(paper_rotor, [0.0, 100.0], workers=bad)
+    campbell(paper_rotor, np.linspace(0.0, 1500.0, 20), n_modes=4, workers=2)
+    assert not [t for t in threading.enumerate() if t.name.startswith("msds-modes")]
+
+
 # ---------------------------------------------------------------- shaft roles and excitation lines
 
 def test_reversed_shafts_give_the_same_critical_speeds(paper_model):
