@@ -309,6 +309,29 @@ def test_threaded_blocks_with_fewer_modes_are_padded_as_invalid():
             assert np.array_equal(threaded[f], serial[f]), (workers, f)
 
 
+def test_workers_split_the_speeds_between_threads(paper_rotor, monkeypatch):
+    """workers=2 really solves two blocks of speeds, one on the calling thread and one on another (so that the
+    bit-for-bit test above compares two groupings, not the serial path with itself); workers=1 starts no thread."""
+    import threading
+
+    import importlib
+
+    mod = importlib.import_module("msds.solvers.modes")  # the module (msds.solvers.modes is also the function)
+    seen = []
+    block = mod._block_modes
+
+    def spy(red, speeds, *args):
+        seen.append((threading.current_thread().name, speeds.size))
+        return block(red, speeds, *args)
+
+    monkeypatch.setattr(mod, "_block_modes", spy)
+    campbell(paper_rotor, np.linspace(0.0, 1500.0, 50), n_modes=4, workers=2)
+    assert sorted(n for _, n in seen) == [25, 25] and len({name for name, _ in seen}) == 2
+    seen.clear()
+    campbell(paper_rotor, np.linspace(0.0, 1500.0, 50), n_modes=4, workers=1)
+    assert seen == [(threading.current_thread().name, 50)]
+
+
 def test_workers_is_checked_and_no_thread_outlives_the_call(paper_rotor):
     import threading
 
