@@ -312,9 +312,8 @@ def test_threaded_blocks_with_fewer_modes_are_padded_as_invalid():
 def test_workers_split_the_speeds_between_threads(paper_rotor, monkeypatch):
     """workers=2 really solves two blocks of speeds, one on the calling thread and one on another (so that the
     bit-for-bit test above compares two groupings, not the serial path with itself); workers=1 starts no thread."""
-    import threading
-
     import importlib
+    import threading
 
     mod = importlib.import_module("msds.solvers.modes")  # the module (msds.solvers.modes is also the function)
     seen = []

@@ -1,8 +1,9 @@
 r"""Campbell diagram with mode tracking, and critical speeds.
 
-Modes are computed on a grid of inner-rotor (reference) speeds, all speeds in one batched
-solve (see :mod:`msds.solvers.modes`), and followed from one speed to the next by the modal
-assurance criterion (MAC) with an optimal assignment (plus a mild penalty on frequency
+Modes are computed on a grid of inner-rotor (reference) speeds, batched over the speeds, in
+blocks of speeds solved at the same time on ``workers`` threads (see :mod:`msds.solvers.modes`;
+the result does not depend on ``workers``), and followed from one speed to the next by the
+modal assurance criterion (MAC) with an optimal assignment (plus a mild penalty on frequency
 jumps), so a branch keeps its identity where frequencies cross (a forward and a backward
 branch, or two modes of different shape) and follows the continuous curve through a
 veering that the grid resolves.

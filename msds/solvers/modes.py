@@ -23,6 +23,18 @@ How they are computed
     eigenvalues (nearly) coincide, or the residual check fails, the full eigen-decomposition
     of that speed is used instead.
 
+    What runs in parallel
+        For many speeds (:func:`~msds.solvers.campbell`) the speeds are split into
+        ``workers`` contiguous blocks (default 2, or 1 on a one-core machine) solved at the
+        same time on threads of a pool that lives for that call only: each block's
+        eigenvalues, the choice of its kept modes and their inverse-iteration eigenvectors,
+        about 90 % of the work (NumPy's LAPACK calls release the GIL).  Each speed's matrices
+        are solved on their own, so the result does not depend on the blocks, bit for bit.
+        The rest (the mass reduction before; the cluster check, fallback, back-transform,
+        classification and tracking after) runs on the calling thread.  BLAS threads would
+        compete with these (and are slower for such small matrices): set
+        ``OPENBLAS_NUM_THREADS=1``.
+
 Rigid-body modes
     A free (or partly free) rotor has rigid-body motions at zero frequency.  They are found
     from the model, not from a threshold on the eigenvalues (which would depend on the mesh
