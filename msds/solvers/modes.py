@@ -24,8 +24,8 @@ How they are computed
     of that speed is used instead.
 
     What runs in parallel
-        For many speeds (:func:`~msds.solvers.campbell`) the speeds are split into
-        ``workers`` contiguous blocks (default 2, or 1 on a one-core machine) solved at the
+        For many speeds (:func:`~msds.solvers.campbell`) the speeds are dealt out to
+        ``workers`` blocks (default 2, or 1 on a one-core machine) solved at the
         same time on threads of a pool that lives for that call only: each block's
         eigenvalues, the choice of its kept modes and their inverse-iteration eigenvectors,
         about 90 % of the work (NumPy's LAPACK calls release the GIL).  Each speed's matrices
@@ -414,8 +414,13 @@ def _in_parallel(fn, parts, workers):
 
 
 def _speed_blocks(n_speeds, workers):
-    """Contiguous, near-equal blocks of the speed indices, one per worker (at most one per speed)."""
-    return [b for b in np.array_split(np.arange(n_speeds), min(workers, n_speeds)) if b.size]
+    """The speed indices dealt out to ``workers`` blocks (at most one per speed): 0, w, 2w, ... to the first.
+
+    Dealt, not cut into contiguous runs: the eigenvalue iterations take longer at high speed (about 12 % more for the
+    upper half of the preset's grid), and every block gets its share of each range this way.
+    """
+    w = min(workers, n_speeds)
+    return [np.arange(i, n_speeds, w) for i in range(w)]
 
 
 def _block_modes(red, speeds, k_max, min_frequency, D_norm, K_norm):
@@ -450,15 +455,6 @@ def _block_modes(red, speeds, k_max, min_frequency, D_norm, K_norm):
     return lam, valid, P, bad
 
 
-def _padded(a, k, fill):
-    """``a`` (s, ..., k_a) widened to ``k`` columns in its last axis with ``fill``."""
-    if a.shape[-1] == k:
-        return a
-    out = np.full(a.shape[:-1] + (k,), fill, a.dtype)
-    out[..., :a.shape[-1]] = a
-    return out
-
-
 def _solve(rotor, speeds, n_keep, factors=None, *, min_frequency=1e-6, rigid_body_tolerance=1e-10, workers=1):
     """Lowest ``n_keep`` modes at every speed.
 
@@ -481,14 +477,17 @@ def _solve(rotor, speeds, n_keep, factors=None, *, min_frequency=1e-6, rigid_bod
     D_norm = np.sqrt(np.maximum(cc + 2 * speeds * cg + speeds ** 2 * gg, 0.0))
     K_norm = np.linalg.norm(red.K)
     k_max = max(n_keep - n_rb, 0)
+    index = _speed_blocks(S, workers)
     blocks = _in_parallel(lambda b: _block_modes(red, speeds[b], k_max, min_frequency, D_norm[b], K_norm),
-                          _speed_blocks(S, workers), workers)
-    # A block's columns past its own most modes are invalid at all its speeds: pad them as such (lam 0, P 0).
+                          index, workers)
+    # Back in speed order.  A block's columns past its own most modes are invalid at all its speeds: they stay so
+    # (lam 0, P 0), as in one solve of all speeds.
     k_osc = max(b[0].shape[1] for b in blocks)
-    lam = np.concatenate([_padded(b[0], k_osc, 0.0) for b in blocks])
-    valid = np.concatenate([_padded(b[1], k_osc, False) for b in blocks])
-    P = np.concatenate([_padded(b[2], k_osc, 0.0) for b in blocks])
-    bad = np.concatenate([b[3] for b in blocks])
+    lam, valid = np.zeros((S, k_osc), complex), np.zeros((S, k_osc), bool)
+    P, bad = np.zeros((S, m, k_osc), complex), np.zeros(S, bool)
+    for at, (lam_b, valid_b, P_b, bad_b) in zip(index, blocks):
+        k = lam_b.shape[1]
+        lam[at, :k], valid[at, :k], P[at, :, :k], bad[at] = lam_b, valid_b, P_b, bad_b
     lv = np.where(valid, lam, np.nan)
     diff = np.abs(lv[:, :, None] - lv[:, None, :])
     np.einsum("sii->si", diff)[...] = np.inf
