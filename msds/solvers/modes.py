@@ -31,7 +31,7 @@ How they are computed
         ``workers`` blocks (default 2, or 1 on a one-core machine) solved at the
         same time on threads of a pool that lives for that call only: each block's
         eigenvalues, the choice of its kept modes and their inverse-iteration eigenvectors,
-        about 90 % of the work (NumPy's LAPACK calls release the GIL).  Each speed's matrices
+        about 90 % of the work (the LAPACK calls release the GIL).  Each speed's matrices
         are solved on their own, so the result does not depend on the blocks, bit for bit.
         The rest (the mass reduction before; the cluster check, fallback, back-transform,
         classification and tracking after) runs on the calling thread.  BLAS threads would
@@ -436,7 +436,7 @@ def _circular_pairs(lam, phi, rtol=1e-7):
 
 
 def _default_workers():
-    """Threads for a many-speed solve when none is asked for: 2, or 1 on a one-core machine (or CPU affinity mask).
+    """Threads for a many-speed solve when none is asked for: 2, or 1 where this process may use one core only.
 
     Two, not every core: the gain was measured on two cores only, and a caller that already runs several solves in
     parallel (processes, or its own threads) should not multiply them; ask for more with ``workers``.
@@ -456,9 +456,10 @@ def _workers(workers):
 def _in_parallel(fn, parts, workers):
     """``[fn(p) for p in parts]``, the first part on this thread and the others on ``workers - 1`` more threads.
 
-    The pool lives for this call only (no threads outlive it, nothing is shared between calls); creating it costs
-    about 0.1 ms against the ~20 ms of work each part carries.  NumPy's linear algebra releases the GIL, so the parts
-    run at the same time.  An exception in any part is raised here (after every part has finished).
+    The pool lives for this call only (no threads outlive it, nothing is shared between calls); starting its thread
+    costs about 0.3 ms (measured: the first part starts 0.3-0.5 ms after the call) against the ~25 ms of work each
+    part carries for the preset.  The LAPACK calls release the GIL, so the parts run at the same time.  An exception
+    in any part is raised here (after every part has finished).
     """
     if workers <= 1 or len(parts) <= 1:
         return [fn(p) for p in parts]
@@ -579,10 +580,6 @@ def _solve(rotor, speeds, n_keep, factors=None, *, min_frequency=1e-6, rigid_bod
     return {"lam": lam, "shapes": phi, "valid": valid, "rigid": rigid, "K": K, "R": red.rigid}
 
 
-_WHIRL = np.array(["backward", "forward", "none"], dtype=object)
-_MODE_TYPE = np.array(["rigid", "bending", "rigid-body"], dtype=object)
-
-
 def _unit_translation(phi):
     """``phi`` (S, n, k) scaled so that in every shape the largest translation (x or y) is 1 (the first of equal
     ones); a shape with no translation is scaled by its largest entry, an all-zero one is left zero."""
@@ -625,8 +622,9 @@ def _classify(rotor, sol, bending_threshold, rigid_body_tolerance):
     mag = np.abs(lam)
     zeta = np.where(mag > 0, -lam.real / np.where(mag > 0, mag, 1.0), 0.0)
     zero = sol["rigid"][None, :] | (freq == 0)
-    whirl = _WHIRL[np.where(zero, 2, ff > 0.5)]
-    mtype = _MODE_TYPE[np.where(rigid_body, 2, share > bending_threshold)]
+    whirl = np.array(["backward", "forward", "none"], dtype=object)[np.where(zero, 2, ff > 0.5)]
+    mtype = np.array(["rigid", "bending", "rigid-body"], dtype=object)[
+        np.where(rigid_body, 2, share > bending_threshold)]
     return {"eigenvalues": lam, "natural_frequencies": freq, "damping_ratios": zeta, "forward_fraction": ff,
             "whirl": whirl, "shaft_energy_fraction": share, "mode_type": mtype, "shapes": phi}
 
