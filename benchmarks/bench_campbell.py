@@ -6,9 +6,8 @@
 Times ``msds.campbell`` (batched eigenvalues and inverse-iteration eigenvectors, blocks of speeds on
 ``--workers`` threads; vectorised MAC tracking), the same on one thread (``workers=1``), the original
 per-speed solver kept in ``msds.solvers._reference`` (one dense ``scipy.linalg.eig`` of the explicit
-state matrix per speed), and the batched eigenvalue solve alone (LAPACK's zgeev on all speeds,
-as msds calls it: the floor of this method; also by ``numpy.linalg.eigvals``, NumPy's build of
-the same routine), serial and split over the same threads, all interleaved in the
+state matrix per speed), and the batched eigenvalue solve alone (``numpy.linalg.eigvals`` on all
+speeds: the floor of this method), serial and split over the same threads, all interleaved in the
 same run so that all see the same machine load.  Prints the median (and minimum) of ``--repeats``
 runs of each, the ratios, and how far new and old agree (and whether threaded and serial agree bit
 for bit).
@@ -63,15 +62,7 @@ def main(argv=None):
     def floor_threaded():  # the same, its blocks of speeds on the threads campbell uses
         return _in_parallel(lambda b: _eigenvalues(red, speeds[b]), blocks, a.workers)
 
-    m = red.K.shape[0]
-    Z = np.zeros((speeds.size, 2 * m, 2 * m), red.K.dtype)  # the state matrices (the preset has no rigid-body modes)
-    Z[:, :m, m:], Z[:, m:, :m], Z[:, m:, m:] = np.eye(m), -red.K, -(red.C[None] + speeds[:, None, None] * red.G[None])
-
-    def floor_numpy():  # the same matrices through numpy.linalg.eigvals (NumPy's build of LAPACK)
-        return np.linalg.eigvals(Z)
-
-    runs = {"new": new, "serial": serial, "old": old, "floor": floor, "floor_threaded": floor_threaded,
-            "floor_numpy": floor_numpy}
+    runs = {"new": new, "serial": serial, "old": old, "floor": floor, "floor_threaded": floor_threaded}
     for f in runs.values():  # warm up
         f()
     t = {k: [] for k in runs}
@@ -96,7 +87,6 @@ def main(argv=None):
     row("eigenvalues alone (serial floor)", t_floor,
         f"   ({red.K.shape[0]}-DOF {'complex' if red.isotropic else 'real'} quadratic problem, all speeds batched)")
     row(f"eigenvalues alone, {len(blocks)} threads (floor)", t["floor_threaded"])
-    row("  numpy.linalg.eigvals instead, serial", t["floor_numpy"])
     print(f"  speed-up: {np.median(t_old) / np.median(t_new):.1f}x (medians), "
           f"{t_old.min() / t_new.min():.1f}x (minima); threads: {np.median(t['serial']) / np.median(t_new):.2f}x; "
           f"new is {np.median(t_new) / np.median(t['floor_threaded']):.2f}x its threaded eigenvalue floor "

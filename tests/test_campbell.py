@@ -331,39 +331,6 @@ def test_workers_split_the_speeds_between_threads(paper_rotor, monkeypatch):
     assert seen == [(threading.current_thread().name, 50)]
 
 
-def test_eigenvalues_through_scipys_lapack_are_numpys(paper_rotor, monkeypatch):
-    """The preset's state matrices (complex, the isotropic form) through SciPy's zgeev called by ctypes: the
-    eigenvalues of numpy.linalg.eigvals (the same routine) to rounding, at every speed; non-finite entries are refused
-    as NumPy refuses them; without the ctypes route campbell gives the same numbers."""
-    import importlib
-
-    mod = importlib.import_module("msds.solvers.modes")
-    if mod._scipy_zgeev() is None:
-        pytest.skip("this SciPy does not export zgeev with the expected signature (numpy.linalg.eigvals is used)")
-    red = mod._reduce(paper_rotor, paper_rotor.K, 1e-10)
-    speeds = np.linspace(0.0, 1500.0, 9)
-    m = red.K.shape[0]
-    Z = np.zeros((speeds.size, 2 * m, 2 * m), complex)
-    Z[:, :m, m:] = np.eye(m)
-    Z[:, m:, :m] = -red.K
-    Z[:, m:, m:] = -mod._damping(red, speeds)
-    ours, numpys = mod._eigvals(Z), np.linalg.eigvals(Z)
-    for a, b in zip(ours, numpys):  # as sets (the order of two LAPACK builds could differ in principle)
-        dist = np.abs(a[:, None] - b[None, :])
-        assert dist.min(axis=0).max() <= 1e-12 * np.abs(b).max() and dist.min(axis=1).max() <= 1e-12 * np.abs(b).max()
-    for bad in (np.nan, np.inf):
-        Zb = Z.copy()
-        Zb[3, 5, 7] = bad
-        with pytest.raises(np.linalg.LinAlgError, match="infs or NaNs"):
-            mod._eigvals(Zb)
-    sweep = np.linspace(0.0, 1500.0, 20)
-    a = campbell(paper_rotor, sweep, n_modes=12)
-    monkeypatch.setattr(mod, "_scipy_zgeev", lambda: None)
-    b = campbell(paper_rotor, sweep, n_modes=12)
-    np.testing.assert_allclose(a.frequencies, b.frequencies, rtol=1e-12)
-    assert (a.whirl == b.whirl).all() and (a.mode_type == b.mode_type).all()
-
-
 def test_workers_is_checked_and_no_thread_outlives_the_call(paper_rotor):
     import threading
 

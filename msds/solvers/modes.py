@@ -16,12 +16,9 @@ How they are computed
     half the size: its eigenvalues with :math:`\mathrm{Im}\,\lambda > 0` are the forward
     modes, those with :math:`\mathrm{Im}\,\lambda < 0` the backward ones (frequency
     :math:`|\mathrm{Im}\,\lambda|`), exactly, with no degenerate pairs at rest.  Otherwise the
-    real problem is solved.  The eigenvalues of every speed come from LAPACK's ``zgeev``
-    (complex) or ``dgeev`` (real), as in ``numpy.linalg.eigvals``, batched over the speeds
-    (the complex ones through SciPy's build of LAPACK, called with the GIL released, which
-    is about 10 % faster here and gives the same numbers); eigenvectors are computed only
-    for the modes kept, by one step of inverse iteration on the quadratic
-    :math:`(\lambda^2 I + \lambda\hat D + \hat K)p = b`,
+    real problem is solved.  The eigenvalues of every speed come from one batched
+    ``numpy.linalg.eigvals``; eigenvectors are computed only for the modes kept, by one step
+    of inverse iteration on the quadratic :math:`(\lambda^2 I + \lambda\hat D + \hat K)p = b`,
     batched over all speeds and modes and checked by its residual.  At a speed where two kept
     eigenvalues (nearly) coincide, or the residual check fails, the full eigen-decomposition
     of that speed is used instead.
@@ -74,7 +71,6 @@ Mode type
 
 from __future__ import annotations
 
-import ctypes
 import operator
 import os
 from concurrent.futures import ThreadPoolExecutor
@@ -296,57 +292,6 @@ def _damping(red, speeds):
     return red.C[None] + np.asarray(speeds)[:, None, None] * red.G[None]
 
 
-#: The signature of SciPy's ``cython_lapack.zgeev`` this module calls through ctypes (see :func:`_scipy_zgeev`).
-_ZGEEV_SIGNATURE = (b"void (char *, char *, int *, __pyx_t_double_complex *, int *, __pyx_t_double_complex *, "
-                    b"__pyx_t_double_complex *, int *, __pyx_t_double_complex *, int *, __pyx_t_double_complex *, "
-                    b"int *, __pyx_t_5scipy_6linalg_13cython_lapack_d *, int *)")
-
-
-def _scipy_zgeev():
-    """SciPy's LAPACK ``zgeev`` as a ctypes function, or None where SciPy does not export it with that signature.
-
-    Called through ctypes, the routine runs with the GIL released (SciPy's own wrapper, ``scipy.linalg.lapack.zgeev``,
-    holds it), so that blocks of speeds on threads run at the same time.  It is the routine ``numpy.linalg.eigvals``
-    calls, from SciPy's build of OpenBLAS instead of NumPy's, which here is ~10 % faster on these small matrices
-    (and gives the same eigenvalues bit for bit).  Looked up per call (tens of microseconds): nothing is kept.
-    """
-    try:
-        from scipy.linalg import cython_lapack
-        cap = cython_lapack.__pyx_capi__["zgeev"]
-    except (ImportError, AttributeError, KeyError):
-        return None
-    # Own prototypes of the two C-API calls (setting ctypes.pythonapi's would change them for everyone)
-    name = ctypes.PYFUNCTYPE(ctypes.c_char_p, ctypes.py_object)(("PyCapsule_GetName", ctypes.pythonapi))
-    pointer = ctypes.PYFUNCTYPE(ctypes.c_void_p, ctypes.py_object, ctypes.c_char_p)(
-        ("PyCapsule_GetPointer", ctypes.pythonapi))
-    if name(cap) != _ZGEEV_SIGNATURE:  # another ABI: never call it
-        return None
-    return ctypes.CFUNCTYPE(None, *[ctypes.c_void_p] * 14)(pointer(cap, _ZGEEV_SIGNATURE))
-
-
-def _eigvals(Z):
-    """Eigenvalues of every matrix of the stack ``Z`` (S, n, n), as ``numpy.linalg.eigvals`` (the same LAPACK routine,
-    ``zgeev`` without eigenvectors; through :func:`_scipy_zgeev` for complex matrices where available)."""
-    zgeev = _scipy_zgeev() if Z.dtype == complex and Z.shape[-1] > 0 else None
-    if zgeev is None:
-        return np.linalg.eigvals(Z)
-    if not np.isfinite(Z).all():  # as numpy.linalg.eigvals (LAPACK would return zeros for an infinity)
-        raise np.linalg.LinAlgError("Array must not contain infs or NaNs")
-    S, n, _ = Z.shape
-    out = np.empty((S, n), complex)
-    a = np.empty((n, n), complex, order="F")  # overwritten by each call
-    work, rwork, unused = np.empty(2 * n, complex), np.empty(2 * n), np.empty(1, complex)
-    c, ref = ctypes.c_int, ctypes.byref
-    N, one, lwork, info, job = c(n), c(1), c(work.size), c(0), ctypes.c_char(b"N")
-    for i in range(S):
-        a[...] = Z[i]
-        zgeev(ref(job), ref(job), ref(N), a.ctypes.data, ref(N), out[i].ctypes.data, unused.ctypes.data, ref(one),
-              unused.ctypes.data, ref(one), work.ctypes.data, ref(lwork), rwork.ctypes.data, ref(info))
-        if info.value != 0:  # as numpy.linalg.eigvals
-            raise np.linalg.LinAlgError("Eigenvalues did not converge")
-    return out
-
-
 def _eigenvalues(red, speeds):
     """All eigenvalues at every speed, (S, size): of the first-order form with the rigid-body subspace deflated.
 
@@ -379,7 +324,7 @@ def _eigenvalues(red, speeds):
             Z[:, me:2 * me, 2 * me:] = -(Eh @ D @ N)
             Z[:, 2 * me:, me:2 * me] = -(Nh @ D @ E)
             Z[:, 2 * me:, 2 * me:] = -(Nh @ D @ N)
-        out[sl] = _eigvals(Z)
+        out[sl] = np.linalg.eigvals(Z)
     return out
 
 
