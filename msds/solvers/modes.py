@@ -23,6 +23,18 @@ How they are computed
     eigenvalues (nearly) coincide, or the residual check fails, the full eigen-decomposition
     of that speed is used instead.
 
+    What runs in parallel
+        For many speeds (:func:`~msds.solvers.campbell`) the speeds are dealt out to
+        ``workers`` blocks (default 2, or 1 on a one-core machine) solved at the
+        same time on threads of a pool that lives for that call only: each block's
+        eigenvalues, the choice of its kept modes and their inverse-iteration eigenvectors,
+        about 90 % of the work (the LAPACK calls release the GIL).  Each speed's matrices
+        are solved on their own, so the result does not depend on the blocks, bit for bit.
+        The rest (the mass reduction before; the cluster check, fallback, back-transform,
+        classification and tracking after) runs on the calling thread.  BLAS threads would
+        compete with these (and are slower for such small matrices): set
+        ``OPENBLAS_NUM_THREADS=1``.
+
 Rigid-body modes
     A free (or partly free) rotor has rigid-body motions at zero frequency.  They are found
     from the model, not from a threshold on the eigenvalues (which would depend on the mesh
@@ -60,6 +72,8 @@ Mode type
 from __future__ import annotations
 
 import operator
+import os
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -366,8 +380,87 @@ def _circular_pairs(lam, phi, rtol=1e-7):
     return phi
 
 
-def _solve(rotor, speeds, n_keep, factors=None, *, min_frequency=1e-6, rigid_body_tolerance=1e-10):
+def _default_workers():
+    """Threads for a many-speed solve when none is asked for: 2, or 1 where this process may use one core only.
+
+    Two, not every core: the gain was measured on two cores only, and a caller that already runs several solves in
+    parallel (processes, or its own threads) should not multiply them; ask for more with ``workers``.
+    """
+    try:
+        n = len(os.sched_getaffinity(0))
+    except AttributeError:  # not Linux
+        n = os.cpu_count() or 1
+    return min(2, n)
+
+
+def _workers(workers):
+    """``workers`` checked (a whole number >= 1), or the default for ``None``."""
+    return _default_workers() if workers is None else _count("workers", workers)
+
+
+def _in_parallel(fn, parts, workers):
+    """``[fn(p) for p in parts]``, the first part on this thread and the others on ``workers - 1`` more threads.
+
+    The pool lives for this call only (no threads outlive it, nothing is shared between calls); starting its thread
+    costs about 0.3 ms (measured: the first part starts 0.3-0.5 ms after the call) against the ~25 ms of work each
+    part carries for the preset.  The LAPACK calls release the GIL, so the parts run at the same time.  An exception
+    in any part is raised here (after every part has finished).
+    """
+    if workers <= 1 or len(parts) <= 1:
+        return [fn(p) for p in parts]
+    with ThreadPoolExecutor(max_workers=min(workers, len(parts)) - 1, thread_name_prefix="msds-modes") as pool:
+        rest = [pool.submit(fn, p) for p in parts[1:]]
+        first = fn(parts[0])
+        return [first] + [f.result() for f in rest]
+
+
+def _speed_blocks(n_speeds, workers):
+    """The speed indices dealt out to ``workers`` blocks (at most one per speed): 0, w, 2w, ... to the first.
+
+    Dealt, not cut into contiguous runs: the eigenvalue iterations take longer at high speed (about 12 % more for the
+    upper half of the preset's grid), and every block gets its share of each range this way.
+    """
+    w = min(workers, n_speeds)
+    return [np.arange(i, n_speeds, w) for i in range(w)]
+
+
+def _block_modes(red, speeds, k_max, min_frequency, D_norm, K_norm):
+    """Eigenvalues, choice of the kept modes and their eigenvectors for a block of speeds (independent of the others).
+
+    Returns ``lam`` (s, k), ``valid`` (s, k), ``P`` (s, m, k) reduced eigenvectors and ``bad`` (s,) (a failed
+    residual check), with ``k = min(k_max, most modes found at one of these speeds)``.  Every number depends only on
+    its own speed (each matrix is solved on its own), so the blocks may be computed in any grouping, on any thread.
+    """
+    S, m, n_rb = speeds.size, red.K.shape[0], red.rigid.shape[1]
+    lam = _eigenvalues(red, speeds)
+    freq = np.abs(lam.imag) if red.isotropic else lam.imag
+    ok = freq > min_frequency
+    if n_rb:  # the rigid-body velocities: zeros to rounding
+        ok &= np.abs(lam) > 1e-10 * (np.sqrt(K_norm) + D_norm)[:, None]
+    k = int(min(k_max, ok.sum(axis=1).max()))
+    # Ascending frequency; of two (nearly) equal ones the backward first (an isotropic rotor at rest).
+    key = freq * (1 + 1e-9 * (lam.imag > 0)) if red.isotropic else freq
+    order = np.argsort(np.where(ok, key, np.inf), axis=1, kind="stable")[:, :k]
+    lam = np.take_along_axis(lam, order, axis=1)
+    valid = np.take_along_axis(ok, order, axis=1)
+    # Eigenvectors of the kept modes, in the reduced coordinates.
+    P = np.zeros((S, m, k), complex)
+    si, ji = np.nonzero(valid)
+    bad = np.zeros(S, bool)
+    for sl in _chunks(si.size, 3 * m * m):
+        s_, j_ = si[sl], ji[sl]
+        u, at = np.unique(s_, return_inverse=True)  # C + speed G once per speed, then gathered per mode
+        p, res = _inverse_iteration(red, lam[s_, j_], _damping(red, speeds[u])[at], D_norm[s_], K_norm)
+        P[s_, :, j_] = p
+        bad[s_[res > _RESIDUAL_TOL]] = True
+    return lam, valid, P, bad
+
+
+def _solve(rotor, speeds, n_keep, factors=None, *, min_frequency=1e-6, rigid_body_tolerance=1e-10, workers=1):
     """Lowest ``n_keep`` modes at every speed.
+
+    The speeds are split into ``workers`` blocks solved at the same time on threads (see :func:`_block_modes`);
+    the result does not depend on ``workers``, bit for bit.
 
     Returns
     -------
@@ -380,32 +473,22 @@ def _solve(rotor, speeds, n_keep, factors=None, *, min_frequency=1e-6, rigid_bod
     red = _reduce(rotor, K, rigid_body_tolerance)
     S, n, m = speeds.size, rotor.n_dof, red.K.shape[0]
     n_rb = red.rigid.shape[1]
-    lam = _eigenvalues(red, speeds)
-    freq = np.abs(lam.imag) if red.isotropic else lam.imag
-    ok = freq > min_frequency
     # Frobenius norm of hat C + speed hat G, without forming it
     cc, cg, gg = (np.real(np.vdot(a, b)) for a, b in ((red.C, red.C), (red.C, red.G), (red.G, red.G)))
     D_norm = np.sqrt(np.maximum(cc + 2 * speeds * cg + speeds ** 2 * gg, 0.0))
     K_norm = np.linalg.norm(red.K)
-    if n_rb:  # the rigid-body velocities: zeros to rounding
-        ok &= np.abs(lam) > 1e-10 * (np.sqrt(K_norm) + D_norm)[:, None]
-    k_osc = int(min(max(n_keep - n_rb, 0), ok.sum(axis=1).max()))
-    # Ascending frequency; of two (nearly) equal ones the backward first (an isotropic rotor at rest).
-    key = freq * (1 + 1e-9 * (lam.imag > 0)) if red.isotropic else freq
-    order = np.argsort(np.where(ok, key, np.inf), axis=1, kind="stable")[:, :k_osc]
-    lam = np.take_along_axis(lam, order, axis=1)
-    valid = np.take_along_axis(ok, order, axis=1)
-
-    # Eigenvectors of the kept modes, in the reduced coordinates.
-    P = np.zeros((S, m, k_osc), complex)
-    si, ji = np.nonzero(valid)
-    bad = np.zeros(S, bool)
-    for sl in _chunks(si.size, 3 * m * m):
-        s_, j_ = si[sl], ji[sl]
-        u, at = np.unique(s_, return_inverse=True)  # C + speed G once per speed, then gathered per mode
-        p, res = _inverse_iteration(red, lam[s_, j_], _damping(red, speeds[u])[at], D_norm[s_], K_norm)
-        P[s_, :, j_] = p
-        bad[s_[res > _RESIDUAL_TOL]] = True
+    k_max = max(n_keep - n_rb, 0)
+    index = _speed_blocks(S, workers)
+    blocks = _in_parallel(lambda b: _block_modes(red, speeds[b], k_max, min_frequency, D_norm[b], K_norm),
+                          index, workers)
+    # Back in speed order.  A block's columns past its own most modes are invalid at all its speeds: they stay so
+    # (lam 0, P 0), as in one solve of all speeds.
+    k_osc = max(b[0].shape[1] for b in blocks)
+    lam, valid = np.zeros((S, k_osc), complex), np.zeros((S, k_osc), bool)
+    P, bad = np.zeros((S, m, k_osc), complex), np.zeros(S, bool)
+    for at, (lam_b, valid_b, P_b, bad_b) in zip(index, blocks):
+        k = lam_b.shape[1]
+        lam[at, :k], valid[at, :k], P[at, :, :k], bad[at] = lam_b, valid_b, P_b, bad_b
     lv = np.where(valid, lam, np.nan)
     diff = np.abs(lv[:, :, None] - lv[:, None, :])
     np.einsum("sii->si", diff)[...] = np.inf
@@ -442,22 +525,29 @@ def _solve(rotor, speeds, n_keep, factors=None, *, min_frequency=1e-6, rigid_bod
     return {"lam": lam, "shapes": phi, "valid": valid, "rigid": rigid, "K": K, "R": red.rigid}
 
 
+def _unit_translation(phi):
+    """``phi`` (S, n, k) scaled so that in every shape the largest translation (x or y) is 1 (the first of equal
+    ones); a shape with no translation is scaled by its largest entry, an all-zero one is left zero."""
+    S, n, k = phi.shape
+    at = np.flatnonzero(np.arange(n) % 4 < 2)  # x and y of every node
+    amp = np.abs(phi[:, at])
+    idx = at[np.argmax(amp, axis=1)]
+    none = amp.max(axis=1) == 0
+    if none.any():  # rare (a pure tilt): only then the magnitudes of all DOFs
+        idx = np.where(none, np.argmax(np.abs(phi), axis=1), idx)
+    ref = np.take_along_axis(phi, idx[:, None, :], axis=1)
+    return phi / np.where(ref == 0, 1.0, ref)
+
+
 def _classify(rotor, sol, bending_threshold, rigid_body_tolerance):
     """Scale the shapes and derive frequencies, damping, whirl, energy shares and types; arrays (S, k)."""
-    lam, phi = sol["lam"], sol["shapes"]
+    lam, phi = sol["lam"], _unit_translation(sol["shapes"])
     S, n, k = phi.shape
-    trans = np.zeros(n, bool)
-    trans[0::4] = trans[1::4] = True
-    amp = np.abs(phi) * trans[None, :, None]
-    idx = np.where(amp.max(axis=1) > 0, np.argmax(amp, axis=1), np.argmax(np.abs(phi), axis=1))
-    ref = np.take_along_axis(phi, idx[:, None, :], axis=1)
-    phi = phi / np.where(ref == 0, 1.0, ref)
     flat = phi.transpose(1, 0, 2).reshape(n, S * k)
-
-    def quad(A):  # phi^H A phi for every speed and mode, (S, k)
-        return np.real(np.sum(flat.conj() * (A @ flat), axis=0)).reshape(S, k)
-
-    u_tot, u_b = quad(sol["K"]), quad(rotor.K_bearings)
+    # phi^H A phi for the stiffness and the bearings' part of it, every speed and mode: one product for both
+    KK = np.concatenate([sol["K"], rotor.K_bearings]).astype(complex)
+    AF = (KK @ flat).reshape(2, n, S * k)
+    u_tot, u_b = np.real(np.sum(flat.conj()[None] * AF, axis=1)).reshape(2, S, k)
     # Rigid-body content: the mass-weighted share of the shape in the rigid-body motions.
     R = sol["R"]
     if R.shape[1]:
@@ -477,8 +567,9 @@ def _classify(rotor, sol, bending_threshold, rigid_body_tolerance):
     mag = np.abs(lam)
     zeta = np.where(mag > 0, -lam.real / np.where(mag > 0, mag, 1.0), 0.0)
     zero = sol["rigid"][None, :] | (freq == 0)
-    whirl = np.where(zero, "none", np.where(ff > 0.5, "forward", "backward")).astype(object)
-    mtype = np.where(rigid_body, "rigid-body", np.where(share > bending_threshold, "bending", "rigid")).astype(object)
+    whirl = np.array(["backward", "forward", "none"], dtype=object)[np.where(zero, 2, ff > 0.5)]
+    mtype = np.array(["rigid", "bending", "rigid-body"], dtype=object)[
+        np.where(rigid_body, 2, share > bending_threshold)]
     return {"eigenvalues": lam, "natural_frequencies": freq, "damping_ratios": zeta, "forward_fraction": ff,
             "whirl": whirl, "shaft_energy_fraction": share, "mode_type": mtype, "shapes": phi}
 
