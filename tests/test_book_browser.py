@@ -138,7 +138,8 @@ RESIZED_JS = """async () => {
   const doc = window.MathJax && MathJax.startup && MathJax.startup.document;
   if (doc && doc.math.length) await MathJax.startup.promise.then(() => doc.rerender(MathJax._.core.MathItem.STATE.METRICS));
   await new Promise(done => requestAnimationFrame(() => requestAnimationFrame(done)));
-  await Promise.all(document.getAnimations().map(a => a.finished));
+  const finite = (a) => !(a.effect && a.effect.getComputedTiming().endTime === Infinity);  // not a spinner's loop
+  await Promise.all(document.getAnimations().filter(finite).map(a => a.finished));
   return true;
 }"""
 
