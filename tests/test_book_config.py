@@ -2,8 +2,8 @@
 (repository.url in _config.yml), and the book's local extensions behave.
 
 These tests build a one-notebook book with the project's own _config.yml settings and book/_ext:
-once with the repository URL unset and the notebook executed (for the launch buttons and the progress lines),
-once with the URL set (the notebook not executed), and twice in Jupyter Book's cache mode.
+once with the repository URL unset (for the launch buttons and the progress lines) and twice with it set in
+Jupyter Book's cache mode (the launch buttons, and a page executed once then reused), the notebook executed each time.
 """
 
 import json
@@ -26,14 +26,15 @@ NOTEBOOK = {"cells": [{"cell_type": "markdown", "metadata": {}, "source": ["# A 
             "nbformat": 4, "nbformat_minor": 5}
 
 
-def _mini_config(url, execute):
+def _mini_config(url):
     """A mini book's _config.yml: the project's launch settings with ``repository.url = url``, its local
-    extensions, and ``execute_notebooks = execute``."""
+    extensions, and its notebooks executed (``execute_notebooks: force``; book/_ext/execution.py turns that into
+    cache mode under MSDS_BOOK_EXECUTE=cache)."""
     project = yaml.safe_load((ROOT / "_config.yml").read_text())
     ext = str(ROOT / "book" / "_ext")
     return {
         "title": "mini", "author": "test", "only_build_toc_files": True,
-        "execute": {"execute_notebooks": execute},
+        "execute": {"execute_notebooks": "force"},
         "html": {"use_repository_button": False},
         "repository": dict(project["repository"], url=url),
         "launch_buttons": project["launch_buttons"],
@@ -41,10 +42,10 @@ def _mini_config(url, execute):
     }
 
 
-def _mini_book(tmp_path, url, execute="off", env=None):
+def _mini_book(tmp_path, url, env=None):
     """Build a one-notebook book with the project's launch settings and ``repository.url = url``;
     return the notebook page's HTML and the build's stderr."""
-    config = _mini_config(url, execute)
+    config = _mini_config(url)
     src = tmp_path / "src"
     (src / "notebooks").mkdir(parents=True, exist_ok=True)
     (src / "_config.yml").write_text(yaml.safe_dump(config))
@@ -69,7 +70,7 @@ def test_the_config_has_one_setting_for_launch_buttons():
 def forced_unset(tmp_path_factory):
     """The one-notebook book with the repository URL unset and its notebook executed: (page HTML, stderr), shared
     by the launch-button test (the URL unset) and the progress-line test (the execution)."""
-    return _mini_book(tmp_path_factory.mktemp("force"), "", execute="force")
+    return _mini_book(tmp_path_factory.mktemp("force"), "")
 
 
 URL = "https://github.com/example-owner/msds-example"
@@ -81,7 +82,7 @@ def cached_set(tmp_path_factory):
     (MSDS_BOOK_EXECUTE=cache, as ``bash scripts/book.sh --cache``): [(page HTML, stderr)] of the two builds, shared
     by the launch-button test (the URL set) and the progress-line test (executed once, then reused)."""
     src = tmp_path_factory.mktemp("cache")
-    return [_mini_book(src, URL, execute="force", env={"MSDS_BOOK_EXECUTE": "cache"}) for _ in range(2)]
+    return [_mini_book(src, URL, env={"MSDS_BOOK_EXECUTE": "cache"}) for _ in range(2)]
 
 
 def test_launch_buttons_follow_the_repository_url(forced_unset, cached_set):
@@ -219,7 +220,7 @@ def _prepass_book(tmp_path, failing=False):
     """A two-page book (a notebook and a MyST Markdown page) for scripts/execute_book.py."""
     src = tmp_path / "src"
     (src / "notebooks").mkdir(parents=True, exist_ok=True)
-    (src / "_config.yml").write_text(yaml.safe_dump(_mini_config("", "force")))
+    (src / "_config.yml").write_text(yaml.safe_dump(_mini_config("")))
     (src / "_toc.yml").write_text("format: jb-book\nroot: intro\nchapters:\n  - file: notebooks/page\n"
                                   "  - file: notebooks/myst\n")
     (src / "intro.md").write_text("# Intro\n")

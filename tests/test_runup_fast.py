@@ -258,7 +258,7 @@ def test_cli_prints_the_accuracy_warning_on_one_line():
     from cli_helpers import run_process
 
     r = run_process("interval", "runup", "--uncertainty", "0.9", "--variables", "stiffness", "--order", "1",
-            "--speed-end", "150", "--target", "trace", "--json")
+                    "--speed-end", "150", "--target", "trace", "--json")
     assert r.returncode == 0, r.stderr
     d = json.loads(r.stdout)
     assert len(d["speed"]) == len(d["nominal"]) == len(d["upper"])
