@@ -35,6 +35,16 @@ How they are computed
         compete with these (and are slower for such small matrices): set
         ``OPENBLAS_NUM_THREADS=1``.
 
+    Why every speed is solved densely
+        Two methods that avoid most dense solves were measured as prototypes
+        (``benchmarks/campbell_methods.py``, on the book's benchmarks page): continuation between
+        dense anchors by Rayleigh quotient iteration, and a reduced basis of modes at a few speeds.
+        With NumPy on a two-core machine neither beats the threaded dense solve at equal accuracy:
+        the continuation's many small batched operations cost more than their arithmetic and hold
+        the GIL (no gain from threads), and the reduced basis is accurate only once refined on the
+        full problem; and neither can show that no mode was missed, while the dense solve finds every
+        eigenvalue.
+
 Rigid-body modes
     A free (or partly free) rotor has rigid-body motions at zero frequency.  They are found
     from the model, not from a threshold on the eigenvalues (which would depend on the mesh
