@@ -143,7 +143,9 @@ def kept(lam, k, min_frequency=1e-6):
 
 
 def continuation(sym, red, speeds, k, every=EVERY, lambda_tol=None, stats=None):
-    """The ``k`` kept eigenvalues at every speed by continuation between dense anchors (see the module docstring)."""
+    """The ``k`` kept eigenvalues at every speed by continuation between dense anchors (see the module docstring).
+
+    The followed modes of every interval form one flat batch of (interval, mode) pairs, marched together."""
     S = speeds.size
     anchors = np.unique(np.r_[np.arange(0, S, every), S - 1])
     lam_a = _eigenvalues(red, speeds[anchors])
@@ -151,31 +153,27 @@ def continuation(sym, red, speeds, k, every=EVERY, lambda_tol=None, stats=None):
     ok_a = f_a > 1e-6
     f_k = np.sort(np.where(ok_a, f_a, np.inf), axis=1)[:, k - 1]
     a_i, b_i = anchors[:-1], anchors[1:]
-    n_int = a_i.size
     cut = np.maximum(f_k[:-1], f_k[1:]) + sym.gamma * (speeds[b_i] - speeds[a_i])
-    followed = ok_a[:-1] & (f_a[:-1] < cut[:, None])
-    T = int(followed.sum(axis=1).max())
-    order = np.argsort(~followed, axis=1, kind="stable")[:, :T]
-    msk = np.take_along_axis(followed, order, axis=1)
-    lam = np.take_along_axis(lam_a[:-1], order, axis=1)
-    lam = np.where(msk, lam, lam[:, :1]).reshape(-1)  # pad with a copy of the first (dropped below)
+    iv, ev = np.nonzero(ok_a[:-1] & (f_a[:-1] < cut[:, None]))  # the pairs, grouped by interval
+    slot = np.arange(iv.size) - np.searchsorted(iv, iv)  # a pair's place among its interval's modes
+    a_p, b_p = a_i[iv], b_i[iv]
     rng = np.random.default_rng(20240417)
-    x0 = np.broadcast_to(rng.standard_normal(sym.m) + 1j * rng.standard_normal(sym.m), (lam.size, sym.m))
-    x, lam, res = sym.step(x0, lam, np.repeat(speeds[a_i], T))  # the anchors' eigenvectors: exact shift
-    out = np.full((S, max(T, lam_a.shape[1])), np.nan + 0j)
+    x0 = np.broadcast_to(rng.standard_normal(sym.m) + 1j * rng.standard_normal(sym.m), (iv.size, sym.m))
+    x, lam, res = sym.step(x0, lam_a[iv, ev], speeds[a_p])  # the anchors' eigenvectors: exact shift
+    out = np.full((S, max(int(slot.max()) + 1, lam_a.shape[1])), np.nan + 0j)
     out[anchors, :lam_a.shape[1]] = lam_a
     x_prev = lam_prev = None
-    failed = np.zeros(n_int, bool)
+    failed = np.zeros(a_i.size, bool)
     for j in range(1, int((b_i - a_i).max()) + 1):
-        s = np.minimum(a_i + j, b_i)
-        w = np.repeat(speeds[s], T)
+        act = np.nonzero(b_p - a_p >= j)[0]  # the pairs whose interval reaches this far
+        w = speeds[a_p[act] + j]
         if x_prev is None:
-            xp, lp = x, lam
+            xp, lp = x[act], lam[act]
         else:  # linear extrapolation from the two speeds before (the sign of the previous vector aligned)
-            sg = np.sign(np.real(np.sum(x_prev.conj() * x, axis=1)))
-            xp = 2 * x - sg[:, None] * x_prev
+            sg = np.sign(np.real(np.sum(x_prev[act].conj() * x[act], axis=1)))
+            xp = 2 * x[act] - sg[:, None] * x_prev[act]
             xp /= np.linalg.norm(xp, axis=1, keepdims=True)
-            lp = 2 * lam - lam_prev
+            lp = 2 * lam[act] - lam_prev[act]
         l0 = sym.quotient(xp, w, lp)
         xn, ln, res = sym.step(xp, l0, w)
         moved = np.abs(ln - l0) > lambda_tol * np.abs(ln) if lambda_tol else np.zeros(ln.size, bool)
@@ -188,19 +186,20 @@ def continuation(sym, red, speeds, k, every=EVERY, lambda_tol=None, stats=None):
             if lambda_tol:
                 moved[again] = np.abs(lb - ln[again]) > lambda_tol * np.abs(lb)
             xn[again], ln[again], res[again] = xb, lb, rb
-        L = ln.reshape(n_int, T)
-        live = a_i + j < b_i
-        out[(a_i + j)[live], :T] = np.where(msk[live], L[live], np.nan)
-        for i in np.nonzero(b_i - a_i == j)[0]:  # arrival at the next anchor
-            got = L[i][msk[i]]
+        x_prev, lam_prev = x.copy(), lam.copy()
+        x[act], lam[act] = xn, ln
+        inside = a_p[act] + j < b_p[act]
+        out[(a_p[act] + j)[inside], slot[act][inside]] = ln[inside]
+        for i in np.unique(iv[act][~inside]):  # arrival at the next anchor
+            got = lam[iv == i]
             dist = np.abs(got[:, None] - lam_a[i + 1][None, :])
             hit = dist.argmin(axis=1)
             kept_b = np.argsort(np.where(ok_a[i + 1], f_a[i + 1], np.inf))[:k]
             failed[i] = not ((dist.min(axis=1) <= 1e-8 * np.abs(got)).all() and np.unique(hit).size == hit.size
                              and np.isin(kept_b, hit).all())
-        x_prev, lam_prev, x, lam = x, lam, xn, ln
     if stats is not None:
-        stats.update(followed=T, anchors=int(anchors.size), failed_intervals=int(failed.sum()))
+        stats.update(followed=int(np.bincount(iv).max()), anchors=int(anchors.size),
+                     failed_intervals=int(failed.sum()))
     return kept(out, k)
 
 
