@@ -137,3 +137,31 @@ def test_bad_model_options():
         bending_stiffness(fit, "literal", section="pi/2")
     with pytest.raises(ParameterError, match=r"^units must be one of 'SI', 'mm-N-MPa'; got 'cgs'"):
         bending_stiffness(fit, "literal", units="cgs")
+
+
+def test_displacements_match_lame_with_dissimilar_materials():
+    """Lame's thick cylinders (plane stress).  Shaft, bore a free and pressure P at b:
+    u(r) = -P b^2 / (E1 (b^2 - a^2)) [(1 - nu1) r + (1 + nu1) a^2 / r], at the bore -2 P a b^2 / (E1 (b^2 - a^2)).
+    Sleeve, pressure P at b: u(b) = P b / E2 [(c^2 + b^2) / (c^2 - b^2) + nu2].  The two surfaces then close
+    the interference.  Dissimilar materials and a non-default bore, so that a radius or a material mixed up
+    shows (1e-12: rounding)."""
+    a, b, c, E, nu, E2, nu2 = 0.006, 0.0125, 0.03, 2.0e11, 0.29, 1.1e11, 0.34
+    fit = InterferenceFit(delta=1.2e-5, shaft_inner_radius=a, shaft=Material(E=E, nu=nu),
+                          sleeve=Material(E=E2, nu=nu2))
+    st = fit_state(fit)
+    P = st.contact_pressure
+    u = lambda r: -P * b**2 / (E * (b**2 - a**2)) * ((1 - nu) * r + (1 + nu) * a**2 / r)  # noqa: E731
+    assert st.u_outer == pytest.approx(u(b), rel=1e-12)
+    assert st.u_inner == pytest.approx(u(a), rel=1e-12)
+    assert st.u_inner == pytest.approx(-2 * P * a * b**2 / (E * (b**2 - a**2)), rel=1e-12)
+    assert st.u_sleeve == pytest.approx(P * b / E2 * ((c**2 + b**2) / (c**2 - b**2) + nu2), rel=1e-12)
+    assert st.u_sleeve - st.u_outer == pytest.approx(1.2e-5, rel=1e-12)
+
+
+def test_table_partial_row_uses_the_given_eta():
+    """The table's partial-composite row is E1 I1 + eta E2 I2 for the eta passed (0 and 1: the two bounds)."""
+    fit = InterferenceFit(delta=1.5e-5)
+    a, b, c, E = 0.0075, 0.0125, 0.03, 2.1e11
+    I1, I2 = np.pi / 4 * (b**4 - a**4), np.pi / 4 * (c**4 - b**4)
+    assert stiffness_table(fit, eta=0.0)["partial"][0] == pytest.approx(E * I1, rel=1e-14)
+    assert stiffness_table(fit, eta=1.0)["partial"][0] == pytest.approx(E * (I1 + I2), rel=1e-14)

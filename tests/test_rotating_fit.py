@@ -1,6 +1,8 @@
 """Centrifugal loosening: rotating-disc stresses against Timoshenko and Goodier, the static fit at rest, the
 loss of interference and the opening speed, the sleeve factors and the loosened run-up."""
 
+import re
+
 import numpy as np
 import pytest
 import sympy as sp
@@ -119,8 +121,10 @@ def test_sleeve_factors_follow_the_reading_at_the_effective_interference():
 def test_an_opening_fit_is_refused_or_clipped():
     m = paper_model()
     w_open = float(opening_speed(sleeve_fits(m)[2])) / m.shaft("outer").speed_ratio
-    with pytest.raises(ParameterError, match="opens"):
+    with pytest.raises(ParameterError, match="opens") as err:
         effective_interference(m, [1.01 * w_open])
+    # the message names the reference speed at which the outer sleeve (at r_u times it) opens
+    assert float(re.search(r"below (\S+) rad/s", str(err.value)).group(1)) == pytest.approx(w_open, rel=1e-5)
     d = effective_interference(m, [1.01 * w_open], opened="clip")
     assert d[0, 2] == pytest.approx(1e-12) and d[0, 0] > 0
 
@@ -153,3 +157,51 @@ def test_diametral_reading_loses_twice_the_radial_loss():
                           base_interference=[2 * s.interference for s in m.sleeves])
     g = loosening_factors(m, [900.0], "contracted")
     np.testing.assert_allclose(f, g, rtol=1e-12)
+
+
+def test_interface_and_bore_hoop_stresses_at_speed_superpose_lame_and_the_rotating_disc():
+    """Linear elasticity superposes: each hoop stress is Lame's for the contact pressure P plus the free rotating
+    annulus's (Timoshenko and Goodier, Sec. 32, k = (3 + nu)/8 rho w^2):
+    sleeve at b: P (c^2 + b^2)/(c^2 - b^2) + k2 (2 c^2 + b^2 - (1 + 3 nu2)/(3 + nu2) b^2);
+    shaft at b: -P (b^2 + a^2)/(b^2 - a^2) + k1 (2 a^2 + b^2 - (1 + 3 nu1)/(3 + nu1) b^2);
+    shaft bore: -2 P b^2/(b^2 - a^2) + k1 (2 b^2 + 2 (1 - nu1)/(3 + nu1) a^2).
+    Dissimilar densities and Poisson ratios, so that a material mixed up shows (1e-12: rounding)."""
+    a, b, c, w = 0.0075, 0.0125, 0.03, 1300.0
+    nu1, rho1, nu2, rho2 = 0.3, 7850.0, 0.29, 7600.0
+    fit = InterferenceFit(delta=1.5e-5, shaft=Material(2.1e11, nu1, rho1), sleeve=Material(2.0e11, nu2, rho2))
+    st = rotating_fit_state(fit, w)
+    P = float(st.contact_pressure)
+    k1, k2 = (3 + nu1) / 8 * rho1 * w**2, (3 + nu2) / 8 * rho2 * w**2
+    assert st.sleeve_hoop_stress == pytest.approx(
+        P * (c**2 + b**2) / (c**2 - b**2) + k2 * (2 * c**2 + b**2 - (1 + 3 * nu2) / (3 + nu2) * b**2), rel=1e-12)
+    assert st.shaft_hoop_stress == pytest.approx(
+        -P * (b**2 + a**2) / (b**2 - a**2) + k1 * (2 * a**2 + b**2 - (1 + 3 * nu1) / (3 + nu1) * b**2), rel=1e-12)
+    assert st.shaft_bore_hoop_stress == pytest.approx(
+        -2 * P * b**2 / (b**2 - a**2) + k1 * (2 * b**2 + 2 * (1 - nu1) / (3 + nu1) * a**2), rel=1e-12)
+
+
+def test_a_diametral_fit_is_the_radial_fit_of_half_its_interference():
+    """The same fit given as 2 delta diametral or delta radial: the same pressure and opening speed at speed,
+    and an effective interference twice the radial one (the loss is radial; 1e-13: rounding)."""
+    rad, dia = InterferenceFit(delta=1.5e-5), InterferenceFit(delta=3e-5, reading="diametral")
+    sr_, sd = rotating_fit_state(rad, 2500.0), rotating_fit_state(dia, 2500.0)
+    assert sd.contact_pressure == pytest.approx(sr_.contact_pressure, rel=1e-13)
+    assert sd.effective_interference == pytest.approx(2 * sr_.effective_interference, rel=1e-13)
+    assert float(opening_speed(dia)) == pytest.approx(float(opening_speed(rad)), rel=1e-13)
+    assert sd.opening_speed == pytest.approx(float(opening_speed(rad)), rel=1e-13)
+
+
+
+def test_a_loosened_segment_takes_the_factors_of_its_middle_speed():
+    """One segment from 2000 to 2100 rad/s is the one-piece run-up (RotorProblem.run, with the sleeve factors
+    given as a stiffness sample) at the factors of the fits at 2050 rad/s, as documented: the same march, so to
+    rounding (1e-9 of the trace's largest value); the factors at 2000 rad/s would move the trace by about 1e-5."""
+    import dataclasses
+
+    from msds.uncertainty import RotorProblem
+
+    p = RotorProblem(response="runup", target="peak", degree=0.6, speed_start=2000.0, speed_end=2100.0)
+    f = loosening_factors(p.model(), [2050.0], p.stiffness_model, **dict(p.stiffness_options))[0]
+    ref = dataclasses.replace(p, variables="stiffness").run((f - 1) / p.degree).x
+    x = loosened_runup(p, None, segments=1).x
+    np.testing.assert_allclose(x, ref, rtol=0, atol=1e-9 * np.abs(ref).max())

@@ -6,8 +6,9 @@ import numpy as np
 import pytest
 
 from msds._validate import ParameterError
-from msds.uncertainty import (RotorProblem, collocation_points, fit, interval_analysis, lambda_metrics, monte_carlo,
-                              scan_model, sparse_points, uncertain, vertices)
+from msds.uncertainty import (RotorProblem, collocation_points, fit, fit_sparse, interval_analysis, lambda_metrics,
+                              monte_carlo, scan_model, sparse_points, uncertain, vertices)
+from msds.uncertainty.analysis import narrower
 
 
 def peaked(x):
@@ -246,3 +247,57 @@ def test_sum_factorised_scan_equals_the_point_by_point_scan(r, n, out):
     lo, hi = surrogate_bounds(s, 0.5 * scan_points(r, max_points=2000))
     glo, ghi = s.grid_bounds(0.5 * scan_nodes(r, max_points=2000))
     np.testing.assert_allclose([glo, ghi], [lo, hi], rtol=0, atol=1e-13 * np.abs(hi).max())
+
+
+def test_fit_refuses_fewer_points_than_the_order_needs():
+    """fit itself (a public function) checks m >= n + 1: with m = n Gauss-Chebyshev points T_n vanishes at every
+    point, so the order-n coefficient would silently come out 0 (aliasing)."""
+    with pytest.raises(ParameterError, match=r"m \(points per variable\) must be >= n \+ 1 = 5, got 4"):
+        fit(np.zeros(16), 2, 4, 4)
+
+
+def test_inclusion_bounds_need_a_tensor_grid():
+    """The inclusion function is of tensor coefficients: with a sparse grid the request is refused by name."""
+    with pytest.raises(ParameterError, match="bounds='inclusion' needs grid='tensor'"):
+        interval_analysis(peaked, 4, grid="sparse", level=1, bounds="inclusion")
+
+
+def test_sparse_grid_reproduces_a_polynomial_of_its_span():
+    """Level 2 in 4 variables holds degree 4 in one variable (index 3: 5 points) and degree-2 products of two
+    (indices 2, 2): this polynomial is interpolated exactly, as by the tensor surrogate of order 4 (a second
+    method), at points off both grids; asymmetric in each variable, so a reflected grid fails (1e-12:
+    round-off of O(1) terms)."""
+    def poly(x):
+        return 1 + x[:, 0] - 2 * x[:, 1] * x[:, 2] + 0.5 * x[:, 3] ** 2 + x[:, 0] ** 4 - x[:, 1] ** 3
+
+    X = sparse_points(4, 2)
+    s = fit_sparse(poly(X), X, 4, 2)
+    Z = np.random.default_rng(3).uniform(-1, 1, (100, 4))
+    np.testing.assert_allclose(s(Z), poly(Z), rtol=0, atol=1e-12)
+    t = fit(poly(collocation_points(4, 5)), 4, 4, 5)
+    np.testing.assert_allclose(s(Z), t(Z), rtol=0, atol=1e-12)
+
+
+def test_sparse_scan_finds_the_extremes_of_a_linear_function():
+    """-sum(x) is in every sparse grid's span and its range over [-1, 1]^4 is [-4, 4], at the vertices
+    (-1, ..., -1) and (1, ..., 1), the first and last points of the scan: every chunk of the point-by-point
+    scan counts, for the lower and the upper bound."""
+    res = interval_analysis(lambda x: -x.sum(axis=1), 4, grid="sparse", level=2)
+    assert (float(res.lower), float(res.upper)) == pytest.approx((-4.0, 4.0), abs=1e-12)
+
+
+def test_bounds_contain_the_nominal_and_narrower_scales_the_box():
+    """-(x^2 + y^2) is its own order-2 surrogate, with range [-2, 0] on [-1, 1]^2 and [-2 s^2, 0] on
+    [-s, s]^2.  Its maximum is at the nominal, which the scan grid (an even number of nodes)
+    misses: the bounds hold the nominal (the documented rule), on the full box and on the narrower one."""
+    res = interval_analysis(lambda x: -(x[:, 0] ** 2 + x[:, 1] ** 2), 2, order=2)
+    assert (float(res.lower), float(res.upper)) == pytest.approx((-2.0, 0.0), abs=1e-12)
+    sub = narrower(res, 0.5)
+    assert (float(sub.lower), float(sub.upper)) == pytest.approx((-0.5, 0.0), abs=1e-12)
+
+
+def test_monte_carlo_includes_the_vertices():
+    """Five random samples of x + y + z cannot reach its range [-3, 3]; with the vertices, as documented, the
+    inner bounds are exact."""
+    mc = monte_carlo(lambda x: x.sum(axis=1), 3, n=5)
+    assert (float(mc.lower), float(mc.upper)) == (-3.0, 3.0)
