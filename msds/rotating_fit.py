@@ -105,7 +105,9 @@ def rotating_fit_state(fit: InterferenceFit, speed) -> RotatingFitState:
     a, b, c = k["a"], k["b"], k["c"]
     sl = g.annulus_hoop_stress(b, b, c, P, 0.0, w, k["nu2"], k["rho2"])
     sh = g.annulus_hoop_stress(b, a, b, 0.0, P, w, k["nu1"], k["rho1"])
-    bore = g.annulus_hoop_stress(max(a, 1e-300), a, b, 0.0, P, w, k["nu1"], k["rho1"])
+    # A solid shaft (a = 0): its "bore" is the axis, where the formula is 0/0 (1e-300 squared underflows to 0);
+    # a radius of 1e-9 b gives the limit to rounding, as in msds.fit.stress_field.
+    bore = g.annulus_hoop_stress(max(a, 1e-9 * b), a, b, 0.0, P, w, k["nu1"], k["rho1"])
     return RotatingFitState(w + np.zeros_like(P), P, loss, scale * (d - loss), opening_speed(fit) + np.zeros_like(P),
                             sl, sh, bore)
 

@@ -205,3 +205,13 @@ def test_a_loosened_segment_takes_the_factors_of_its_middle_speed():
     ref = dataclasses.replace(p, variables="stiffness").run((f - 1) / p.degree).x
     x = loosened_runup(p, None, segments=1).x
     np.testing.assert_allclose(x, ref, rtol=0, atol=1e-9 * np.abs(ref).max())
+
+
+def test_a_solid_shaft_s_centre_hoop_stress_is_finite():
+    """A solid shaft under the contact pressure is in uniform compression -P, and a spinning solid disc has the
+    hoop stress (3 + nu)/8 rho w^2 b^2 at its centre (Timoshenko and Goodier, Sec. 32): their sum at the axis
+    (1e-9: the axis is taken at 1e-9 b)."""
+    b, w, nu, rho = 0.0125, 1300.0, 0.3, 7850.0
+    st = rotating_fit_state(InterferenceFit(delta=1e-5, shaft_inner_radius=0.0), w)
+    assert st.shaft_bore_hoop_stress == pytest.approx(
+        -float(st.contact_pressure) + (3 + nu) / 8 * rho * w**2 * b**2, rel=1e-9)
