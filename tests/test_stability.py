@@ -1,5 +1,7 @@
 """Stability: Jeffcott rotors with cross-coupling and rotating damping (closed forms), the AMB gains, the maps."""
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -126,3 +128,65 @@ def test_critical_speeds_against_the_speed_ratio():
     assert set(cm.mode_type_inner.ravel()) <= {"bending", "rigid"}
     with pytest.raises(ParameterError, match="ratios"):
         critical_speed_map(msds.paper_model(), [0.0], [0.0, 1.0])
+
+
+def test_rigid_body_modes_are_left_out_of_the_lowest_decrement():
+    """A disc on a single damped bearing at its own node (m, k, c) with a nearly massless shaft: the shaft tilts
+    freely about the bearing (two zero-frequency rigid-body modes, neither decaying nor growing), and the lowest
+    log decrement is the disc's closed-form one, log_decrement(c / (2 sqrt(k m))), not the rigid bodies' 0.
+    Within 1e-4: the shaft's mass (1.6e-4 kg against 10 kg) is the only difference."""
+    k, c = 1e6, 200.0
+    sh = Shaft("s", (0.0, L / 2, L), R, 0.0, Material(rho=1.0))
+    rotor = msds.assemble(RotorModel((sh,), (Disc("disc", "s", 1, M_DISC, 0.0, 0.0),), (),
+                                     (LinearBearing("b", "s", 1, k, k, cxx=c, cyy=c),)))
+    ld, f, _ = lowest_log_decrement(rotor, [0.0, 300.0], n_modes=4)
+    assert set(msds.campbell(rotor, [0.0], n_modes=4).mode_type[0]) == {"rigid-body", "rigid"}  # both kinds tracked
+    np.testing.assert_allclose(ld, log_decrement(c / (2 * np.sqrt(k * M_DISC))), rtol=1e-4)
+    np.testing.assert_allclose(f, np.sqrt(k / M_DISC - (c / (2 * M_DISC)) ** 2), rtol=1e-4)
+
+
+def test_kp_limit_is_set_by_the_weakest_amb():
+    """AMB2 with 1.3 times the bias current: the linearised magnet has k_s / k_i = i_0 / g, so its own kp limit
+    k_s / (k_i k_a k_sens) is 1.3 times the others'.  The rotor's limit is that one (every AMB must overcome its
+    negative stiffness): just above it the gains are accepted and every k_eq > 0, just below AMB2 refuses."""
+    model = msds.paper_model()
+    amb2 = model.bearings[1]
+    p = dict(amb2.physics)
+    args = {k: p[k] for k in ("air_gap", "pole_area", "turns", "bias_current", "sensor_gain", "amplifier_gain", "kp",
+                              "kd", "pole_half_angle")}
+    args["bias_current"] *= 1.3
+    stronger = MagneticBearing.from_physics(amb2.name, amb2.shaft, amb2.node, **args)
+    bearings = tuple(stronger if b.name == amb2.name else b for b in model.bearings)
+    rotor = msds.assemble(replace(model, bearings=bearings), **paper_stiffness())
+    nominal = amb_kp_limit(msds.assemble(model, **paper_stiffness()))
+    lim = amb_kp_limit(rotor)
+    assert lim == pytest.approx(1.3 * nominal, rel=1e-12)
+    got = with_amb_gains(rotor, 1.001 * lim)
+    assert all(b.k_eq > 0 for b in got.model.bearings if isinstance(b, MagneticBearing))
+    with pytest.raises(ParameterError, match="AMB2"):
+        with_amb_gains(rotor, 0.999 * lim)
+
+
+def test_cross_coupling_threshold_limits():
+    """The Jeffcott threshold is c omega_n: a search capped below it (q_max = c omega_n / 10) finds no destabilising
+    q and says inf; a rotor already unstable without added cross-coupling (rotating damping c_i = 60 N s/m with
+    c_e = 30 N s/m at twice the onset speed omega_n (1 + c_e / c_i), see above) has no margin at all: exactly 0."""
+    c = 100.0
+    assert cross_coupling_threshold(jeffcott(c), 100.0, [("s", 1)], q_max=0.1 * c * W_N, n_modes=2) == np.inf
+    ce, ci, w = 30.0, 60.0, 3.0 * W_N
+    unstable = jeffcott(ce + ci, ci * w)
+    assert lowest_log_decrement(unstable, [w], n_modes=2)[0][0] < 0
+    assert cross_coupling_threshold(unstable, w, [("s", 1)], n_modes=2) == 0.0
+
+
+def test_stability_map_lowest_is_the_worst_speed():
+    """Each map entry's lowest decrement is the worst over the speeds: the minimum of the lowest decrements
+    computed one speed at a time on the rotor with those gains (a separate modal solve per speed)."""
+    rotor = msds.assemble(msds.paper_model(), **paper_stiffness())
+    speeds = [0.0, 750.0, 1500.0]
+    m = stability_map(rotor, [1.5, 2.5], [1e-3], speeds)
+    for i, kp in enumerate(m.kp):
+        tuned = with_amb_gains(rotor, kp, 1e-3)
+        each = [lowest_log_decrement(tuned, [w])[0][0] for w in speeds]
+        assert np.ptp(each) > 0.01 * np.min(each)  # the speeds differ, so the reduction matters
+        assert m.lowest[i, 0] == pytest.approx(min(each), rel=1e-9)
