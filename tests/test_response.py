@@ -6,7 +6,7 @@ from scipy.integrate import solve_ivp
 
 from msds._validate import ParameterError
 from msds.fe import assemble
-from msds.parameters import Disc, LinearBearing, RotorModel, Shaft
+from msds.parameters import Disc, LinearBearing, Material, RotorModel, Shaft
 from msds.solvers.harmonic import Unbalance, harmonic_response, steady_state, unbalance_set
 from msds.solvers.runup import RunUp, StepAccuracyWarning, envelope, reduce, runup, transient, window_centres
 
@@ -204,6 +204,29 @@ def test_isotropic_synchronous_orbit_is_circular_and_forward(paper_rotor):
     ix, iy = paper_rotor.disc_dofs[0]
     assert abs(rs[ix] - 1j * rs[iy]) < 1e-9 * abs(rs[ix])  # Y = -i X: forward
 
+
+
+def test_jeffcott_unbalance_response_is_the_closed_form():
+    """A 10 kg disc (no inertia) on one isotropic damped bearing (k, c) at its node, the shaft nearly massless: the
+    disc's own unbalance m e at phase phi gives X = m e Omega^2 e^{i phi} / (k - m_t Omega^2 + i c Omega),
+    Y = -i X (m_t adds the shaft's 1.6e-4 kg, which moves with the disc), below, at and far above the critical
+    (where X -> -e e^{i phi}: the disc turns about its centre of mass).  The orbit starts at (Re X, Re Y) and its
+    radius is |X|.  Within 1e-7: the FE model's only other terms are the shaft's tilt inertia and rounding (6e-9)."""
+    m, k, zeta, e, phi = 10.0, 1e6, 0.05, 1e-4, 0.7
+    c, wn = 2 * zeta * np.sqrt(k * m), np.sqrt(k / m)
+    sh = Shaft("s", (0.0, 0.25, 0.5), 0.01, 0.0, Material(rho=1.0))
+    r = assemble(RotorModel((sh,), (Disc("d", "s", 1, m, 0.0, 0.0),), (),
+                            (LinearBearing("b", "s", 1, k, k, cxx=c, cyy=c),)))
+    ub = unbalance_set(r, ("d",), e, phases=(phi,))
+    w = np.array([0.5, 1.0, 2.0, 10.0]) * wn
+    X = m * e * w**2 * np.exp(1j * phi) / (k - (m + np.pi * 0.01**2 * 0.5) * w**2 + 1j * c * w)
+    Q = harmonic_response(r, w, ub)[0][1]
+    ix, iy = r.disc_dofs[0]
+    np.testing.assert_allclose(Q[:, ix], X, rtol=1e-7)
+    np.testing.assert_allclose(Q[:, iy], -1j * X, rtol=1e-7)
+    ss = steady_state(r, wn, ub)
+    np.testing.assert_allclose([ss.x[0], ss.y[0], ss.amplitude], [X[1].real, (-1j * X[1]).real, abs(X[1])],
+                               rtol=1e-7)
 
 def test_two_frequency_orbit_period(paper_rotor, ub):
     ss = steady_state(paper_rotor, 580.0, ub, points_per_rev=100)
