@@ -123,6 +123,55 @@ def test_mode_behind_a_jeffcott_resonance():
     assert mb.shaft_energy_fraction > 0.5 and mb.share == pytest.approx(1.0, abs=0.05)
 
 
+
+def test_mode_behind_a_jeffcott_off_resonance_has_the_closed_form_share():
+    """A point-mass disc mid-span on a nearly massless shaft: its forward amplitude is F / (m (i W - lam)(i W - lam*)),
+    two modal terms, and the forward mode lam's share of it is |i W - lam*| / |lam - lam*| (about 0.75 at half the
+    critical, 1.5 at twice it, where the other term cancels part of it).  lam is rebuilt from the reported frequency and damping ratio
+    (w_d = w_n sqrt(1 - zeta^2)); within 1e-4, the shaft's own mass (1e-5 of the disc's) and modes.  The mode's
+    shape is a forward circle (Y = -i X at every node, unit largest), symmetric about the disc."""
+    from msds.fe import assemble
+    from msds.parameters import Disc, LinearBearing, Material, RotorModel, Shaft
+    from msds.solvers.harmonic import unbalance_set
+    from msds.solvers.participation import mode_behind
+
+    k, c = 5e5, 300.0
+    sh = Shaft("s", (0.0, 0.25, 0.5), 0.01, 0.0, Material(rho=1.0))
+    r = assemble(RotorModel((sh,), (Disc("d", "s", 1, 10.0, 0.0, 0.0),),
+                            bearings=(LinearBearing("a", "s", 0, k, k, c, c), LinearBearing("b", "s", 2, k, k, c, c))))
+    ub = unbalance_set(r, ("d",), 1e-4)
+    wd = mode_behind(r, 100.0, ub).frequency
+    for speed in (0.5 * wd, 2.0 * wd):
+        mb = mode_behind(r, speed, ub)
+        assert mb.whirl == "forward" and mb.frequency == pytest.approx(wd, rel=1e-6)  # the shaft's tiny gyroscopics
+        z = mb.damping_ratio
+        lam = mb.frequency / np.sqrt(1 - z * z) * (-z + 1j * np.sqrt(1 - z * z))
+        assert mb.share == pytest.approx(abs(1j * speed - lam.conjugate()) / abs(lam - lam.conjugate()), rel=1e-4)
+        np.testing.assert_allclose(mb.shape[:, 1], -1j * mb.shape[:, 0], atol=1e-12)
+        np.testing.assert_allclose(mb.shape[0], mb.shape[2], atol=1e-9)
+        assert np.abs(mb.shape).max() == pytest.approx(1.0, rel=1e-12)
+    assert mode_behind(r, 2.0 * wd, ub).share > 1.5  # the cancelling term is large far from the critical
+
+
+def test_sleeve_energy_fraction_is_the_frequency_sensitivity(preset_rotor):
+    """Rayleigh: for a lightly damped mode of a rotor hardly turning (1 rad/s, no gyroscopic split), scaling every
+    sleeve stiffness by s changes w^2 by phi^H K_sl phi / phi^H K phi per unit ln s: the sleeve energy fraction
+    is d ln w^2 / d ln s, here by central differences of the modal solver at s = 1 +/- 1e-5, with the sleeve
+    factors at 1 and away from it.  Within 1e-3: zeta^2 ~ 1e-5 and the difference error are far below it."""
+    from msds.solvers import modes
+    from msds.solvers.harmonic import unbalance_set
+    from msds.solvers.participation import mode_behind
+
+    ub = unbalance_set(preset_rotor, ("disc2", "disc3"), 2e-5)
+    h = 1e-5
+    for f in (np.ones(3), np.array([1.3, 0.8, 1.1])):
+        mb = mode_behind(preset_rotor, 1.0, ub, factors=f)
+        w2 = []
+        for s in (1 + h, 1 - h):
+            m = modes(preset_rotor, 1.0, factors=s * f)
+            w2.append(m.natural_frequencies[np.argmin(np.abs(m.natural_frequencies - mb.frequency))] ** 2)
+        assert mb.sleeve_energy_fraction == pytest.approx(np.log(w2[0] / w2[1]) / (2 * h), rel=1e-3)
+
 def test_the_preset_peak_is_a_forward_bending_mode(preset_rotor, register_check):
     from msds.solvers.harmonic import unbalance_set
     from msds.solvers.participation import mode_behind
