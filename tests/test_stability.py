@@ -78,8 +78,10 @@ def test_kp_below_the_negative_stiffness_limit_is_refused():
         with_amb_gains(rotor, 0.99 * lim)
     with pytest.raises(ParameterError, match="negative stiffness"):
         msds.paper_model({"amb_kp": 0.99 * lim})
-    m = stability_map(rotor, [0.9 * lim, 2.0], [2e-3], [0.0, 500.0])
-    assert np.all(np.isnan(m.log_decrement[0])) and np.all(np.isfinite(m.log_decrement[1]))
+    done = []
+    m = stability_map(rotor, [0.9 * lim, 2.0, 0.8 * lim], [2e-3], [0.0, 500.0], progress=done.append)
+    assert np.all(np.isnan(m.log_decrement[[0, 2]])) and np.all(np.isfinite(m.log_decrement[1]))
+    assert done == pytest.approx([1 / 3, 2 / 3, 1.0])  # refused rows count as done too
 
 
 def test_with_amb_gains_equals_rebuilding_the_preset():

@@ -241,10 +241,9 @@ def stability_map(rotor: AssembledRotor, kp, kd, speeds, *, n_modes=12, progress
     lim = amb_kp_limit(rotor)
     out = np.full((kp.size, kd.size, speeds.size), np.nan)
     for i, p in enumerate(kp):
-        if p <= lim:
-            continue
-        for j, d in enumerate(kd):
-            out[i, j] = lowest_log_decrement(with_amb_gains(rotor, p, d), speeds, n_modes=n_modes)[0]
+        if p > lim:  # at or below the limit the model refuses kp: the row stays NaN
+            for j, d in enumerate(kd):
+                out[i, j] = lowest_log_decrement(with_amb_gains(rotor, p, d), speeds, n_modes=n_modes)[0]
         if progress is not None:
             progress((i + 1) / kp.size)
     b = dict(_ambs(rotor)[0].physics)
