@@ -175,6 +175,12 @@ def test_cross_coupling_threshold_limits():
     c_e = 30 N s/m at twice the onset speed omega_n (1 + c_e / c_i), see above) has no margin at all: exactly 0."""
     c = 100.0
     assert cross_coupling_threshold(jeffcott(c), 100.0, [("s", 1)], q_max=0.1 * c * W_N, n_modes=2) == np.inf
+    # A cap between the last tenfold step and the threshold (the step from 1e4 would reach 1e5): still none.
+    assert 1e4 < 0.9 * c * W_N and c * W_N < 1e5
+    assert cross_coupling_threshold(jeffcott(c), 100.0, [("s", 1)], q_max=0.9 * c * W_N, n_modes=2) == np.inf
+    # A cap just above it: the threshold itself, found inside the last, shortened step.
+    q = cross_coupling_threshold(jeffcott(c), 100.0, [("s", 1)], q_max=1.1 * c * W_N, n_modes=2)
+    assert q == pytest.approx(c * W_N, rel=1e-3)
     ce, ci, w = 30.0, 60.0, 3.0 * W_N
     unstable = jeffcott(ce + ci, ci * w)
     assert lowest_log_decrement(unstable, [w], n_modes=2)[0][0] < 0

@@ -169,11 +169,13 @@ def cross_coupling_threshold(rotor: AssembledRotor, speed, nodes, *, q_start=1.0
 
     if ld(0.0) <= 0:
         return 0.0
-    lo, hi = 0.0, float(q_start)
+    # The tenfold steps stop at q_max (not past it): a threshold between the last decade and q_max is found, one
+    # above q_max is reported as none (inf), as documented.
+    lo, hi = 0.0, min(float(q_start), float(q_max))
     while ld(hi) > 0:
-        lo, hi = hi, 10.0 * hi
-        if lo >= q_max:
+        if hi >= q_max:
             return np.inf
+        lo, hi = hi, min(10.0 * hi, float(q_max))
     lo = max(lo, hi * 1e-3) if lo > 0 else hi * 1e-12
     while hi / lo > 1 + rtol:
         mid = np.sqrt(lo * hi)
