@@ -31,7 +31,9 @@ b. ``accuracy``: the 16 kept eigenvalues of each method against a refined refere
    improved by two Rayleigh quotient steps), the largest relative error, and how many are wrong (relative
    error above 1e-6: a mode missed or replaced).
 c. ``units``: the cost of one dense eigenvalue solve of the state matrix and of one batched LU solve, from
-   which the arithmetic floor of each method is its count of them.
+   which the arithmetic floor of each method is its count of them; and how work scales on two threads: the
+   dense eigenvalues of the speeds split between them, the same batch of LU solves on each, and the same run
+   of small NumPy operations on each (40 Rayleigh quotients of one speed's followed modes).
 d. ``mesh``: ``msds.campbell`` and the dense eigenvalues alone on the preset with every shaft element split
    into 1, 2, 3, 4 (``RotorModel.subdivided``): the growth against the DOFs (a dense eigen-solve is cubic).
 
@@ -326,6 +328,14 @@ def main(argv=None):
     m = red.K.shape[0]
     Q = np.random.default_rng(1).standard_normal((stats["solves"] // speeds.size * speeds.size, m, m)) * (1 + 1j)
     rhs = np.ones(Q.shape[:2] + (1,), complex)
+    # Many small operations, as around the continuation's solves: 40 Rayleigh quotients of one speed's followed
+    # modes (stats["followed"] vectors of m entries each).
+    xs = np.random.default_rng(2).standard_normal((stats["followed"], m)) * (1 + 1j)
+    ws, near = np.full(stats["followed"], 700.0), np.zeros(stats["followed"], complex)
+
+    def small_ops():
+        for _ in range(40):
+            sym.quotient(xs, ws, near)
 
     # (a) the timings, interleaved
     runs = {
@@ -338,6 +348,10 @@ def main(argv=None):
         "continuation_threaded": lambda: continuation_threaded(sym, red, speeds, k),
         "continuation_tight": lambda: continuation(sym, red, speeds, k, lambda_tol=LAMBDA_TOL),
         "lu_solves": lambda: np.linalg.solve(Q, rhs),
+        "lu_solves_twice": lambda: (np.linalg.solve(Q, rhs), np.linalg.solve(Q, rhs)),
+        "lu_solves_two_threads": lambda: _in_parallel(lambda _: np.linalg.solve(Q, rhs), [0, 1], 2),
+        "small_ops_twice": lambda: (small_ops(), small_ops()),
+        "small_ops_two_threads": lambda: _in_parallel(lambda _: small_ops(), [0, 1], 2),
     }
     for b in bases:
         b["timing"] = f"reduced_basis_{b['size']}_{len(b['anchors'])}"
@@ -350,9 +364,17 @@ def main(argv=None):
             times[name].append(timed(f) * 1e3)
     timings = {name: {"times_ms": t, "median_ms": float(np.median(t))} for name, t in times.items()}
     lu = timings.pop("lu_solves")
+    twice, two_threads = timings.pop("lu_solves_twice"), timings.pop("lu_solves_two_threads")
+    small_twice, small_threads = timings.pop("small_ops_twice"), timings.pop("small_ops_two_threads")
     units = {"dense_eigenvalues_per_speed_ms": timings["dense_eigenvalues"]["median_ms"] / speeds.size,
              "lu_solve_us": 1e3 * lu["median_ms"] / Q.shape[0], "lu_batch": int(Q.shape[0]),
-             "state_size": int(2 * m), "complex_size": int(m)}
+             "state_size": int(2 * m), "complex_size": int(m),
+             # the same batch of LU solves twice, on two threads against one after the other (1: no gain)
+             "lu_two_threads_ratio": two_threads["median_ms"] / twice["median_ms"],
+             # 40 small Rayleigh quotients twice, likewise: the interpreter's share, which threads do not split
+             "small_ops_two_threads_ratio": small_threads["median_ms"] / small_twice["median_ms"],
+             "dense_two_threads_ratio": (timings["dense_eigenvalues_threaded"]["median_ms"]
+                                         / timings["dense_eigenvalues"]["median_ms"])}
     for name, t in timings.items():
         log(f"  {name:32s} median {t['median_ms']:7.2f} ms")
 

@@ -21,8 +21,8 @@ from msds.solvers.modes import _eigenvalues, _reduce
 ROOT = Path(__file__).resolve().parent.parent
 STORED = ROOT / "book" / "data" / "campbell_methods.json"
 SCRIPT = ROOT / "benchmarks" / "campbell_methods.py"
-TIMINGS = ("campbell", "campbell_serial", "modes_serial", "dense_eigenvalues", "dense_eigenvalues_threaded", "continuation",
-           "continuation_threaded", "continuation_tight")
+TIMINGS = ("campbell", "campbell_serial", "modes_serial", "dense_eigenvalues", "dense_eigenvalues_threaded",
+           "continuation", "continuation_threaded", "continuation_tight")
 
 
 def check(d):
@@ -42,6 +42,9 @@ def check(d):
     u = d["units"]
     assert u["dense_eigenvalues_per_speed_ms"] == pytest.approx(d["timings"]["dense_eigenvalues"]["median_ms"] / 50)
     assert u["state_size"] == 2 * u["complex_size"] == d["n_dof"] and u["lu_solve_us"] > 0
+    assert u["dense_two_threads_ratio"] == pytest.approx(d["timings"]["dense_eigenvalues_threaded"]["median_ms"]
+                                                         / d["timings"]["dense_eigenvalues"]["median_ms"])
+    assert 0 < u["lu_two_threads_ratio"] < 10 and 0 < u["small_ops_two_threads_ratio"] < 10
     c = d["continuation"]
     assert c["anchors"] == len(set(range(0, 50, c["every"])) | {49})
     assert 16 <= c["followed"] < u["state_size"] and c["solves"] >= 50 * 16 and c["solves_tight"] > c["solves"]

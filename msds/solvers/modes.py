@@ -40,10 +40,11 @@ How they are computed
         (``benchmarks/campbell_methods.py``, on the book's benchmarks page): continuation between
         dense anchors by Rayleigh quotient iteration, and a reduced basis of modes at a few speeds.
         With NumPy on a two-core machine neither beats the threaded dense solve at equal accuracy:
-        the continuation's many small batched operations cost more than their arithmetic and hold
-        the GIL (no gain from threads), and the reduced basis is accurate only once refined on the
-        full problem; and neither can show that no mode was missed, while the dense solve finds every
-        eigenvalue.
+        forming the continuation's matrices and its many small operations around the solves cost
+        about as much as the solves, and the small ones contend for the GIL, so two threads do not
+        speed it up (its batched LU solves and the dense eigen-solves do run in parallel); the reduced basis
+        is accurate only once refined on the full problem; and neither can show that no mode was
+        missed, while the dense solve finds every eigenvalue.
 
 Rigid-body modes
     A free (or partly free) rotor has rigid-body motions at zero frequency.  They are found
