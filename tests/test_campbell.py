@@ -274,6 +274,48 @@ def test_single_speed_campbell(paper_rotor):
             campbell(paper_rotor, bad)
 
 
+def test_campbell_and_critical_speeds_check_their_options():
+    """campbell refuses the same out-of-range options as modes (bending_threshold in [0, 1], min_frequency >= 0,
+    rigid_body_tolerance in [0, 1e-2]); critical_speeds refuses a line whose ratio is not > 0."""
+    r = rigid_rotor()
+    for name, bad in (("bending_threshold", 1.5), ("min_frequency", -1.0), ("rigid_body_tolerance", 0.1)):
+        with pytest.raises(ParameterError, match=name):
+            campbell(r, [0.0, 100.0], **{name: bad})
+        with pytest.raises(ParameterError, match=name):
+            modes(r, 100.0, **{name: bad})
+    c = campbell(r, np.linspace(0.0, 300.0, 7), n_modes=4)
+    for bad in (0.0, -1.0, np.nan):
+        with pytest.raises(ParameterError, match="excitations"):
+            critical_speeds(c, excitations={"x": bad})
+
+
+def test_failed_residual_check_falls_back_to_the_full_decomposition(monkeypatch):
+    """When an inverse-iteration eigenvector fails its residual check the speed is solved again by the full
+    eigen-decomposition: with every vector replaced by a random one flagged as failed, the shapes still match the
+    closed form (MAC to 1e-9: rounding of a 4-DOF problem) and so do the whirl labels."""
+    import importlib
+
+    mod = importlib.import_module("msds.solvers.modes")
+    orig = mod._inverse_iteration
+    rng = np.random.default_rng(7)
+
+    def broken(*args):
+        p, res = orig(*args)
+        q = rng.standard_normal(p.shape) + 1j * rng.standard_normal(p.shape)
+        return q / np.linalg.norm(q, axis=1, keepdims=True), np.ones_like(res)
+
+    monkeypatch.setattr(mod, "_inverse_iteration", broken)
+    bear = ((1e5, 0.2), (1.3e5, -0.15))
+    speed = 80.0
+    m = modes(rigid_rotor(bearings=bear), speed)
+    f, fwd, shapes = whirl_roots(speed, 10.0, 0.2, 0.3, bear)
+    order = np.lexsort((~fwd, f))
+    np.testing.assert_allclose(m.natural_frequencies, f[order], rtol=1e-10)
+    assert m.whirl == tuple("forward" if x else "backward" for x in fwd[order])
+    for j, q in enumerate(order):
+        assert mac(m.shapes[:, j], shapes[:, q]) > 1 - 1e-9
+
+
 # ---------------------------------------------------------------- threads
 
 CAMPBELL_FIELDS = ("frequencies", "damping_ratios", "forward_fraction", "shaft_energy_fraction", "whirl", "mode_type",
@@ -397,6 +439,32 @@ def test_rigid_body_branches_are_never_critical():
     c = Campbell(w, f, np.zeros_like(f), np.ones_like(f), np.zeros_like(f), whirl, typ, 1.0, excitations={"s": 1.0})
     crit = critical_speeds(c)
     assert [x.branch for x in crit] == [1]
+    # A branch that is rigid-body at one end of the bracket only (here the nearer one, t = 50/130): not critical
+    # either, else a "rigid-body" critical speed would be reported.
+    f2 = np.column_stack([f, [50.0, 20.0, 20.0]])
+    typ2 = np.column_stack([typ, ["rigid-body", "rigid", "rigid"]])
+    whirl2 = np.column_stack([whirl, ["forward"] * 3])
+    c2 = Campbell(w, f2, np.zeros_like(f2), np.ones_like(f2), np.zeros_like(f2), whirl2, typ2, 1.0,
+                  excitations={"s": 1.0})
+    assert [x.branch for x in critical_speeds(c2)] == [1]
+
+
+def test_critical_speed_takes_the_labels_of_the_nearer_grid_speed():
+    """Hand-made branches that turn from a backward rigid mode (share 0.3) to a forward bending one (0.7) between
+    100 and 200 rad/s: one meets the 1x line near 100 (t = 1/6), the other near 200 (t = 5/9); each crossing reports
+    the whirl, type and share of the grid speed nearer to it (the better estimate of the mode there)."""
+    w = np.array([0.0, 100.0, 200.0])
+    f = np.array([[50.0, 50.0], [110.0, 150.0], [150.0, 160.0]])
+    share = np.array([[0.3, 0.3], [0.3, 0.3], [0.7, 0.7]])
+    typ = np.array([["rigid", "rigid"], ["rigid", "rigid"], ["bending", "bending"]], dtype=object)
+    whirl = np.array([["backward", "backward"], ["backward", "backward"], ["forward", "forward"]], dtype=object)
+    c = Campbell(w, f, np.zeros_like(f), np.ones_like(f), share, whirl, typ, 1.0, excitations={"s": 1.0})
+    crit = sorted(critical_speeds(c), key=lambda x: x.branch)
+    assert [x.branch for x in crit] == [0, 1]
+    assert crit[0].speed == pytest.approx(100.0 + 100.0 / 6, rel=1e-12)
+    assert crit[1].speed == pytest.approx(100.0 + 500.0 / 9, rel=1e-12)
+    assert (crit[0].whirl, crit[0].mode_type, crit[0].shaft_energy_fraction) == ("backward", "rigid", 0.3)
+    assert (crit[1].whirl, crit[1].mode_type, crit[1].shaft_energy_fraction) == ("forward", "bending", 0.7)
 
 
 def test_forward_first_order(paper_rotor):
@@ -411,6 +479,14 @@ def test_forward_first_order(paper_rotor):
     assert fwd == sorted(fwd, key=lambda x: x.speed)
     with pytest.raises(ParameterError, match="order"):
         critical_speeds(c, order="whirl")
+    # first_bending_critical on the full list (as the CLI calls it): the lowest *forward* bending one, although
+    # backward bending crossings of the same line lie below it (the gyroscopic effect lowers the backward branches)
+    fb = first_bending_critical(by_speed, "inner")
+    assert fb.whirl == "forward" and fb.mode_type == "bending" and fb.excitation == "inner"
+    assert any(x.whirl == "backward" and x.mode_type == "bending" and x.excitation == "inner" and x.speed < fb.speed
+               for x in by_speed)
+    assert fb == min((x for x in by_speed if x.whirl == "forward" and x.mode_type == "bending"
+                      and x.excitation == "inner"), key=lambda x: x.speed)
 
 
 # ---------------------------------------------------------------- anisotropic rotors (the real formulation)
@@ -479,6 +555,27 @@ def test_nearly_isotropic_rotor_gets_pure_whirl_at_rest():
     np.testing.assert_allclose(b.natural_frequencies, a.natural_frequencies, rtol=1e-8)  # split ~2e-9
     assert np.all((b.forward_fraction > 1 - 1e-6) | (b.forward_fraction < 1e-6))
     assert b.whirl == a.whirl == ("backward", "forward") * 4
+
+
+def test_exactly_degenerate_pairs_of_a_pivoted_rotor_in_the_real_formulation():
+    """A shaft on one bearing (two rigid-body tilts, deflated) whose damping is anisotropic by 1e-11: the real
+    formulation (the isotropy test sees the difference), with forward/backward pairs equal to rounding at rest.
+    Each mode of a pair must get its own eigenvector in the fallback, so the result is the isotropic rotor's: the
+    perturbation moves the eigenvalues by about 1e-11 of their size, so they agree to 1e-9, the shapes to MAC 1e-9."""
+    from msds.solvers.modes import _reduce
+
+    def pivoted(cyy):
+        return assemble(free_shaft(n_el=12, d=0.03, bearings=(
+            LinearBearing("a", "s", 0, 1e6, 1e6, cxx=100.0, cyy=cyy),)))
+
+    iso, near = pivoted(100.0), pivoted(100.0 * (1 + 1e-11))
+    assert not _reduce(near, near.K, 1e-10).isotropic and _reduce(iso, iso.K, 1e-10).isotropic
+    a, b = modes(iso, 0.0, n_modes=10), modes(near, 0.0, n_modes=10)
+    assert a.mode_type[:2] == b.mode_type[:2] == ("rigid-body",) * 2
+    np.testing.assert_allclose(b.eigenvalues, a.eigenvalues, rtol=1e-9)
+    assert b.whirl == a.whirl and b.whirl[2:] == ("backward", "forward") * 4
+    np.testing.assert_allclose(b.forward_fraction, a.forward_fraction, atol=1e-6)
+    assert min(mac(a.shapes[:, j], b.shapes[:, j]) for j in range(2, 10)) > 1 - 1e-9
 
 
 def test_critical_speed_to_dict_keeps_its_keys(paper_rotor):

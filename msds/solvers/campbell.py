@@ -273,7 +273,9 @@ def critical_speeds(cmp: Campbell, *, excitations=None, forward_only=False, orde
     Returns
     -------
     list of CriticalSpeed
-        Rigid-body (zero-frequency) branches are never included.
+        Rigid-body (zero-frequency) branches are never included (nor a crossing with a rigid-body
+        end); each one's whirl, mode type and strain-energy share are those of the grid speed
+        nearer the crossing.
     """
     v.choice("order", order, CRITICAL_ORDERS)
     shafts = cmp.excitation_shafts or {}
