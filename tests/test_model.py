@@ -123,6 +123,16 @@ def test_total_mass(paper_model, paper_rotor):
     assert 1.7 < m.shafts[0].material.rho * np.pi * 0.706 * (0.0125**2 - 0.0075**2) < 1.8  # NOTES: 1.74 kg
 
 
+def test_disc_from_geometry_inertia_of_an_annulus():
+    """Ip = integral of r^2 dm = rho t 2 pi (ro^4 - ri^4) / 4; Id = Ip / 2 + m t^2 / 12 (perpendicular axes, plus
+    the thickness); both to rounding (rel 1e-12)."""
+    rho, t, ro, ri = 7810.0, 0.07, 0.14, 0.025
+    d = Disc.from_geometry("d", "s", 0, density=rho, thickness=t, outer_radius=ro, inner_radius=ri)
+    assert d.mass == pytest.approx(rho * t * np.pi * (ro**2 - ri**2), rel=1e-12)
+    assert d.Ip == pytest.approx(rho * t * 2 * np.pi * (ro**4 - ri**4) / 4, rel=1e-12)
+    assert d.Id == pytest.approx(d.Ip / 2 + d.mass * t**2 / 12, rel=1e-12)
+
+
 def test_paper_discs_from_table1(paper_model):
     d1 = paper_model.discs[0]
     assert d1.mass == pytest.approx(10.5, rel=0.01)          # NOTES.md: about 10.5 kg
@@ -197,6 +207,8 @@ def test_sleeve_factors_scale_the_span_stiffness(paper_rotor):
     np.testing.assert_allclose(K[1] - K[0], r.K_sleeves[0])
     with pytest.raises(ParameterError, match="factors"):
         r.stiffness([1.0, 1.0])
+    with pytest.raises(ParameterError, match="factors"):  # a zero or negative factor is no stiffness
+        r.stiffness([1.0, 0.0, 1.0])
 
 
 def test_stiffness_models_order_the_frequencies(paper_model):
@@ -229,6 +241,9 @@ def test_mesh_convergence_of_preset(paper_model):
 @pytest.mark.parametrize("build,needle", [
     (lambda: RotorModel((Shaft("s", (0, 1), 0.01),), (Disc("d", "t", 0, 1, 0, 0),)), "unknown shaft"),
     (lambda: RotorModel((Shaft("s", (0, 1), 0.01),), (Disc("d", "s", 5, 1, 0, 0),)), "node 5"),
+    (lambda: RotorModel((Shaft("s", (0, 1), 0.01),), (Disc("d", "s", 2, 1, 0, 0),)), "node 2"),  # one past the end
+    (lambda: RotorModel((Shaft("s", (0, 0.25, 0.5), 0.01),), sleeves=(Sleeve("a", "s", 0, 0.4, 0.03, span=(0, 0.25)),)),
+     "shorter than the sleeve"),
     (lambda: Shaft("s", (0, 1, 0.5), 0.01), "increasing"),
     (lambda: Shaft("s", (0, 1), 0.01, 0.02), "inner_radius"),
     (lambda: Shaft("s", (0, 1), 0.01, speed_ratio=0), "speed_ratio"),
@@ -236,6 +251,8 @@ def test_mesh_convergence_of_preset(paper_model):
     (lambda: RotorModel((Shaft("s", (0, 0.5, 1), 0.01),), sleeves=(Sleeve("a", "s", 0, 0.04, 0.005, span=(0, 0.5)),)),
      "outer_radius"),
     (lambda: ShaftBearing("i", "a", 0, "b", 0, k=-1), r"shaft bearing 'i' k must be > 0, got -1"),
+    (lambda: RotorModel((Shaft("s", (0, 1), 0.01),), bearings=(ShaftBearing("i", "s", 0, "s", 1, k=1.0),)),
+     "two different shafts"),
     (lambda: Disc("d", "s", True, 1.0, 0.0, 0.0), r"disc 'd' node must be an integer, got True"),
     (lambda: Disc("d", "s", 0, "1.5", 0.0, 0.0), r"disc 'd' mass must be a number, got a string \('1.5'\)"),
     (lambda: Shaft("s", (0, "1"), 0.01), r"shaft 's' nodes must be a number, got a sequence holding '1'"),
@@ -261,3 +278,108 @@ def test_every_layout_option_builds(options, nodes):
             assert s.distributed and s.span[1] - s.span[0] == pytest.approx(s.length)
         else:
             assert not s.distributed and s.span[1] - s.span[0] > s.length
+
+
+def test_intershaft_bearing_couples_the_relative_motion():
+    """Two identical shafts, each simply supported on springs k_b, joined at mid-span by an inter-shaft bearing k_c;
+    a static force F on shaft a's mid-span node.  With k = 1/(L^3/(48 EI) + 1/(2 k_b)) each shaft's mid-span
+    stiffness: x_a = F (k + k_c) / (k (k + 2 k_c)), x_b = F k_c / (k (k + 2 k_c)), the second shaft dragged along
+    (same sign), whatever node index each shaft's mid-span has.  Frequencies cannot see the coupling's sign
+    (flipping every DOF of shaft b maps one sign onto the other), the deflection does.  Cubic elements are exact
+    for nodal loads: rtol 1e-9 (rounding only)."""
+    L, d, kb, kc, F = 0.8, 0.02, 5e5, 2e5, 100.0
+    mat = Material(E=2.0e11, nu=0.3, rho=7800.0)
+    # shaft b meshed twice as finely, so that its mid-span node has another index than shaft a's
+    shafts = (Shaft("a", tuple(np.linspace(0, L, 5)), d / 2, 0.0, mat),
+              Shaft("b", tuple(np.linspace(0, L, 9)), d / 2, 0.0, mat))
+    bearings = tuple(LinearBearing(f"{s}{n}", s, n, kb, kb) for s, n in (("a", 0), ("a", 4), ("b", 0), ("b", 8)))
+    r = assemble(RotorModel(shafts, bearings=(*bearings, ShaftBearing("ab", "a", 2, "b", 4, k=kc))))
+    f = np.zeros(r.n_dof)
+    f[r.dofs.dof("a", 2, "x")] = F
+    q = np.linalg.solve(r.K, f)
+    k = 1 / (L**3 / (48 * 2.0e11 * np.pi * d**4 / 64) + 1 / (2 * kb))
+    xa, xb = q[r.dofs.dof("a", 2, "x")], q[r.dofs.dof("b", 4, "x")]
+    np.testing.assert_allclose([xa, xb], [F * (k + kc) / (k * (k + 2 * kc)), F * kc / (k * (k + 2 * kc))], rtol=1e-9)
+    np.testing.assert_allclose(q[1::4], 0.0, atol=1e-12 * abs(xa))  # nothing in y
+
+
+def test_cross_coupled_bearing_drives_the_forward_whirl():
+    """Jeffcott rotor (central disc m, nearly massless shaft on end springs, mid-span stiffness k) with a bearing
+    at the disc of k_xy = q, k_yx = -q: in z = x + i y, m z'' + (k - i q) z = 0, so the forward root is
+    lambda = i sqrt((k - i q)/m) (a growing forward whirl for q > 0) and the backward one -conj of it (decaying).
+    The shaft's mass (rho = 1e-3) moves them by ~1e-8: rtol 1e-6."""
+    L, d, kb, m, q = 0.8, 0.02, 5e5, 12.0, 2e4
+    sh = Shaft("s", tuple(np.linspace(0, L, 9)), d / 2, 0.0, Material(E=2.0e11, nu=0.3, rho=1e-3))
+    model = RotorModel((sh,), (Disc("d", "s", 4, m, 0.05, 0.1),),
+                       bearings=(LinearBearing("a", "s", 0, kb, kb), LinearBearing("b", "s", 8, kb, kb),
+                                 LinearBearing("q", "s", 4, 0.0, 0.0, kxy=q, kyx=-q)))
+    k = 1 / (L**3 / (48 * 2.0e11 * np.pi * d**4 / 64) + 1 / (2 * kb))
+    lam_f = 1j * np.sqrt((k - 1j * q) / m)
+    assert lam_f.real > 0
+    res = modes(assemble(model), 0.0, n_modes=2)
+    got = dict(zip(res.whirl, res.eigenvalues))
+    np.testing.assert_allclose(got["forward"], lam_f, rtol=1e-6)
+    np.testing.assert_allclose(got["backward"], -lam_f.conjugate(), rtol=1e-6)
+
+
+def test_rigid_body_inertia(paper_model, paper_rotor):
+    """Rigid tilt of everything about z = 0 in XOZ (x = z, theta_y = 1): q^T M q = sum over bodies of
+    m z_c^2 + I_d (shaft annuli, discs, sleeves as annuli over their span); and per shaft, the gyroscopic
+    coupling of the two rigid tilts, (tilt in YOZ)^T G_s (tilt in XOZ), is that shaft's total polar inertia
+    (shaft annuli, discs, sleeves).  Closed forms of annuli: I_d = m (3 (r_o^2 + r_i^2) + l^2) / 12 about
+    the centre, I_p = m (r_o^2 + r_i^2) / 2.  Consistent elements are exact for rigid motion: rtol 1e-12."""
+    m, r = paper_model, paper_rotor
+
+    def annulus(rho, ro, ri, z0, z1):
+        mass = rho * np.pi * (ro**2 - ri**2) * (z1 - z0)
+        zc = (z0 + z1) / 2
+        return mass * zc**2 + mass * (3 * (ro**2 + ri**2) + (z1 - z0) ** 2) / 12, mass * (ro**2 + ri**2) / 2
+
+    tilt, Ip = 0.0, {s.name: 0.0 for s in m.shafts}
+    for s in m.shafts:
+        for e in range(s.n_elements):
+            t, p = annulus(s.material.rho, s.outer_radius[e], s.inner_radius[e], s.nodes[e], s.nodes[e + 1])
+            tilt, Ip[s.name] = tilt + t, Ip[s.name] + p
+    for dsc in m.discs:
+        tilt += dsc.mass * m.shaft(dsc.shaft).nodes[dsc.node] ** 2 + dsc.Id
+        Ip[dsc.shaft] += dsc.Ip
+    for sl in m.sleeves:
+        assert sl.distributed
+        sh = m.shaft(sl.shaft)
+        t, p = annulus(sl.material.rho, sl.outer_radius, sh.outer_radius[m.sleeve_elements(sl)[0]], *sl.span)
+        tilt, Ip[sl.shaft] = tilt + t, Ip[sl.shaft] + p
+    qx, qy = np.zeros(r.n_dof), np.zeros(r.n_dof)
+    qx[0::4], qx[3::4] = r.node_z, 1.0     # x = z, theta_y = dx/dz = 1
+    qy[1::4], qy[2::4] = r.node_z, -1.0    # y = z, theta_x = -dy/dz = -1
+    assert qx @ r.M @ qx == pytest.approx(tilt, rel=1e-12)
+    assert qy @ r.M @ qy == pytest.approx(tilt, rel=1e-12)
+    for s, G in zip(m.shafts, r.G):
+        assert qy @ G @ qx == pytest.approx(-Ip[s.name], rel=1e-12)
+
+
+def test_subdivision_is_exact_for_static_nodal_loads():
+    """Euler-Bernoulli cubic elements give the exact static deflection under nodal loads, so splitting every
+    element of a stepped two-shaft rotor (bearings to ground and between the shafts at different node indices)
+    must leave the deflection at the original nodes unchanged (rtol 1e-9, rounding only): a check that
+    ``subdivided`` keeps each element's section and remaps every component's node."""
+    mat = Material(E=2.0e11, nu=0.3, rho=7800.0)
+    shafts = (Shaft("a", (0.0, 0.2, 0.5, 0.8), (0.012, 0.02, 0.015), 0.005, mat),
+              Shaft("b", (0.1, 0.3, 0.7), (0.03, 0.025), 0.02, mat))
+    bearings = (LinearBearing("a0", "a", 0, 1e6, 2e6), LinearBearing("a3", "a", 3, 3e6, 1e6),
+                LinearBearing("b2", "b", 2, 5e5, 5e5), ShaftBearing("ab", "a", 2, "b", 1, k=4e5))
+    model = RotorModel(shafts, bearings=bearings)
+    f_at = {("a", 1, "x"): 100.0, ("b", 0, "y"): -50.0, ("b", 2, "theta_x"): 3.0}
+
+    def deflection(mdl, n):
+        r = assemble(mdl)
+        f = np.zeros(r.n_dof)
+        for (s, node, c), val in f_at.items():
+            f[r.dofs.dof(s, n * node, c)] = val
+        q = np.linalg.solve(r.K, f)
+        return np.array([q[r.dofs.dof(s.name, n * i, c)] for s in shafts for i in range(len(s.nodes))
+                         for c in range(4)])
+
+    coarse = deflection(model, 1)
+    for n in (2, 3):
+        np.testing.assert_allclose(deflection(model.subdivided(n), n), coarse, rtol=1e-9,
+                                   atol=1e-12 * np.abs(coarse).max())
