@@ -173,6 +173,19 @@ def test_static_enrichment_options(paper_rotor, ub):
     assert rich.radius.max() == pytest.approx(ss.amplitude, rel=0.005)
 
 
+def test_static_basis_is_mass_normalised_with_diagonal_stiffness(paper_rotor):
+    """reduce's promise for an enriched basis (the Rayleigh-Ritz solve after the static vectors): X^T M X = I and
+    X^T K X = diag(frequencies^2), column by column, so that ``frequencies[i]`` is the Ritz value of ``basis[:, i]``
+    (without the solve the static columns are M-orthonormal but couple through K).  Within 1e-9: rounding of
+    eigh on a matrix with eigenvalues from 1e3 to 1e10 (rad/s)^2."""
+    red = reduce(paper_rotor, max_frequency=0.0, n_modes=12, static=("sleeves", "bearings"), static_discs=("disc1",))
+    X, w2 = red.basis, red.frequencies**2
+    assert X.shape[1] > 12 and np.all(np.diff(w2) >= 0)
+    np.testing.assert_allclose(X.T @ paper_rotor.M @ X, np.eye(X.shape[1]), rtol=0, atol=1e-9)
+    scale = np.sqrt(np.outer(w2, w2))  # a relative measure for both the diagonal and the coupling terms
+    np.testing.assert_allclose((X.T @ paper_rotor.K @ X) / scale, np.eye(X.shape[1]), rtol=0, atol=1e-9)
+
+
 def test_steady_state_matches_long_transient(paper_rotor, ub):
     """From rest at constant speed, long enough for the slowest excited free mode to decay by e^-6 (21 s at
     300 rad/s, 66 s at 580); at 900 rad/s that would be 213 s (730,000 steps, 13 s of the suite), so there the
@@ -293,6 +306,7 @@ def test_paper_forcing_resonates_at_half_speed():
 @pytest.mark.parametrize("kw,needle", [
     (dict(alpha=-1.0), "alpha"), (dict(speed_end=-5.0), "speed_end"), (dict(forcing="sin"), "forcing"),
     (dict(dt=1.0), "dt"), (dict(factors=[1.0, 1.0]), "factors"), (dict(initial="hot"), "initial"),
+    (dict(speed_start=-1.0), "speed_start must be >= 0"), (dict(factors=[1.0, 0.0, 1.0]), "factors must be > 0"),
 ])
 def test_runup_bad_input(paper_rotor, ub, kw, needle):
     with pytest.raises(ParameterError, match=needle):

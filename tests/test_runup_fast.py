@@ -57,6 +57,8 @@ def test_steps_follow_the_phase(preset):
         steps = np.diff(t[band["k0"]:band["k0"] + band["n"] + 1])
         np.testing.assert_allclose(steps, band["h"], rtol=1e-9)  # each band's matrices are for its step
         assert t[band["k0"]] == pytest.approx(edges[b], abs=1e-12)
+        # The gyroscopic term is linearised at the band's middle speed (the explicit remainder at most half its width).
+        assert band["w"] == pytest.approx(250.0 * (edges[b] + edges[b + 1]), rel=1e-12)
         # The step gives the band's top excitation at least the requested steps per period.
         w_top = 500.0 * edges[b + 1] * ratio
         assert band["h"] <= 2 * np.pi / (ETD_BANDS_STEPS_PER_PERIOD * w_top) * (1 + 1e-9)
@@ -87,9 +89,48 @@ def test_single_precision_agrees_with_double(preset):
               method="etd-bands")
     a = runup(red.rotor, ub, **kw)
     b = runup(red.rotor, ub, precision="single", **kw)
-    assert b.x.dtype == np.float64 and np.array_equal(a.t, b.t)
+    assert b.x.dtype == b.y.dtype == b.state.dtype == np.float64 and np.array_equal(a.t, b.t)
     assert np.abs(b.radius - a.radius).max() < 2e-5 * a.radius.max()
     np.testing.assert_allclose(b.peak_amplitude, a.peak_amplitude, rtol=2e-5)
+
+
+def test_a_batch_far_from_one_runs_on_the_middle_of_its_box(paper_rotor, ub):
+    """A batch of soft sleeves (factors 0.5-0.65, a box not around 1): the march's linear part is at the box's middle
+    f_m and the explicit sleeve term (f - f_m) K; a lone sample runs on its own stiffness exactly, with no explicit
+    sleeve term at all.  The same model two ways: each sample of the batch equals its lone run within 2e-4 of the
+    peak along the trace (the step error of a +/-10 % explicit term: 2e-5 measured, so 10x margin); a factor
+    deviation taken wrongly (f / f_m - 1 scaled by f_m twice, say) moves the sleeves' stiffness by 2-5 % here and the
+    trace by 1 % of its peak."""
+    f = np.array([[0.5, 0.55, 0.6], [0.6, 0.65, 0.5]])
+    kw = dict(speed_start=300.0, speed_end=600.0, alpha=500.0)  # through the soft rotor's peak near 382 rad/s
+    batch = runup(paper_rotor, ub, factors=f, **kw)
+    for i in range(2):
+        one = runup(paper_rotor, ub, factors=f[i], **kw)
+        assert 350 < one.peak_speed < 420  # the peak is inside the run
+        np.testing.assert_array_equal(batch.t, one.t)
+        assert np.abs(batch.radius[i] - one.radius).max() < 2e-4 * one.peak_amplitude
+
+
+def test_dense_output_of_a_gyroscopic_rotor_on_a_truncated_basis():
+    """The dense output interpolates with the output disc's acceleration, which holds the linear part's gyroscopic
+    term w_b G: on a truncated basis (4 modes of an overhung disc with Ip = 0.06 kg m^2, the forward critical near
+    430 rad/s) that term reaches the disc's translation.  The banded trace against the uniform march (gyroscopic
+    term wholly explicit, no interpolation) at 48 steps per period on the same basis: within 3e-4 of the peak, the
+    banded march's step error at 10 steps per period being 1.2e-4 (with w_b G of the wrong sign: 9.5e-4)."""
+    from msds.fe import assemble
+    from msds.parameters import Disc, LinearBearing, RotorModel, Shaft
+    from msds.solvers.harmonic import Unbalance
+
+    sh = Shaft("s", tuple(np.linspace(0, 0.5, 5)), 0.01, 0.0)
+    r = assemble(RotorModel((sh,), (Disc("d", "s", 4, 4.0, 0.03, 0.06),),
+                            bearings=(LinearBearing("a", "s", 0, 2e6, 2e6, 200.0, 200.0),
+                                      LinearBearing("b", "s", 3, 2e6, 2e6, 200.0, 200.0))))
+    kw = dict(speed_start=0.0, speed_end=500.0, alpha=1000.0, disc="d", reduced=reduce(r, max_frequency=0, n_modes=4))
+    u = [Unbalance("d", 4.0, 1e-4)]
+    fast = runup(r, u, method="etd-bands", **kw)
+    fine = runup(r, u, method="etd", steps_per_period=48, **kw)
+    assert 400 < fast.peak_speed < 460  # through the forward critical
+    assert np.abs(fast.radius - _on(fine, fast.t)[0]).max() < 3e-4 * fast.peak_amplitude
 
 
 def test_order_four(paper_rotor, ub):
