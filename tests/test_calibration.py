@@ -88,6 +88,123 @@ def test_the_record_agrees_with_the_register():
     assert rec["settings"]["seed"] == 2 and rec["candidates"]
 
 
+# ---- the calibration's logic on toy problems (no rotor: the targets are known functions of the coordinates)
+
+
+def _toy_targets(peak=lambda u: TARGET_PEAK * (1 + 0.1 * (u["amb_kp"] - 0.5)),
+                 lam=lambda u: TARGET_LAMBDA * (1 + 0.5 * (u["amb_kd"] - 0.5))):
+    """evaluate / runup_peak of a toy whose peak speed depends on amb_kp's unit coordinate only and lambda on amb_kd's:
+    both targets are met exactly at 0.5, and the peak within 1 % exactly when |u_kp - 0.5| <= 0.1."""
+    def coords(p):
+        return dict(zip(CALIBRATED, to_unit(p)))
+
+    def evaluate(p, *, n_modes=None):
+        u = coords(p)
+        s, la = peak(u), lam(u)
+        return {"peak_speed": s, "peak_amplitude": 1e-5, "lambda_peak": la,
+                "objective": ((s / TARGET_PEAK - 1) / 0.01) ** 2 + ((la / TARGET_LAMBDA - 1) / 0.1) ** 2}
+
+    return evaluate, lambda p, *, n_modes=None: (evaluate(p)["peak_speed"], 1e-5)
+
+
+def _toy_screen(points):
+    def screen(n, seed, **kw):
+        out = []
+        for kp, kd in points:
+            u = np.full(len(CALIBRATED), 0.5)
+            u[CALIBRATED.index("amb_kp")], u[CALIBRATED.index("amb_kd")] = kp, kd
+            out.append({"u": u.tolist(), "values": from_unit(u), "steady_speed": TARGET_PEAK,
+                        "steady_amplitude": 1e-5, "kept": True})
+        return out
+
+    return screen
+
+
+def test_calibrate_refines_a_toy_onto_both_targets(monkeypatch):
+    """Screened points 3 % off the peak target (u_kp = 0.2, 0.8: within the 5 % run-up window, 17 rad/s of the
+    30 rad/s ranking one); the refinement of (kp, kd) must reach u_kp within 0.1 of 0.5 (the 1 % band), report the
+    targets of the values it returns, and leave every other parameter at the best screened point's."""
+    import msds.calibration as cal
+
+    evaluate, runup_peak = _toy_targets()
+    monkeypatch.setattr(cal, "evaluate", evaluate)
+    monkeypatch.setattr(cal, "runup_peak", runup_peak)
+    monkeypatch.setattr(cal, "screen", _toy_screen([(0.2, 0.3), (0.8, 0.7)]))
+    res = cal.calibrate(n_screen=2, refine=("amb_kp", "amb_kd"), max_refine=80)
+    u = dict(zip(CALIBRATED, to_unit(res.values)))
+    assert res.success and abs(u["amb_kp"] - 0.5) <= 0.1
+    again = evaluate(res.values)
+    assert (res.peak_speed, res.lambda_peak) == pytest.approx((again["peak_speed"], again["lambda_peak"]), rel=1e-9)
+    for k in CALIBRATED:
+        if k not in ("amb_kp", "amb_kd"):
+            assert u[k] == pytest.approx(0.5, abs=1e-9), k  # both screened points have 0.5 there
+    assert len(res.candidates) == 2
+
+
+def test_calibrate_refines_from_the_best_screened_point(monkeypatch):
+    """The refinement starts at the best ranked point (u_kp = 0.5, u_kd = 0.1: the peak met, lambda 20 % low, J = 4)
+    and can only improve on it: with just the initial simplex (3 evaluations) the result's J is at most 4.  The
+    point with the two coordinates swapped has J = 16 (peak 4 % off) and its simplex no better."""
+    import msds.calibration as cal
+
+    evaluate, runup_peak = _toy_targets()
+    monkeypatch.setattr(cal, "evaluate", evaluate)
+    monkeypatch.setattr(cal, "runup_peak", runup_peak)
+    monkeypatch.setattr(cal, "screen", _toy_screen([(0.8, 0.5), (0.5, 0.1)]))
+    res = cal.calibrate(n_screen=2, refine=("amb_kp", "amb_kd"), max_refine=3)
+    assert evaluate(res.values)["objective"] <= 4.0 + 1e-9
+
+def test_calibrate_reports_failure_when_a_target_is_out_of_reach(monkeypatch):
+    """The same toy with lambda 50 % above its target everywhere: the peak is met, success must still be false."""
+    import msds.calibration as cal
+
+    evaluate, runup_peak = _toy_targets(lam=lambda u: 1.5 * TARGET_LAMBDA)
+    monkeypatch.setattr(cal, "evaluate", evaluate)
+    monkeypatch.setattr(cal, "runup_peak", runup_peak)
+    monkeypatch.setattr(cal, "screen", _toy_screen([(0.45, 0.5)]))
+    res = cal.calibrate(n_screen=1, refine=("amb_kp",), max_refine=20)
+    assert abs(res.peak_speed / TARGET_PEAK - 1) <= 0.01 and not res.success
+
+
+@pytest.mark.parametrize("peak, lam, ok", [(1.0, 1.0, True), (1.009, 1.09, True), (1.02, 1.0, False),
+                                           (1.0, 1.15, False), (0.97, 0.8, False)])
+def test_check_needs_both_targets_within_their_tolerances(monkeypatch, peak, lam, ok):
+    """check()'s verdict from given targets (relative to 580 rad/s and 5 %; tolerances 1 % and 10 %)."""
+    import msds.calibration as cal
+
+    monkeypatch.setattr(cal, "evaluate", lambda p, *, n_modes=None: {"peak_speed": peak * TARGET_PEAK,
+                                                                      "lambda_peak": lam * TARGET_LAMBDA})
+    assert check({})["success"] is ok
+
+
+def test_objective_is_the_documented_sum_of_squares():
+    """J = (dw / (w* tol_w))^2 + (dl / (l* tol_l))^2 with tol_w = 1 %, tol_l = 10 %: one tolerance off is J = 1."""
+    from msds.calibration import _objective
+
+    assert _objective(TARGET_PEAK, TARGET_LAMBDA) == 0.0
+    assert _objective(1.01 * TARGET_PEAK, TARGET_LAMBDA) == pytest.approx(1.0, rel=1e-9)
+    assert _objective(TARGET_PEAK, 0.9 * TARGET_LAMBDA) == pytest.approx(1.0, rel=1e-9)
+    assert _objective(0.98 * TARGET_PEAK, 1.1 * TARGET_LAMBDA) == pytest.approx(5.0, rel=1e-9)
+
+
+def test_steady_screen_reads_disc_1(monkeypatch):
+    """steady_peak measures disc 1: on a toy whose disc 1 sits on a shaft of its own, not coupled to the unbalanced
+    discs 2 and 3, that response is exactly zero (block-diagonal system), and no resonance is found."""
+    import msds.calibration as cal
+    from msds.fe import assemble
+    from msds.parameters import Disc, LinearBearing, RotorModel, Shaft
+
+    nodes = tuple(np.linspace(0.0, 0.6, 4))
+    model = RotorModel((Shaft("a", nodes, 0.01), Shaft("b", nodes, 0.01)),
+                       (Disc("disc1", "a", 1, 2.0, 0.01, 0.02), Disc("disc2", "b", 1, 2.0, 0.01, 0.02),
+                        Disc("disc3", "b", 2, 2.0, 0.01, 0.02)),
+                       bearings=tuple(LinearBearing(f"{s}{n}", s, n, 1e6, 1e6, 20.0, 20.0)
+                                      for s in "ab" for n in (0, 3)))
+    monkeypatch.setattr(cal, "_rotor", lambda p: assemble(model))
+    speed, size, maxima = cal.steady_peak({})
+    assert size == 0.0 and maxima == []
+
+
 # ---- the mode behind a peak
 
 
@@ -203,16 +320,42 @@ def test_sensitivity_ranks_a_planted_dependence():
     del base
 
 
+def test_study_keeps_the_models_inside_the_peak_window(monkeypatch):
+    """study keeps, in input order, the models whose peak lies within peak_window (relative) of 580 rad/s: with a toy
+    evaluate_model, peaks of 0 %, +1.7 %, -3.4 % and +2.9 % off at a 3 % window keep the first, second and fourth."""
+    import msds.identifiability as ident
+
+    monkeypatch.setattr(ident, "evaluate_model", lambda values, *, n_modes=None: {"peak_speed": values["w"],
+                                                                                 "lambda_90": 0.05})
+    rows = ident.study([{"values": {"w": w}} for w in (580.0, 590.0, 560.0, 597.0)], peak_window=0.03)
+    assert [r["values"]["w"] for r in rows] == [580.0, 590.0, 597.0]
+    assert rows[0] == {"values": {"w": 580.0}, "peak_speed": 580.0, "lambda_90": 0.05}
+
+
 def test_stored_identifiability_table_is_this_code_s():
     """A regression check of the stored table (book/data/identifiability.json, from `python -m msds
     identifiability`): one of its rows recomputed now gives the same numbers."""
     from pathlib import Path
 
-    from msds.identifiability import evaluate_model
+    from msds.identifiability import QUANTITIES, evaluate_model
 
     table = json.loads((Path(__file__).resolve().parent.parent / "book" / "data" / "identifiability.json").read_text())
     assert len(table["rows"]) >= 3
     row = table["rows"][0]
     again = evaluate_model(row["values"])
-    for q in ("peak_speed", "lambda_90", "fig8a", "fig9b", "mode_frequency"):
+    for q in QUANTITIES:  # every one: each Fig. 8-9 case has its own discs, eccentricity and speed ratio
         assert again[q] == pytest.approx(row[q], rel=1e-6), q
+
+
+# ---- the reproduction table
+
+
+def test_lambda_verdict_uses_the_stated_tolerance():
+    """A predicted lambda agrees with the paper's within LAMBDA_TOLERANCE (25 %): 0.05 against 0.043 is +16 %,
+    0.06 is +40 %, 0.03 is -30 %."""
+    from msds.reproduce import LAMBDA_TOLERANCE, _lambda_verdict
+
+    assert LAMBDA_TOLERANCE == 0.25
+    assert _lambda_verdict(0.05, 0.043).startswith("agrees (+16%")
+    assert _lambda_verdict(0.06, 0.043).startswith("differs (+40%")
+    assert _lambda_verdict(0.03, 0.043).startswith("differs (-30%")
