@@ -71,6 +71,10 @@ PROBES = [
     ("steady --speed 200 --samples {d}/paper.toml", "--samples {d}/paper.toml: line 1 is not comma-separated numbers"),
     ("steady --speed 200 --stiffness-factor 1e300", "--stiffness-factor must be in (0.0, 1000000.0]"),
     ("steady --speed 200 --delta 1", "--delta (m) must be in (0.0, 0.01], got 1.0"),
+    ("steady --speed 200 --delta 1e-5,2e-5,1", "--delta (m) must be in (0.0, 0.01], got 1.0 (first offending element of "
+                                              "an array of shape (3,))"),
+    ("runup --revolutions inf", "--revolutions must be finite, got inf"),
+    ("runup --speed-start 500 --speed-end 500", "--speed-end must be > --speed-start=500.0, got 500.0"),
     ("runup --alpha 1e300", "--alpha (rad/s^2) must be in (0.0, 1000000.0], got 1e+300"),
     ("runup --speed-end 1e300", "--speed-end (rad/s) must be in [0.0, 100000.0], got 1e+300"),
     ("runup --alpha 1e-3", "runup: 1.5e+06 s of run-up in steps of at most 0.000698 s needs at least 2,148,591,732 time "

@@ -92,3 +92,16 @@ def test_interval_inclusion_is_wider_than_the_scan():
 ])
 def test_interval_bad_input(args, needle):
     assert_usage_error(run("interval", *args), needle)
+
+
+def test_interval_speed_ratio_reaches_the_problem():
+    """--speed-ratio 1.4 is the outer rotor's ratio of the study: the API's numbers at 1.4, not the default 1.2's."""
+    from msds.uncertainty import RotorProblem, interval_analysis
+
+    d = json.loads(run("interval", "steady", "--uncertainty", "0.2", "--variables", "shared", "--speed-ratio", "1.4",
+                       "--json").stdout)
+    ref = interval_analysis(RotorProblem(response="steady", degree=0.2, variables="shared", speed_ratio=1.4), 1)
+    default = interval_analysis(RotorProblem(response="steady", degree=0.2, variables="shared"), 1)
+    assert d["nominal"] == pytest.approx(float(ref.nominal), rel=1e-12)
+    assert d["lambda"] == pytest.approx(ref.lambda_peak, rel=1e-12)
+    assert float(default.nominal) != pytest.approx(float(ref.nominal), rel=1e-3)

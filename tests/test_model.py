@@ -257,6 +257,9 @@ def test_mesh_convergence_of_preset(paper_model):
     (lambda: Disc("d", "s", 0, "1.5", 0.0, 0.0), r"disc 'd' mass must be a number, got a string \('1.5'\)"),
     (lambda: Shaft("s", (0, "1"), 0.01), r"shaft 's' nodes must be a number, got a sequence holding '1'"),
     (lambda: Sleeve("a", "s", 0, 0.04, 0.03, span=(0, 0.5, 1)), r"sleeve 'a' span must be two axial positions"),
+    (lambda: Disc("d", "s", 0, True, 0.0, 0.0), r"disc 'd' mass must be a number, got a boolean \(True\)"),
+    (lambda: Disc("d", "s", 0, math.inf, 0.0, 0.0), r"disc 'd' mass must be finite, got inf"),
+    (lambda: Disc("d", "s", -1, 1.0, 0.0, 0.0), r"disc 'd' node must be an integer in \[0, inf\], got -1"),
 ])
 def test_bad_models_are_named(build, needle):
     with pytest.raises(ParameterError, match=needle):

@@ -1,6 +1,7 @@
 """Model files and the model / modes commands."""
 
 import json
+import math
 
 import numpy as np
 import pytest
@@ -10,6 +11,7 @@ from cli_helpers import assert_usage_error, run
 from msds._validate import ParameterError
 from msds.fe import assemble
 from msds.model_file import dump_model, load_model, loads_model
+from msds.parameters import LinearBearing, MagneticBearing, ShaftBearing
 
 
 def test_model_file_round_trip(paper_model, tmp_path):
@@ -48,6 +50,8 @@ SHAFT = "[[shaft]]\nname='s'\nnodes=[0,1]\nouter_radius=0.01\nmaterial={E=2e11,n
     (SHAFT + "[[sleeve]]\nname='a'\nshaft='s'\nnode=0\nlength=0.04\nouter_radius=0.03\ninterference=1e-5\n"
      "span=[0, 0.5, 1]\nmaterial={E=2e11,nu=0.3,rho=7800}", "m.toml: sleeve[0].span: must hold 2 numbers, got 3"),
     (SHAFT + "[[disc]]\nname='d'\nshaft='s'\nnode=1\nmass=-1\nId=0\nIp=0", "m.toml: disc[0]: disc 'd' mass must be > 0"),
+    (SHAFT + "[[disc]]\nname='d'\nshaft='s'\nnode=2\nmass=1\nId=0\nIp=0", "m.toml: disc[0].node: node 2 is outside shaft 's' (valid 0..1)"),
+    (SHAFT + "[[disc]]\nname='d'\nshaft='s'\nnode=1\nmass=nan\nId=0\nIp=0", "m.toml: disc[0].mass: must be finite, got nan"),
     ("x = " + "[" * 3000 + "]" * 3000 + "\n" + SHAFT, "m.toml: nested too deeply"),
     ("a.b.c.d.e.f.g = 1\n" + SHAFT, "m.toml: nested deeper than 6 levels"),
 ])
@@ -190,3 +194,70 @@ def test_malformed_and_out_of_range_model_files(tmp_path):
     assert_usage_error(run("model", "--model", str(bad)), f"{bad}: disc[0].node: node 3 is outside shaft 's'")
     bad.write_text("this is = = not toml")
     assert_usage_error(run("model", "--model", str(bad)), f"{bad}: not valid TOML")
+
+
+def test_geometry_disc_from_a_file_is_the_annulus():
+    """A disc given by density, thickness and radii in the file: m = rho pi (ro^2 - ri^2) t, Ip = m (ro^2 + ri^2) / 2,
+    Id = m (3 (ro^2 + ri^2) + t^2) / 12 (a uniform annulus), with every length in metres as the file states."""
+    rho, t, ro, ri = 7800.0, 0.03, 0.1, 0.02
+    (d,) = loads_model(SHAFT + f"[[disc]]\nname='d'\nshaft='s'\nnode=1\ndensity={rho}\nthickness={t}\n"
+                               f"outer_radius={ro}\ninner_radius={ri}\n").discs
+    m = rho * math.pi * (ro**2 - ri**2) * t
+    assert d.mass == pytest.approx(m, rel=1e-12)
+    assert d.Ip == pytest.approx(m / 2 * (ro**2 + ri**2), rel=1e-12)
+    assert d.Id == pytest.approx(m / 12 * (3 * (ro**2 + ri**2) + t**2), rel=1e-12)
+
+
+TWO = SHAFT + SHAFT.replace("name='s'", "name='t'")
+
+
+@pytest.mark.parametrize("table,built", [
+    ("kind='linear'\nname='b'\nshaft='s'\nnode=0\nkxx=1e6\nkyy=2e6\ncxx=10\ncyy=20\nkxy=3e5\nkyx=-4e5\ncxy=5\ncyx=-6",
+     LinearBearing("b", "s", 0, kxx=1e6, kyy=2e6, cxx=10.0, cyy=20.0, kxy=3e5, kyx=-4e5, cxy=5.0, cyx=-6.0)),
+    ("kind='amb'\nname='b'\nshaft='s'\nnode=1\nk_eq=1.6e6\nc_eq=1.7e3", MagneticBearing("b", "s", 1, 1.6e6, 1.7e3)),
+    ("kind='amb'\nname='b'\nshaft='s'\nnode=1\nair_gap=4e-4\npole_area=4e-4\nturns=300\nbias_current=2.5\n"
+     "sensor_gain=1.7e4\namplifier_gain=0.7\nkp=2.0\nkd=6e-4\npole_half_angle=0.3",
+     MagneticBearing.from_physics("b", "s", 1, air_gap=4e-4, pole_area=4e-4, turns=300.0, bias_current=2.5,
+                                  sensor_gain=1.7e4, amplifier_gain=0.7, kp=2.0, kd=6e-4, pole_half_angle=0.3)),
+    ("kind='intershaft'\nname='b'\nshaft_a='s'\nnode_a=1\nshaft_b='t'\nnode_b=0\nk=5e7\nc=200",
+     ShaftBearing("b", "s", 1, "t", 0, 5e7, 200.0)),
+])
+def test_every_bearing_value_in_a_file_is_read(table, built):
+    """Each bearing kind with every optional value away from its default equals the one built in Python."""
+    (b,) = loads_model(TWO + "[[bearing]]\n" + table + "\n").bearings
+    assert b == built
+
+
+def test_model_json_of_a_file_is_in_si_units(tmp_path):
+    """``model --json`` of a file: each element's E, density and EI = E pi (ro^4 - ri^4) / 4 (a tube), and an
+    anisotropic, cross-coupled bearing's eight coefficients, exactly as the file gives them."""
+    p = tmp_path / "m.toml"
+    p.write_text(SHAFT.replace("outer_radius=0.01", "outer_radius=0.01\ninner_radius=0.004")
+                 + "[[bearing]]\nkind='linear'\nname='b'\nshaft='s'\nnode=1\nkxx=1e6\nkyy=2e6\ncxx=10\ncyy=20\n"
+                 "kxy=3e5\nkyx=-4e5\ncxy=5\ncyx=-6\n")
+    d = json.loads(run("model", "--model", p, "--json").stdout)
+    (e,) = d["elements"]
+    assert (e["E"], e["density"], e["outer_radius"], e["inner_radius"]) == (2e11, 7800.0, 0.01, 0.004)
+    assert e["EI"] == pytest.approx(2e11 * math.pi / 4 * (0.01**4 - 0.004**4), rel=1e-12)
+    (b,) = d["bearings"]
+    assert {k: b[k] for k in ("kxx", "kyy", "cxx", "cyy", "kxy", "kyx", "cxy", "cyx")} == dict(
+        kxx=1e6, kyy=2e6, cxx=10.0, cyy=20.0, kxy=3e5, kyx=-4e5, cxy=5.0, cyx=-6.0)
+    assert b["nodes"] == [1]
+
+
+def test_model_json_disc_nodes_are_global(paper_model):
+    """A disc's "node" indexes the JSON's own node list (global), on the disc's shaft and at its node there: the
+    outer shaft's discs are not at the inner shaft's node of the same local number."""
+    d = json.loads(run("model", "--json").stdout)
+    for disc, x in zip(d["discs"], paper_model.discs, strict=True):
+        node = d["nodes"][disc["node"]]
+        assert (node["shaft"], node["shaft_node"]) == (x.shaft, x.node), disc["name"]
+    assert {x.shaft for x in paper_model.discs} == {"inner", "outer"}
+
+
+def test_speed_ratio_sets_the_shaft_named():
+    """--shaft picks the shaft --speed-ratio sets, even the one the default would not (the inner shaft)."""
+    d = json.loads(run("model", "--speed-ratio", "1.5", "--shaft", "inner", "--json").stdout)
+    assert d["speed_ratios"] == {"inner": 1.5, "outer": 1.2}
+    assert json.loads(run("model", "--speed-ratio", "1.5", "--json").stdout)["speed_ratios"] == {"inner": 1.0,
+                                                                                               "outer": 1.5}

@@ -129,3 +129,13 @@ def test_non_finite_results_are_refused_not_written(monkeypatch, capsys):
     assert main(["modes", "--speeds", "0:100:3", "--json"]) == 2
     out, err = capsys.readouterr()
     assert out == "" and len(err.strip().splitlines()) == 1 and "non-finite natural frequencies" in err
+
+
+def test_bending_threshold_reaches_the_classification():
+    """A mode is "bending" exactly when its shaft strain-energy share exceeds --bending-threshold (else "rigid"):
+    at 0.8 the preset has modes of share between 0.5 and 0.8 that the default threshold calls bending."""
+    d = strict_json(run("modes", "--speeds", "580:580:1", "--bending-threshold", "0.8", "--json").stdout)
+    (row,) = d["speeds"]
+    shares = row["shaft_energy_fraction"]
+    assert any(0.5 < s <= 0.8 for s in shares)  # the threshold matters for this rotor
+    assert row["mode_type"] == ["bending" if s > 0.8 else "rigid" for s in shares]

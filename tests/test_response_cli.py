@@ -105,3 +105,26 @@ def test_air_gap_warnings():
     assert small["warnings"] == [] and small["amplitude"] < gap
     r = json.loads(run("runup", "--speed-end", "300", "--json").stdout)
     assert r["warnings"] == []
+
+
+def test_steady_disc_and_points_per_rev_reach_the_solver(preset_rotor):
+    """--disc disc3 is disc 3's orbit (not the default disc 1's), sampled --points-per-rev times per revolution over
+    the common period of the 1x and 1.2x lines (5 revolutions): 16 * 5 + 1 points."""
+    from msds.solvers.harmonic import steady_state, unbalance_set
+
+    d = json.loads(run("steady", "--speed", "580", "--disc", "disc3", "--points-per-rev", "16", "--json").stdout)
+    ub = unbalance_set(preset_rotor, ("disc2", "disc3"), 2e-5)
+    ss = steady_state(preset_rotor, 580.0, ub, disc="disc3")
+    assert d["disc"] == "disc3" and d["amplitude"] == pytest.approx(float(ss.amplitude), rel=1e-12)
+    assert float(steady_state(preset_rotor, 580.0, ub).amplitude) != pytest.approx(d["amplitude"], rel=1e-3)
+    assert d["revolutions"] == 5 and len(d["orbit"]["t"]) == len(d["orbit"]["x"]) == 16 * 5 + 1
+    assert d["orbit"]["t"][-1] == pytest.approx(5 * 2 * np.pi / 580.0, rel=1e-12)
+
+
+def test_runup_starts_at_speed_start():
+    """--speed-start 300 to 700 rad/s at 500 rad/s^2: the trace starts at 300 rad/s and lasts 400 / 500 = 0.8 s."""
+    d = json.loads(run("runup", "--speed-start", "300", "--speed-end", "700", "--trace", "--json").stdout)
+    tr = d["trace"]
+    assert tr["speed"][0] == pytest.approx(300.0) and tr["speed"][-1] == pytest.approx(700.0)
+    assert tr["t"][-1] == pytest.approx(0.8, rel=1e-9)
+    assert min(d["speed"]) >= 300.0
