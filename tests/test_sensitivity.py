@@ -201,3 +201,66 @@ def test_truncated_normal_quadrature_is_converged_by_default():
     a, b = sobol_indices(s, "truncnorm"), sobol_indices(s, "truncnorm", quad_points=128)
     np.testing.assert_allclose(a.first_order, b.first_order, atol=1e-12)
     np.testing.assert_allclose(a.total, b.total, atol=1e-12)
+
+
+def test_aggregated_indices_of_a_vector_output_by_both_methods():
+    """f = (x1 + x2, x1 x3), uniform: variances 2/3 (1/3 from each of x1, x2) and 1/9 (all of it the x1-x3
+    interaction), summed 7/9, so the aggregated S = (3/7, 3/7, 0) and S_T = (4/7, 3/7, 1/7).  Exact from the
+    surrogate (1e-12); from 4096 x 5 samples within 0.01 (the estimators' error at this n, as for the scalar
+    polynomial above)."""
+    def f(x):
+        x = np.atleast_2d(x)
+        return np.stack([x[:, 0] + x[:, 1], x[:, 0] * x[:, 2]], axis=1)
+
+    S, T = np.array([3, 3, 0]) / 7, np.array([4, 3, 1]) / 7
+    s = sobol_indices(surrogate_of(f, 3, 2))
+    np.testing.assert_allclose(s.aggregated_first_order, S, atol=1e-12)
+    np.testing.assert_allclose(s.aggregated_total, T, atol=1e-12)
+    j = jansen_indices(f, 3, 4096, seed=1)
+    np.testing.assert_allclose(j.aggregated_first_order, S, atol=0.01)
+    np.testing.assert_allclose(j.aggregated_total, T, atol=0.01)
+    d = j.to_dict()
+    assert d["total"] == pytest.approx(T.tolist(), abs=0.01)
+
+
+def test_interactions_in_the_plain_data_are_the_shares_of_two_or_more_variables():
+    """poly = x1 + x2^2 + x1 x3: its one interaction is x1-x3, D_13 / D = (1/9) / (1/3 + 4/45 + 1/9); the
+    first-order shares are not interactions (they are ``first_order``)."""
+    d = sobol_indices(surrogate_of(poly, 3, 4)).to_dict()
+    assert set(d["interactions"]) == {"x1+x2", "x1+x3", "x2+x3", "x1+x2+x3"}
+    expected = {"x1+x2": 0.0, "x1+x3": (1 / 9) / (1 / 3 + 4 / 45 + 1 / 9), "x2+x3": 0.0, "x1+x2+x3": 0.0}
+    for k, val in expected.items():
+        assert d["interactions"][k] == pytest.approx(val, abs=1e-12), k
+
+
+def test_distribution_of_the_peak_of_a_vector_response():
+    """The peak of (1 + 0.1 x1, 1 + 0.1 x2) is 1 + 0.1 max(x1, x2); for independent uniforms
+    P(max <= t) = ((t + 1)/2)^2, so the q-quantile of the change is 0.1 (2 sqrt(q) - 1).  2e5 samples: the
+    quantiles within 1e-3 (their sampling error is about 3e-4 here)."""
+    f = lambda x: 1.0 + 0.1 * x[:, :2]  # noqa: E731
+    q = np.array([0.05, 0.5, 0.95])
+    d = response_distribution(surrogate_of(f, 2, 1), n=200000, seed=3, quantiles=q)
+    np.testing.assert_allclose(d.quantiles_change, 0.1 * (2 * np.sqrt(q) - 1), atol=1e-3)
+
+
+def test_truncated_normal_sigma_reaches_the_samples():
+    """sigma = 0.5 (a 2-sigma band): the quantiles of 1 + 0.1 x1 are 0.1 times scipy's truncnorm(-2, 2, scale=0.5)
+    quantiles and its std 0.1 times that law's (not the default sigma = 1/3's: std 0.440 against 0.329 half-widths,
+    5 % quantile -0.736 against -0.544).  2e5 samples: 1e-3 on the quantiles, 1 % on the std."""
+    f = lambda x: 1.0 + 0.1 * x[:, 0] + 0 * x[:, 1]  # noqa: E731
+    law = truncnorm(-2.0, 2.0, scale=0.5)
+    d = response_distribution(surrogate_of(f, 2, 2), distribution="truncnorm", sigma=0.5, n=200000, seed=3,
+                              quantiles=(0.05, 0.95))
+    np.testing.assert_allclose(d.quantiles_change, 0.1 * law.ppf([0.05, 0.95]), atol=1e-3)
+    assert d.std_change == pytest.approx(0.1 * law.std(), rel=1e-2)
+    assert InputDistribution("truncnorm", 0.5).variance() == pytest.approx(law.var(), rel=1e-12)
+
+
+def test_one_at_a_time_bands_hold_a_given_nominal():
+    """A nominal (e.g. the full model's) above the surrogate's range: every band reaches up to it (documented),
+    and lambda_peak is Eq. (22) with it, max(Z^c - lower, upper - Z^c) / Z^c."""
+    f = lambda x: 2.0 + 0.1 * x[:, 0] + 0 * x[:, 1]  # noqa: E731
+    o = one_at_a_time(surrogate_of(f, 2, 2), nominal=2.2, points=41)
+    np.testing.assert_allclose(o.lower, [1.9, 2.0], atol=1e-12)
+    np.testing.assert_allclose(o.upper, [2.2, 2.2], atol=1e-12)
+    np.testing.assert_allclose(o.lambda_peak, [0.3 / 2.2, 0.2 / 2.2], atol=1e-12)

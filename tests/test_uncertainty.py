@@ -153,6 +153,46 @@ def test_chebyshev_matches_scanning_full_model_runup():
     assert abs(float(cp.upper - sp.upper)) < 0.05 * width and abs(float(cp.lower - sp.lower)) < 0.05 * width
 
 
+def test_runup_problem_reads_its_disc_window_and_start():
+    """A short run-up (200 -> 300 rad/s) at the nominal: disc3's peak is the solver's for disc3 (the module's
+    promise: a sample equals runup with its factors on the nominal rotor) and not disc1's; windows of 2
+    revolutions give the windows axis() reports for them, about half those of 1 (the run turns
+    (300^2 - 200^2)/(2 alpha) / 2 pi = 8 revolutions); the speed axis starts at speed_start and ends at speed_end."""
+    from msds.solvers.runup import runup
+
+    kw = dict(response="runup", degree=0.5, speed_start=200.0, speed_end=300.0)
+    x = np.zeros((1, 3))
+    p3 = RotorProblem(target="peak", disc="disc3", **kw)
+    red = p3.reduced()
+    solo = runup(red.rotor, p3.unbalances(red.rotor), speed_start=200.0, speed_end=300.0, alpha=p3.alpha,
+                 disc="disc3", reduced=red, method=p3.method).peak_amplitude
+    assert p3(x) == pytest.approx(solo, rel=1e-12)
+    assert p3(x)[0] != pytest.approx(RotorProblem(target="peak", **kw)(x)[0], rel=1e-3)
+    one, two = RotorProblem(**kw), RotorProblem(revolutions=2.0, **kw)
+    e1, e2 = one(x), two(x)
+    assert e2.shape == (1, len(two.axis())) and e1.shape == (1, len(one.axis()))
+    assert abs(e2.shape[1] - e1.shape[1] / 2) <= 1
+    speed = RotorProblem(target="trace", **kw).axis()
+    assert (speed[0], speed[-1]) == pytest.approx((200.0, 300.0), rel=1e-9)
+
+
+def test_runup_bands_are_the_interval_analyses_of_each_target():
+    """runup_bands expands the three targets from one batch of run-ups; each equals interval_analysis of the
+    problem with that target (the trace's lambda read as a signed signal, the envelope in the problem's
+    windows of 2 revolutions) to rounding (1e-12)."""
+    import dataclasses
+
+    from msds.uncertainty.problems import runup_bands
+
+    prob = RotorProblem(response="runup", degree=0.5, speed_start=200.0, speed_end=300.0, revolutions=2.0)
+    bands = runup_bands(prob, order=2)
+    for target in ("envelope", "trace", "peak"):
+        ref = interval_analysis(dataclasses.replace(prob, target=target), 3, order=2, signed=target == "trace")
+        np.testing.assert_allclose(bands[target].upper, ref.upper, rtol=1e-12, atol=0)
+        assert bands[target].lambda_peak == pytest.approx(ref.lambda_peak, rel=1e-12), target
+    assert len(bands["speed"]) == len(prob.axis())
+
+
 def test_lambda_independent_of_eccentricity(steady_problem):
     """Linear model: the response scales with e, so lambda does not depend on it (NOTES.md)."""
     import dataclasses
@@ -191,10 +231,41 @@ def test_dask_executor_optional(steady_problem):
 
 
 @pytest.mark.parametrize("kw,needle", [(dict(variables="all"), "variables"), (dict(degree=1.2), "degree"),
-                                       (dict(response="orbit"), "response"), (dict(stiffness_model="x"), "stiffness")])
+                                       (dict(response="orbit"), "response"), (dict(stiffness_model="x"), "stiffness"),
+                                       (dict(speed_start=100.0, speed_end=100.0), "speed_end")])
 def test_problem_validation(kw, needle):
     with pytest.raises(ParameterError, match=needle):
         RotorProblem(**kw)
+
+
+def test_sleeve_factors_are_the_rotor_assembled_at_each_fits_interference():
+    """x = (1, -1, 0.5) means amb1 at the top of its interval, amb2 at the bottom, amb3 at three quarters
+    (x -> lower + (x + 1)/2 (upper - lower), the intervals of ``intervals()``): the rotor assembled afresh with
+    those three interferences has the stiffness of the nominal rotor with ``factors(x)`` (1e-12 relative:
+    the element stiffness is linear in each span's K_i, so only rounding separates the two paths).  The same
+    for "shared" (all three at once) and "stiffness" (Eq. 15: the factor itself is the interval variable)."""
+    from msds.fe import assemble
+
+    x = np.array([[1.0, -1.0, 0.5]])
+    p = RotorProblem(response="steady", degree=0.6)
+    deltas = [iv.lower + (xj + 1) / 2 * (iv.upper - iv.lower) for iv, xj in zip(p.intervals(), x[0])]
+    assert deltas == pytest.approx([2.4e-5, 0.6e-5, 1.95e-5], rel=1e-12)  # delta_c = 15 um, beta = 0.6
+    direct = assemble(p.model(), p.stiffness_model, interference=deltas, **dict(p.stiffness_options)).K
+    via = p.rotor().stiffness(p.factors(x))[0]
+    np.testing.assert_allclose(via, direct, rtol=0, atol=1e-12 * np.abs(direct).max())
+    shared = RotorProblem(response="steady", degree=0.6, variables="shared")
+    np.testing.assert_allclose(shared.factors([[0.5]]), p.factors([[0.5, 0.5, 0.5]]), rtol=1e-14)
+    stiff = RotorProblem(response="steady", degree=0.6, variables="stiffness")
+    lo, hi = stiff.intervals()[0].lower, stiff.intervals()[0].upper
+    np.testing.assert_allclose(stiff.factors(x), [[hi, lo, lo + 0.75 * (hi - lo)]], rtol=1e-14)
+
+
+def test_samples_outside_the_box_are_refused():
+    p = RotorProblem(response="steady", degree=0.6)
+    with pytest.raises(ParameterError, match=r"\[-1, 1\]"):
+        p.factors([[0.0, 1.5, 0.0]])
+    with pytest.raises(ParameterError, match="3 columns"):
+        p.factors([[0.0, 0.5]])
 
 
 def test_lambda_of_a_signed_signal():
