@@ -111,6 +111,27 @@ def test_a_batch_far_from_one_runs_on_the_middle_of_its_box(paper_rotor, ub):
         assert np.abs(batch.radius[i] - one.radius).max() < 2e-4 * one.peak_amplitude
 
 
+def test_a_wide_box_is_marched_on_its_stable_step(paper_rotor, ub):
+    """A wide factor box (0.4 and 2.5: the stiffness itself uncertain) makes the explicit sleeve term (f - f_m) K
+    large: at the step its excitation alone would set (47 steps to 100 rad/s) the uniform march's one-step map
+    grows for the stiffest sample (measured with the stability check skipped: its trace reaches 10 times the true
+    one by 100 rad/s), and the grid's stability check shortens the step (226 steps).  Each sample of the batch must
+    equal its lone run (its own stiffness in the linear part, no explicit sleeve term, stable at its excitation's
+    step) within 3 % of that run's largest radius: the step error of an explicit term of -/+ 73 % of the linear
+    part (1.4 % measured, so 2x margin; the accuracy warning says the accuracy is not checked this far from 1).
+    The banded march's own check is covered by the stored step counts (test_march_convergence, test_basis_static)."""
+    from msds.solvers.runup import StepAccuracyWarning
+
+    f = np.array([[0.4] * 3, [2.5] * 3])
+    kw = dict(speed_start=0.0, speed_end=100.0, alpha=500.0, method="etd")
+    with pytest.warns(StepAccuracyWarning):
+        batch = runup(paper_rotor, ub, factors=f, **kw)
+    for i in range(2):
+        one = runup(paper_rotor, ub, factors=f[i], **kw)
+        assert batch.t.size > 2 * one.t.size  # the batch's step is the shortened one
+        assert np.abs(batch.radius[i] - _on(one, batch.t)[0]).max() < 3e-2 * one.radius.max()
+
+
 def test_dense_output_of_a_gyroscopic_rotor_on_a_truncated_basis():
     """The dense output interpolates with the output disc's acceleration, which holds the linear part's gyroscopic
     term w_b G: on a truncated basis (4 modes of an overhung disc with Ip = 0.06 kg m^2, the forward critical near
