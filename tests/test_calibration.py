@@ -154,6 +154,7 @@ def test_calibrate_refines_from_the_best_screened_point(monkeypatch):
     res = cal.calibrate(n_screen=2, refine=("amb_kp", "amb_kd"), max_refine=3)
     assert evaluate(res.values)["objective"] <= 4.0 + 1e-9
 
+
 def test_calibrate_reports_failure_when_a_target_is_out_of_reach(monkeypatch):
     """The same toy with lambda 50 % above its target everywhere: the peak is met, success must still be false."""
     import msds.calibration as cal
@@ -288,6 +289,7 @@ def test_sleeve_energy_fraction_is_the_frequency_sensitivity(preset_rotor):
             m = modes(preset_rotor, 1.0, factors=s * f)
             w2.append(m.natural_frequencies[np.argmin(np.abs(m.natural_frequencies - mb.frequency))] ** 2)
         assert mb.sleeve_energy_fraction == pytest.approx(np.log(w2[0] / w2[1]) / (2 * h), rel=1e-3)
+
 
 def test_the_preset_peak_is_a_forward_bending_mode(preset_rotor, register_check):
     from msds.solvers.harmonic import unbalance_set

@@ -241,6 +241,7 @@ def test_jeffcott_unbalance_response_is_the_closed_form():
     np.testing.assert_allclose([ss.x[0], ss.y[0], ss.amplitude], [X[1].real, (-1j * X[1]).real, abs(X[1])],
                                rtol=1e-7)
 
+
 def test_two_frequency_orbit_period(paper_rotor, ub):
     ss = steady_state(paper_rotor, 580.0, ub, points_per_rev=100)
     assert ss.t[-1] == pytest.approx(5 * 2 * np.pi / 580.0)  # r_u = 6/5: 5 inner revolutions
