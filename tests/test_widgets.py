@@ -278,3 +278,76 @@ def test_runup_surrogate_within_its_stated_error_of_a_direct_computation(runup):
     direct = interval_analysis(prob, prob.r, order=RUNUP_ORDER)
     assert c["lambda_peak"] == pytest.approx(direct.lambda_peak, rel=1e-9)
     assert abs(c["lambda_peak_surrogate"] - c["lambda_peak"]) <= e.tolerance["lambda_peak"]
+
+
+# ---------------------------------------------------------------- what is drawn (the figure's artists)
+
+
+def test_interference_figure_draws_the_api_at_the_controls():
+    """Each mark sits on its own curve, the curves are the API's for the chosen reading and sleeve (here
+    diametral), and the Lame lines are the stress field (radial: -P at the interface b, 0 at the free surface c)."""
+    from msds.fit import bending_stiffness, stress_field
+
+    e = w.interference_explorer()
+    e.controls["reading"].value = "diametral"
+    e.controls["sleeve_mm"].value = 25.0
+    e.controls["delta_um"].value = 12.0
+    d = 1e-6 * np.maximum(e.delta_um, 1e-9)
+    many = InterferenceFit(delta=d, sleeve_outer_radius=25e-3, reading="diametral")
+    i = int(np.argmin(np.abs(e.delta_um - 12.0)))
+    for (model, opts, _), line, mark in zip(w._FIT_MODELS, e.k_lines, e.k_marks):
+        k = bending_stiffness(many, model, **opts)
+        assert line.get_ydata() == pytest.approx(100 * (k / k[0] - 1), rel=1e-9, abs=1e-12)
+        assert mark.get_ydata()[0] == pytest.approx(line.get_ydata()[i], rel=1e-9, abs=1e-12)
+    fit = InterferenceFit(delta=12e-6, sleeve_outer_radius=25e-3, reading="diametral")
+    s, p = stress_field(fit), float(fit_state(fit).contact_pressure)
+    shaft_r, sleeve_r = e.s_lines["r"]
+    shaft_t, sleeve_t = e.s_lines["t"]
+    assert sleeve_r.get_xdata() == pytest.approx(1e3 * s.r_sleeve, rel=1e-12)  # mm
+    assert sleeve_r.get_ydata() == pytest.approx(1e-6 * s.sigma_r_sleeve, rel=1e-9, abs=1e-9)  # MPa
+    assert sleeve_t.get_ydata() == pytest.approx(1e-6 * s.sigma_theta_sleeve, rel=1e-9)
+    assert shaft_t.get_ydata() == pytest.approx(1e-6 * s.sigma_theta_shaft, rel=1e-9)
+    assert (sleeve_r.get_ydata()[0], sleeve_r.get_ydata()[-1]) == pytest.approx((-1e-6 * p, 0.0), abs=1e-6 * p * 1e-6)
+    assert e.p_mark.get_ydata()[0] == pytest.approx(1e-6 * p, rel=1e-12)
+    assert list(e.c_line.get_xdata()) == pytest.approx([25.0, 25.0])  # the sleeve surface, mm
+
+
+def test_campbell_excitation_lines_have_the_slopes_of_the_speed_ratio():
+    """The inner line is 1 x omega_L, the outer r_u x omega_L (exactly; not 1/r_u), r_u from the slider."""
+    e = w.campbell_explorer()
+    e.controls["ratio"].value = 1.5
+    x, y = (np.asarray(a) for a in e.lines["outer"].get_data())
+    assert x == pytest.approx(e.speeds) and y == pytest.approx(1.5 * e.speeds, rel=1e-12)
+    assert e.lines["inner"].get_ydata() == pytest.approx(e.speeds, rel=1e-12)
+
+
+def test_orbit_figure_draws_the_data_in_its_units():
+    """The nominal orbit's largest radius is Z (to the 64-point sampling, cos(pi/64) = 0.9988), the errorbar
+    spans [lower, upper] in um, and the box-vertex orbits (drawn at the slider's eccentricity, not the unit one)
+    peak within the interval (1 % for the surrogate's error at the vertices)."""
+    e = w.orbit_explorer()
+    e.controls["eccentricity"].value = 2e-5
+    d = e.data
+    line, caps, _ = e.here.lines
+    assert line.get_ydata()[0] == pytest.approx(1e6 * d["amplitude"], rel=1e-12)
+    assert (caps[0].get_ydata()[0], caps[1].get_ydata()[0]) == pytest.approx((1e6 * d["lower"], 1e6 * d["upper"]),
+                                                                             rel=1e-12)
+    assert e.orbit_ax.get_xlabel() == "x (µm)"  # 2e-5 m: an orbit of micrometres
+    r_nom = np.hypot(*e.nominal.get_data())
+    assert r_nom.max() == pytest.approx(1e6 * d["amplitude"], rel=2e-3)
+    for b in e.band:
+        r = np.hypot(*b.get_data()).max()
+        assert 0.99 * 1e6 * d["lower"] <= r <= 1.01 * 1e6 * d["upper"]
+    assert e.curve.get_ydata() == pytest.approx(1e6 * np.array(d["curve_amplitude"]), rel=1e-12)
+
+
+def test_runup_reads_the_surrogate_at_the_right_degree(runup):
+    """At beta = beta_max the sub-box is the surrogate's own box: its bounds and lambda are the direct
+    computation's (the same batch) up to the bounds' scan (0.5 % of the peak; 0.13 % measured; a surrogate read
+    on the wrong sub-box is 6 % off).  The air-gap lines are at +/- the gap in um."""
+    e = runup
+    e.controls["degree"].value = e.beta_max
+    c = e.check()
+    assert c["error"] <= 5e-3
+    assert c["lambda_peak_surrogate"] == pytest.approx(c["lambda_peak"], rel=1e-6)
+    assert [line.get_ydata()[0] for line in e.gap_lines] == pytest.approx([1e6 * e.gap, -1e6 * e.gap], rel=1e-12)

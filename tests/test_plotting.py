@@ -1,0 +1,60 @@
+"""msds.plotting: what each view draws, read off its artists, against the inputs (closed forms)."""
+
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+from matplotlib.figure import Figure
+
+from msds import plotting
+
+
+def _ax():
+    return Figure().add_subplot()
+
+
+def test_campbell_diagram_excitation_lines_are_r_times_speed():
+    w = np.linspace(0.0, 1000.0, 11)
+    cmp = SimpleNamespace(speeds=w, frequencies=np.column_stack([300 + 0.1 * w, 300 - 0.1 * w]),
+                          whirl=np.array([["forward", "backward"]] * w.size), excitations={"inner": 1.0, "outer": 1.5},
+                          speed_ratio=1.5)
+    ax = plotting.campbell_diagram(cmp, ax=_ax())
+    lines = {ln.get_label(): ln for ln in ax.get_lines()}
+    assert lines["1x inner"].get_ydata() == pytest.approx(w)
+    assert lines["1.5x (outer)"].get_ydata() == pytest.approx(1.5 * w)
+    assert np.nanmax(ax.get_lines()[0].get_ydata()) == pytest.approx(400.0)  # the forward branch, drawn first
+
+
+def test_response_curve_and_orbit_are_in_micrometres():
+    s, a = np.array([100.0, 200.0, 300.0]), np.array([1e-6, 5e-6, 2e-6])
+    ax = plotting.response_curve(s, a, ax=_ax())
+    assert ax.get_lines()[0].get_ydata() == pytest.approx([1.0, 5.0, 2.0]) and "µm" in ax.get_ylabel()
+    ax = plotting.orbit(a, 2 * a, ax=_ax())
+    assert ax.get_lines()[0].get_xydata() == pytest.approx(np.column_stack([[1, 5, 2], [2, 10, 4]]))
+
+
+def test_interval_band_fills_between_lower_and_upper():
+    s = np.linspace(0.0, 10.0, 6)
+    lo, hi = 1e-6 * (1 + s), 1e-6 * (3 + s)
+    ax = plotting.interval_band(s, lo, hi, nominal=2e-6 + 1e-6 * s, ax=_ax())
+    y = ax.collections[0].get_paths()[0].vertices[:, 1]
+    assert y.min() == pytest.approx(1.0) and y.max() == pytest.approx(13.0)
+    assert set(np.round(y, 9)) >= set(np.round(1e6 * hi, 9)) | set(np.round(1e6 * lo, 9))
+    assert ax.get_lines()[0].get_ydata() == pytest.approx(2.0 + s)
+
+
+def test_runup_trace_draws_the_chosen_samples_trace_and_envelope():
+    """Three circular orbits of radii 1, 3 and 2 um: sample 1's trace and its envelope (+/- its radius, exactly)."""
+    from msds.solvers.runup import RunUp
+
+    t = np.linspace(0.0, 1.0, 2001)
+    speed = 100.0 + 200.0 * t
+    phase = 100.0 * t + 100.0 * t ** 2
+    r = np.array([[1e-6], [3e-6], [2e-6]])
+    run = RunUp(t=t, speed=speed, x=r * np.cos(phase), y=r * np.sin(phase), dt=t[1], n_modes=1, disc="disc1",
+                phase=phase)
+    ax = plotting.runup_trace(run, ax=_ax(), sample=1, air_gap=4e-4)
+    trace, env_hi, env_lo = ax.get_lines()[:3]
+    assert trace.get_ydata() == pytest.approx(3.0 * np.cos(phase))
+    assert env_hi.get_ydata() == pytest.approx(3.0, rel=1e-9) and env_lo.get_ydata() == pytest.approx(-3.0, rel=1e-9)
+    assert sorted(ln.get_ydata()[0] for ln in ax.get_lines()[3:5]) == pytest.approx([-400.0, 400.0])
