@@ -165,3 +165,20 @@ def test_table_partial_row_uses_the_given_eta():
     I1, I2 = np.pi / 4 * (b**4 - a**4), np.pi / 4 * (c**4 - b**4)
     assert stiffness_table(fit, eta=0.0)["partial"][0] == pytest.approx(E * I1, rel=1e-14)
     assert stiffness_table(fit, eta=1.0)["partial"][0] == pytest.approx(E * (I1 + I2), rel=1e-14)
+
+
+def test_contracted_and_literal_stiffness_use_lame_bore_and_surface_displacements():
+    """The contracted section is pi/4 [(b + u(b))^4 - (a + u(a))^4] with Lame's u at the surface AND at the bore
+    (u(a) = -2 P a b^2 / (E1 (b^2 - a^2))), and Eq. (13)'s term is pi b P |u(b)|.  Dissimilar materials and a
+    non-default bore (1e-12: rounding): the audit found u(a) replaced by u(b) passing every other test."""
+    a, b, c, E, nu, E2, nu2 = 0.006, 0.0125, 0.03, 2.0e11, 0.29, 1.1e11, 0.34
+    fit = InterferenceFit(delta=1.2e-5, shaft_inner_radius=a, shaft=Material(E=E, nu=nu),
+                          sleeve=Material(E=E2, nu=nu2))
+    P = shigley_pressure(1.2e-5, a, b, c, E, nu, E2, nu2)
+    u_b = -P * b / E * ((b**2 + a**2) / (b**2 - a**2) - nu)
+    u_a = -2 * P * a * b**2 / (E * (b**2 - a**2))
+    contracted = E * np.pi / 4 * ((b + u_b) ** 4 - (a + u_a) ** 4)
+    assert bending_stiffness(fit, "contracted") == pytest.approx(contracted, rel=1e-12)
+    assert bending_stiffness(fit, "literal", section="pi/4") == pytest.approx(
+        contracted + np.pi * b * P * abs(u_b), rel=1e-12)
+    assert bending_stiffness(fit, "literal") == pytest.approx(contracted / 16 + np.pi * b * P * abs(u_b), rel=1e-12)
