@@ -29,7 +29,7 @@ a. ``timings``: ``msds.campbell`` on two threads (the default) and on one, and i
 
 b. ``accuracy``: the 16 kept eigenvalues of each method against a refined reference (the dense eigenpairs
    improved by two Rayleigh quotient steps), the largest relative error, and how many are wrong (relative
-   error above 1e-6: a mode missed or replaced).
+   error above ``WRONG``, 1e-2: another mode's eigenvalue, or a mode missed).
 c. ``units``: the cost of one dense eigenvalue solve of the state matrix and of one batched LU solve, from
    which the arithmetic floor of each method is its count of them; and how work scales on two threads: the
    dense eigenvalues of the speeds split between them, the same batch of LU solves on each, and the same run
@@ -46,7 +46,6 @@ import json
 import os
 import sys
 import time
-from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
@@ -54,10 +53,11 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 import numpy as np  # noqa: E402
 
 import msds  # noqa: E402
-from msds.solvers.modes import _RESIDUAL_TOL, _eigenvalues, _in_parallel, _reduce, _solve, _speed_blocks  # noqa: E402
+from msds.solvers.modes import (_RESIDUAL_TOL, _eigenvalues, _full_state, _in_parallel, _reduce, _solve,  # noqa: E402
+                                _speed_blocks)
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from bench_scaling import machine  # noqa: E402
+from bench_scaling import log, machine, slope, timed  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 DEFAULT_OUT = ROOT / "book" / "data" / "campbell_methods.json"
@@ -74,10 +74,6 @@ WRONG = 1e-2
 FULL = dict(repeats=21, subdivisions=(1, 2, 3, 4), mesh_repeats=5,
             bases=(((0.0, 1500.0), 1e-3), ((0.0, 750.0, 1500.0), 1e-3), ((0.0, 750.0, 1500.0), 1e-6)))
 QUICK = dict(repeats=2, subdivisions=(1, 2), mesh_repeats=1, bases=(((0.0, 750.0, 1500.0), 1e-3),))
-
-
-def log(msg):
-    print(msg, flush=True)
 
 
 class Symmetric:
@@ -208,10 +204,9 @@ def continuation(sym, red, speeds, k, every=EVERY, lambda_tol=None, stats=None):
 def continuation_threaded(sym, red, speeds, k, lambda_tol=None):
     """The same on two threads, each with its half of the speeds (the middle anchor solved by both)."""
     h = (speeds.size // (2 * EVERY)) * EVERY or speeds.size // 2
-    with ThreadPoolExecutor(1) as pool:
-        second = pool.submit(continuation, sym, red, speeds[h:], k, EVERY, lambda_tol)
-        first = continuation(sym, red, speeds[:h + 1], k, EVERY, lambda_tol)
-        return np.concatenate([first[:-1], second.result()])
+    first, second = _in_parallel(lambda part: continuation(sym, red, part, k, EVERY, lambda_tol),
+                                 [speeds[:h + 1], speeds[h:]], 2)
+    return np.concatenate([first[:-1], second])
 
 
 def reduced_basis(sym, red, speeds, k, anchors, tol):
@@ -225,8 +220,7 @@ def reduced_basis(sym, red, speeds, k, anchors, tol):
     cut = 1.2 * np.abs(kept(lam_a, k).imag).max()
     vecs = []
     for w in anchors:
-        A = np.block([[np.zeros((m, m)), np.eye(m)], [-red.K, -(red.C + w * red.G)]])
-        ev, V = np.linalg.eig(A)
+        ev, V = np.linalg.eig(_full_state(red, w))
         sel = (np.abs(ev.imag) < cut) & (np.abs(ev.imag) > 1e-6)
         vecs.append(V[:m, sel] / np.linalg.norm(V[:m, sel], axis=0))
     U, sv, _ = np.linalg.svd(np.concatenate(vecs, axis=1), full_matrices=False)
@@ -272,16 +266,6 @@ def reference(sym, speeds, k, dense):
 def errors(lam, ref):
     e = np.abs(lam - ref) / np.abs(ref)
     return {"max_relative_error": float(e.max()), "wrong": int(np.sum(e > WRONG))}
-
-
-def timed(f):
-    t = time.perf_counter()
-    f()
-    return time.perf_counter() - t
-
-
-def slope(x, y):
-    return float(np.polyfit(np.log(x), np.log(y), 1)[0])
 
 
 def main(argv=None):
@@ -361,7 +345,7 @@ def main(argv=None):
     times = {name: [] for name in runs}
     for _ in range(cfg["repeats"]):
         for name, f in runs.items():
-            times[name].append(timed(f) * 1e3)
+            times[name].append(timed(f)[0] * 1e3)
     timings = {name: {"times_ms": t, "median_ms": float(np.median(t))} for name, t in times.items()}
     lu = timings.pop("lu_solves")
     twice, two_threads = timings.pop("lu_solves_twice"), timings.pop("lu_solves_two_threads")
@@ -385,8 +369,8 @@ def main(argv=None):
         red_n = _reduce(rot_n, rot_n.K, 1e-10)
         tc, te = [], []
         for _ in range(cfg["mesh_repeats"]):
-            tc.append(timed(lambda: msds.campbell(rot_n, speeds, n_modes=N_MODES, extra_modes=EXTRA)) * 1e3)
-            te.append(timed(lambda: _eigenvalues(red_n, speeds)) * 1e3)
+            tc.append(timed(lambda: msds.campbell(rot_n, speeds, n_modes=N_MODES, extra_modes=EXTRA))[0] * 1e3)
+            te.append(timed(lambda: _eigenvalues(red_n, speeds))[0] * 1e3)
         mesh["n_dof"].append(int(rot_n.n_dof))
         mesh["campbell_ms"].append(float(np.median(tc)))
         mesh["eigenvalues_ms"].append(float(np.median(te)))
