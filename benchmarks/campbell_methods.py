@@ -1,4 +1,4 @@
-"""Benchmark: what the Campbell diagram costs, where its floor is, and what two faster methods would give.
+"""Benchmark: what the Campbell diagram costs, where its floor is, and what three faster methods would give.
 
     OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/campbell_methods.py            # about 1 minute here
     OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/campbell_methods.py --quick    # a smoke run, seconds
@@ -23,6 +23,10 @@ a. ``timings``: ``msds.campbell`` on two threads (the default) and on one, and i
      would be solved densely).  Two acceptances: the backward error of the dense path's eigenvectors (1e-9,
      ``modes._RESIDUAL_TOL``), and, in addition, a change of the eigenvalue below 1e-7 in the last step
      (eigenvalues as accurate as the dense ones);
+   * ``secular``: the undamped gyroscopic modes of every speed (one real symmetric eigen-solve each, all batched),
+     then the damped eigenvalues as the roots of a secular equation in the rank-``p`` damping, all ``2m`` of them
+     by the Ehrlich-Aberth iteration, each certified by a disc that holds exactly one eigenvalue (see
+     :class:`Secular`); ``secular_undamped`` times its eigen-solves alone (``_threaded``: on two threads);
    * ``reduced basis``: one Galerkin basis of the displacement parts of the modes below the cutoff at a few
      anchor speeds (orthonormalised, singular values below ``tol`` dropped), and the dense eigenvalues of the
      projected problem at every speed.
@@ -69,6 +73,8 @@ SPEEDS, N_MODES, EXTRA = (0.0, 1500.0, 50), 12, 4
 EVERY = 7
 #: The continuation's second acceptance: relative change of the eigenvalue in its last step.
 LAMBDA_TOL = 1e-7
+#: The secular prototype's certified radius of a kept eigenvalue, and of the others (relative to the modulus).
+SECULAR_TOL, SECULAR_LOOSE = 1e-12, 1e-3
 #: Relative error above which a kept eigenvalue counts as wrong (another mode's, or a mode missed).
 WRONG = 1e-2
 FULL = dict(repeats=21, subdivisions=(1, 2, 3, 4), mesh_repeats=5,
@@ -131,6 +137,139 @@ class Symmetric:
         y /= np.linalg.norm(y, axis=1, keepdims=True)
         lam1 = self.quotient(y, w, lam0)
         return y, lam1, self.residual(y, lam1, w)
+
+
+class Secular:
+    r"""The damped eigenvalues of every speed as the roots of a secular equation on the undamped modes.
+
+    In the turned coordinates of :class:`Symmetric` (``K`` real symmetric, positive definite here; ``G = iH`` with
+    ``H`` real symmetric; ``C`` real symmetric, positive semidefinite, of rank ``p``: the AMBs' damping, ``p = 4``
+    for the preset) the undamped problem :math:`(\lambda^2 I + \lambda\Omega G + K)x = 0` with :math:`K = LL^T` is
+    the real symmetric eigenproblem of :math:`\begin{bmatrix}0 & -L^T\\ -L & \Omega H\end{bmatrix}` (eigenvalues
+    :math:`\theta_j`, orthonormal eigenvectors :math:`Q`): undamped eigenvalues :math:`-i\theta_j`, all of them.
+    With :math:`C = RR^T`, the damped eigenvalues are those of :math:`\mathrm{diag}(-i\theta) - FF^T`,
+    :math:`F = Q_v^T R` (``n x p``, ``Q_v`` the velocity rows of ``Q``), so by the determinant lemma the roots of
+    the monic polynomial of degree ``n = 2m``
+
+    .. math:: p(z) = \prod_j (z + i\theta_j)\,\det\bigl(I_p + F^T (z + i\Theta)^{-1} F\bigr),
+
+    found all at once by the Ehrlich-Aberth iteration (``p'/p`` from the ``p x p`` matrix, no ``n x n`` solve),
+    started from the second-order perturbation estimates.  A certificate comes free: for any ``z`` the disc
+    :math:`|w - z| \le n|p(z)/p'(z)|` holds a root (else :math:`|p'/p| = |\sum 1/(z - w_k)| < |p'/p|`), so ``n``
+    pairwise disjoint discs hold one root each: every eigenvalue is found, none twice.  The kept roots are
+    iterated until their disc's radius is ``SECULAR_TOL`` of their modulus, the others until ``SECULAR_LOOSE``
+    (enough to place them above the kept range); a speed is certified when its discs are disjoint, the kept ones
+    that small, and every other disc lies above the kept range.  A speed that is not would be solved densely.
+    """
+
+    def __init__(self, sym):
+        self.sym, m = sym, sym.m
+        try:
+            self.L = np.linalg.cholesky(sym.K)
+        except np.linalg.LinAlgError:
+            raise ValueError("the secular prototype needs a positive definite stiffness") from None
+        w, U = np.linalg.eigh(sym.C)
+        if w.min() < -1e-12 * max(w.max(), 1e-300):
+            raise ValueError("the secular prototype needs a positive semidefinite damping")
+        keep = w > 1e-12 * w.max()
+        self.R = U[:, keep] * np.sqrt(w[keep])  # C = R R^T
+        self.H = sym.G.imag.copy()
+        self.p, self.m = int(keep.sum()), m
+
+    def undamped(self, speeds):
+        """``theta`` (S, n) ascending and ``Q`` (S, n, n): the undamped eigenvalues ``-i theta`` and modes."""
+        m = self.m
+        A = np.zeros((speeds.size, 2 * m, 2 * m))
+        A[:, :m, m:] = -self.L.T
+        A[:, m:, :m] = -self.L
+        A[:, m:, m:] = speeds[:, None, None] * self.H
+        return np.linalg.eigh(A)
+
+    def roots(self, speeds, k, iters=40, stats=None):
+        """The ``k`` kept eigenvalues of every speed (S, k) and whether each speed is certified (S,)."""
+        z, _, certified = self.discs(speeds, k, iters, stats)
+        return kept(z, k), certified
+
+    def discs(self, speeds, k, iters=40, stats=None):
+        """Every eigenvalue of every speed (S, n), the radius of its disc (S, n) and the certificate (S,)."""
+        th, Q = self.undamped(speeds)
+        m, p = self.m, self.p
+        F = Q[:, m:, :].transpose(0, 2, 1) @ self.R  # (S, n, p)
+        S, n = th.shape
+        P = (F[..., :, None] * F[..., None, :]).reshape(S, n, p * p)  # F_j F_j^T, flattened
+        c = F @ F.transpose(0, 2, 1)
+        t = -1j * th - np.einsum("sjj->sj", c)  # the diagonal of diag(-i theta) - F F^T
+        gap = t[:, :, None] - t[:, None, :]
+        np.einsum("sjj->sj", gap)[...] = np.inf
+        z = t + (c * c / gap).sum(-1)  # second-order perturbation estimates
+        x, y = z.real.copy(), z.imag.copy()  # the roots as two real arrays: cheaper than complex division
+        rad = np.full((S, n), np.inf)
+        active = np.ones((S, n), bool)
+        rows, eye = np.arange(S)[:, None], np.eye(p)
+        evaluations, it = 0, 0
+        for it in range(iters):
+            width = int(active.sum(1).max())
+            if width == 0:
+                break
+            evaluations += int(active.sum())
+            at = np.argsort(~active, axis=1, kind="stable")[:, :width]  # each speed's active roots first
+            on = np.take_along_axis(active, at, 1)
+            xa, ya = x[rows, at], y[rows, at]
+            a = np.broadcast_to(xa[:, :, None], (S, width, n))
+            b = ya[:, :, None] + th[:, None, :]
+            r2 = a * a + b * b
+            dr, di = a / r2, -b / r2  # 1 / (z + i theta_j)
+            M = (dr @ P + 1j * (di @ P)).reshape(S, width, p, p) + eye
+            dM = -((dr * dr - di * di) @ P + 1j * ((2 * dr * di) @ P)).reshape(S, width, p, p)
+            dlog = dr.sum(-1) + 1j * di.sum(-1) + np.einsum("skii->sk", np.linalg.solve(M, dM))  # p'/p
+            N = 1.0 / dlog
+            ex, ey = xa[:, :, None] - x[:, None, :], ya[:, :, None] - y[:, None, :]
+            e2 = ex * ex + ey * ey
+            e2[rows, np.arange(width)[None, :], at] = np.inf
+            step = N / (1.0 - N * ((ex / e2).sum(-1) - 1j * (ey / e2).sum(-1)))  # Aberth
+            step = np.where(on, step, 0.0)
+            za = xa + 1j * ya - step
+            x[rows, at], y[rows, at] = za.real, za.imag
+            r = n * np.abs(N) + np.abs(step)  # a root within n |p/p'| of the old z, so within r of the new one
+            rad[rows, at] = np.where(on, r, rad[rows, at])
+            cut = np.partition(np.abs(y), k - 1, axis=1)[:, k - 1]
+            low = np.abs(za.imag) - r <= 1.01 * cut[:, None]  # may be among the kept
+            active[rows, at] = on & (r > np.where(low, SECULAR_TOL, SECULAR_LOOSE) * np.abs(za))
+        z = x + 1j * y
+        certified = certify(z, rad, k) & ~active.any(1)
+        low = np.argsort(np.abs(y), axis=1, kind="stable")[:, :k]
+        kept_z, kept_r = np.take_along_axis(z, low, 1), np.take_along_axis(rad, low, 1)
+        if stats is not None:
+            stats.update(rank=self.p, iterations=it + 1 if width else it, root_evaluations=evaluations,
+                         roots=int(S * n), certified_speeds=int(certified.sum()),
+                         largest_kept_radius=float((kept_r / np.abs(kept_z)).max()))
+        return z, rad, certified
+
+    def threaded(self, speeds, k):
+        """The same on two threads, the speeds dealt out as ``msds.campbell`` deals them."""
+        blocks = _speed_blocks(speeds.size, 2)
+        parts = _in_parallel(lambda b: self.roots(speeds[b], k), blocks, 2)
+        lam, ok = np.empty((speeds.size, k), complex), np.empty(speeds.size, bool)
+        for b, (lam_b, ok_b) in zip(blocks, parts):
+            lam[b], ok[b] = lam_b, ok_b
+        return lam, ok
+
+
+def certify(z, rad, k, tol=SECULAR_TOL):
+    """Whether the discs ``|w - z| <= rad`` (S, n), each known to hold an eigenvalue, prove the ``k`` kept ones (S,).
+
+    They do when the discs are pairwise disjoint (then each holds exactly one of the ``n`` eigenvalues, so none is
+    missed), the kept discs (the ``k`` lowest ``|Im z|``) have radii at most ``tol`` of their modulus, and every
+    other disc lies wholly above the kept range in ``|Im|`` (so the kept set is the true one).
+    """
+    order = np.argsort(np.abs(z.imag), axis=1, kind="stable")
+    kz, kr = np.take_along_axis(z, order[:, :k], 1), np.take_along_axis(rad, order[:, :k], 1)
+    oz, orad = np.take_along_axis(z, order[:, k:], 1), np.take_along_axis(rad, order[:, k:], 1)
+    top = (np.abs(kz.imag) + kr).max(1)
+    above = np.all(np.abs(oz.imag) - orad > top[:, None], axis=1)
+    gap = np.abs(z[:, :, None] - z[:, None, :]) - rad[:, :, None] - rad[:, None, :]
+    np.einsum("sii->si", gap)[...] = np.inf
+    return (gap > 0).all(axis=(1, 2)) & above & (kr <= tol * np.abs(kz)).all(1)
 
 
 def kept(lam, k, min_frequency=1e-6):
@@ -299,8 +438,14 @@ def main(argv=None):
     threaded = continuation_threaded(sym, red, speeds, k)
     # the same numbers to rounding (the halves' batches differ in size, so their products may round differently)
     assert np.allclose(threaded, cont, rtol=1e-9, atol=0), "the threaded prototype computes the same numbers"
+    sec = Secular(sym)
+    sec_stats = {}
+    lam_s, cert = sec.roots(speeds, k, stats=sec_stats)
+    lam_s2, cert2 = sec.threaded(speeds, k)
+    assert cert.all() and cert2.all(), "the secular prototype certifies every speed of the preset"
+    assert np.allclose(lam_s2, lam_s, rtol=1e-9, atol=0), "the threaded secular prototype computes the same"
     accuracy = {"dense": errors(dense, ref), "continuation": errors(cont, ref),
-                "continuation_tight": errors(cont_tight, ref)}
+                "continuation_tight": errors(cont_tight, ref), "secular": errors(lam_s, ref)}
     bases = []
     for anchors, tol in cfg["bases"]:
         r, projected, refined = reduced_basis(sym, red, speeds, k, anchors, tol)
@@ -331,6 +476,10 @@ def main(argv=None):
         "continuation": lambda: continuation(sym, red, speeds, k),
         "continuation_threaded": lambda: continuation_threaded(sym, red, speeds, k),
         "continuation_tight": lambda: continuation(sym, red, speeds, k, lambda_tol=LAMBDA_TOL),
+        "secular": lambda: sec.roots(speeds, k),
+        "secular_threaded": lambda: sec.threaded(speeds, k),
+        "secular_undamped": lambda: sec.undamped(speeds),
+        "secular_undamped_threaded": lambda: _in_parallel(lambda b: sec.undamped(speeds[b]), blocks, 2),
         "lu_solves": lambda: np.linalg.solve(Q, rhs),
         "lu_solves_twice": lambda: (np.linalg.solve(Q, rhs), np.linalg.solve(Q, rhs)),
         "lu_solves_two_threads": lambda: _in_parallel(lambda _: np.linalg.solve(Q, rhs), [0, 1], 2),
@@ -387,6 +536,7 @@ def main(argv=None):
            "extra_modes": EXTRA, "n_dof": int(rotor.n_dof), "target_ms": 20.0,
            "continuation": {"every": EVERY, "lambda_tol": LAMBDA_TOL, "residual_tol": _RESIDUAL_TOL,
                             "gamma": float(sym.gamma), **stats},
+           "secular": {"tol": SECULAR_TOL, "loose": SECULAR_LOOSE, **sec_stats},
            "wrong_above": WRONG, "accuracy": accuracy, "reduced_basis": bases, "units": units, "timings": timings,
            "mesh": mesh, "duration_s": round(time.perf_counter() - start, 1)}
     a.out.parent.mkdir(parents=True, exist_ok=True)

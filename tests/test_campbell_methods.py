@@ -22,7 +22,8 @@ ROOT = Path(__file__).resolve().parent.parent
 STORED = ROOT / "book" / "data" / "campbell_methods.json"
 SCRIPT = ROOT / "benchmarks" / "campbell_methods.py"
 TIMINGS = ("campbell", "campbell_serial", "modes_serial", "dense_eigenvalues", "dense_eigenvalues_threaded",
-           "continuation", "continuation_threaded", "continuation_tight")
+           "continuation", "continuation_threaded", "continuation_tight", "secular", "secular_threaded",
+           "secular_undamped", "secular_undamped_threaded")
 
 
 def check(d):
@@ -53,6 +54,10 @@ def check(d):
     assert acc["dense"]["max_relative_error"] <= 1e-10
     assert c["failed_intervals"] == 0 and acc["continuation"]["max_relative_error"] <= 1e-8
     assert acc["continuation_tight"]["max_relative_error"] <= 1e-10
+    sec = d["secular"]
+    assert sec["rank"] == 4 and sec["roots"] == 50 * u["state_size"] and sec["certified_speeds"] == 50
+    assert sec["root_evaluations"] >= sec["roots"] and 1 <= sec["iterations"] < 40
+    assert sec["largest_kept_radius"] <= sec["tol"] and acc["secular"]["max_relative_error"] <= 1e-10
     assert all(a["wrong"] == 0 for a in acc.values())
     for b in d["reduced_basis"]:
         assert 0 < b["size"] <= u["complex_size"] and b["projected"]["max_relative_error"] <= 1e-3
@@ -78,7 +83,7 @@ def test_a_quick_run_writes_a_valid_file(tmp_path):
     assert d["quick"] and d["machine"]["openblas_num_threads"] == "1"
     stored = json.loads(STORED.read_text())
     assert set(d) == set(stored) and set(d["accuracy"]) == set(stored["accuracy"])
-    for part in ("continuation", "units", "mesh", "machine"):
+    for part in ("continuation", "secular", "units", "mesh", "machine"):
         assert set(d[part]) == set(stored[part]), part
     assert set(d["reduced_basis"][0]) == set(stored["reduced_basis"][0])
 
@@ -121,3 +126,61 @@ def test_the_prototypes_need_the_symmetric_form(script):
     rot = assemble(model)
     with pytest.raises(ValueError, match="isotropic"):
         script.Symmetric(_reduce(rot, rot.K, 1e-10))
+
+
+def test_the_secular_prototype_finds_every_eigenvalue_and_certifies_it(script, paper_rotor):
+    """Every dense eigenvalue of every speed lies in exactly one of the secular prototype's discs, and each disc
+    holds exactly one: the certificate's claim, checked against the dense solve; the kept ones agree to 1e-10."""
+    red = _reduce(paper_rotor, paper_rotor.K, 1e-10)
+    speeds = np.linspace(0.0, 1500.0, 50)
+    sec = script.Secular(script.Symmetric(red))
+    assert sec.p == 4  # the four AMBs' damping
+    z, rad, certified = sec.discs(speeds, 16)
+    assert certified.all()
+    dense = _eigenvalues(red, speeds)
+    # The dense eigenvalues carry their own rounding (about 1e-11 of their modulus): widen the discs by that.
+    inside = np.abs(dense[:, :, None] - z[:, None, :]) <= rad[:, None, :] + 1e-10 * np.abs(z[:, None, :])
+    assert (inside.sum(axis=2) == 1).all() and (inside.sum(axis=1) == 1).all()
+    lam, _ = sec.roots(speeds, 16)
+    ref = script.kept(dense, 16)
+    assert np.abs(lam - ref).max() <= 1e-10 * np.abs(ref).max()
+
+
+def test_the_secular_certificate_refuses_unconverged_roots(script, paper_rotor):
+    """Stopped after two Aberth steps, no speed is certified (the kept discs are too wide), though every disc still
+    holds an eigenvalue; with the gyroscopic term's sign reversed the roots are another rotor's: certified for it,
+    and far from this one's."""
+    red = _reduce(paper_rotor, paper_rotor.K, 1e-10)
+    speeds = np.linspace(0.0, 1500.0, 50)
+    sym = script.Symmetric(red)
+    z, rad, certified = script.Secular(sym).discs(speeds, 16, iters=2)
+    assert not certified.any()
+    dense = _eigenvalues(red, speeds)
+    assert (np.min(np.abs(z[:, :, None] - dense[:, None, :]), axis=2) <= rad * (1 + 1e-9)).all()
+    sym.G = -sym.G
+    lam, certified = script.Secular(sym).roots(speeds, 16)
+    ref = script.kept(dense, 16)
+    assert certified.all() and np.abs(lam[1:] - ref[1:]).max() > 1e-2 * np.abs(ref).max()
+
+
+def test_the_secular_prototype_needs_a_definite_stiffness(script, paper_rotor):
+    red = _reduce(paper_rotor, paper_rotor.K, 1e-10)
+    sym = script.Symmetric(red)
+    sym.K = sym.K - 2 * np.linalg.eigvalsh(sym.K)[0] * np.eye(sym.m)
+    with pytest.raises(ValueError, match="positive definite"):
+        script.Secular(sym)
+
+
+def test_the_secular_certificate_needs_disjoint_narrow_discs_above_the_kept_range(script):
+    """Synthetic discs: one speed each that is certified, or not for one reason only."""
+    z = np.array([-1 + 1j, -1 - 2j, -1 + 3j, -1 - 4j])
+    tight = np.full(4, 1e-14)
+    cases = {"certified": (z, tight, True),
+             # |z[2] - z[3]| = 0.54 < 0.3 + 0.3; both above the kept range
+             "two discs overlap": (np.array([-1 + 1j, -1 - 2j, -1 + 3j, -1.5 + 3.2j]),
+                                   np.array([1e-14, 1e-14, 0.3, 0.3]), False),
+             "a kept disc too wide": (z, np.array([1e-6, 1e-14, 1e-14, 1e-14]), False),
+             "another disc reaches into the kept range": (np.array([-1 + 1j, -1 - 2j, -3 + 2.4j, -1 - 4j]),
+                                                        np.array([1e-14, 1e-14, 0.5, 1e-14]), False)}
+    for name, (zz, rr, want) in cases.items():
+        assert bool(script.certify(zz[None], rr[None], 2)[0]) is want, name
