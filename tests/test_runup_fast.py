@@ -119,7 +119,7 @@ def test_a_wide_box_is_marched_on_its_stable_step(paper_rotor, ub):
     equal its lone run (its own stiffness in the linear part, no explicit sleeve term, stable at its excitation's
     step) within 3 % of that run's largest radius: the step error of an explicit term of -/+ 73 % of the linear
     part (1.4 % measured, so 2x margin; the accuracy warning says the accuracy is not checked this far from 1).
-    The banded march's own check is covered by the stored step counts (test_march_convergence, test_basis_static)."""
+    The banded march's own check: test_wide_boxes_are_marched_on_stable_band_steps."""
     from msds.solvers.runup import StepAccuracyWarning
 
     f = np.array([[0.4] * 3, [2.5] * 3])
@@ -130,6 +130,54 @@ def test_a_wide_box_is_marched_on_its_stable_step(paper_rotor, ub):
         one = runup(paper_rotor, ub, factors=f[i], **kw)
         assert batch.t.size > 2 * one.t.size  # the batch's step is the shortened one
         assert np.abs(batch.radius[i] - _on(one, batch.t)[0]).max() < 3e-2 * one.radius.max()
+
+
+@pytest.mark.parametrize("box, kw", [
+    ((0.4, 2.5), dict(alpha=500.0)),  # the uniform test's box and run-up, on the default 16 bands
+    ((0.6, 3.0), dict(alpha=10.0, n_bands=1)),  # a slow run-up on one band: 4164 steps of a mild growth
+], ids=["fast-16-bands", "slow-one-band"])
+def test_wide_boxes_are_marched_on_stable_band_steps(paper_rotor, ub, box, kw):
+    """The banded march's stability check, by what it protects: each sample of a wide batch equals its lone run.
+
+    Two samples at the ends of a wide factor box (all three sleeves at the box's low, then its high factor) are
+    marched together with ``method="etd-bands"`` from rest to 100 rad/s.  The batch's linear part has the sleeves
+    at the box's middle f_m, so each sample's deviation (f - f_m) K is explicit: -/+ 72 % of the linear part's
+    sleeve stiffness for (0.4, 2.5), -/+ 67 % for (0.6, 3.0).  Below 218 rad/s a band's step is set for accuracy
+    by the lowest natural frequency (261.6 rad/s at 10 steps per period), and at that step the stiff sample's free
+    one-step map grows (through the stiff Ritz modes, up to 1.2e5 rad/s on the 36-mode basis), so the check must
+    shorten the step.  Each sample run alone is linearised at its own stiffness (no explicit sleeve term; its step,
+    checked at the 0.75 and 1.25 corners only, is the accuracy step, never shortened here), so it is the
+    reference: the batch's trace must equal it within 5e-3 of its largest radius, the step error of the explicit
+    sleeve term (measured at most 1.2e-3 on the 16 bands, 2.2e-4 on the one band).  The observable is the trace;
+    ``batch.steps > one.steps`` only guards that the case still needs the check, checked after the trace.
+
+    Notes
+    -----
+    Spectral radii of the free one-step map (``_etd_growth_m``) and traces, measured:
+
+    - (0.4, 2.5), 500 rad/s^2, 16 bands of 12.5 ms: the accuracy step (6 per band) grows by 1.18 per step, the
+      check's next tries (7 to 13 per band) by 1.11 to 1.51, and it takes 14 (0.9991).  With the check skipped
+      (or its threshold loosened to 1.2) the stiff sample's trace reaches 35 times its lone run's largest radius
+      by 100 rad/s; with the threshold at 1.12 (which passes 8 steps per band) 3 times.
+    - (0.6, 3.0), 10 rad/s^2, one band of 10 s: 4164 steps grow by 1.043 per step, 4289 by 1.0099, and the check
+      takes 4418 (0.9985).  With the check skipped the stiff trace reaches 1e69 times its lone run's largest
+      radius; with the threshold loosened to 1.01 (which passes the 4289 steps), 8e10 times.
+
+    Which speeds of a band the check reads does not show here: inside a band the speed enters the map only
+    through the explicit gyroscopic remainder (w - w_b) G, which moves the growing radii above by at most 5e-4 of
+    their distance from 1 between the band's two ends; the growth is the sleeve term's.
+    """
+    from msds.solvers.runup import StepAccuracyWarning
+
+    f = np.array([[box[0]] * 3, [box[1]] * 3])
+    kw = dict(speed_start=0.0, speed_end=100.0, method="etd-bands", **kw)
+    with pytest.warns(StepAccuracyWarning):  # beyond ETD_VERIFIED relative to the batch's linear part
+        batch = runup(paper_rotor, ub, factors=f, **kw)
+    ones = [runup(paper_rotor, ub, factors=row, **kw) for row in f]
+    for i, one in enumerate(ones):
+        assert np.abs(batch.radius[i] - _on(one, batch.t)[0]).max() < 5e-3 * one.radius.max(), i
+    # Only then the guard: the check shortened the batch's band steps (see the docstring).
+    assert all(batch.steps > one.steps for one in ones)
 
 
 def test_dense_output_of_a_gyroscopic_rotor_on_a_truncated_basis():
