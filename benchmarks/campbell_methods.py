@@ -143,10 +143,11 @@ class Secular:
     r"""The damped eigenvalues of every speed as the roots of a secular equation on the undamped modes.
 
     In the turned coordinates of :class:`Symmetric` (``K`` real symmetric, positive definite here; ``G = iH`` with
-    ``H`` real symmetric; ``C`` real symmetric, positive semidefinite, of rank ``p``: the AMBs' damping, ``p = 4``
-    for the preset) the undamped problem :math:`(\lambda^2 I + \lambda\Omega G + K)x = 0` with :math:`K = LL^T` is
-    the real symmetric eigenproblem of :math:`\begin{bmatrix}0 & -L^T\\ -L & \Omega H\end{bmatrix}` (eigenvalues
-    :math:`\theta_j`, orthonormal eigenvectors :math:`Q`): undamped eigenvalues :math:`-i\theta_j`, all of them.
+    ``H`` real symmetric; ``C`` real symmetric, positive semidefinite, of rank ``p``: the bearings' damping, one per
+    bearing, ``p = 4`` for the preset's three AMBs and inter-shaft bearing) the undamped problem
+    :math:`(\lambda^2 I + \lambda\Omega G + K)x = 0` with :math:`K = LL^T` is the real symmetric eigenproblem of
+    :math:`\begin{bmatrix}0 & -L^T\\ -L & \Omega H\end{bmatrix}` (eigenvalues :math:`\theta_j`, orthonormal
+    eigenvectors :math:`Q`): undamped eigenvalues :math:`-i\theta_j`, all of them.
     With :math:`C = RR^T`, the damped eigenvalues are those of :math:`\mathrm{diag}(-i\theta) - FF^T`,
     :math:`F = Q_v^T R` (``n x p``, ``Q_v`` the velocity rows of ``Q``), so by the determinant lemma the roots of
     the monic polynomial of degree ``n = 2m``

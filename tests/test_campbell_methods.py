@@ -14,6 +14,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+import msds
+
 from msds.fe import assemble
 from msds.parameters import LinearBearing, Material, RotorModel, Shaft
 from msds.solvers.modes import _eigenvalues, _reduce
@@ -134,7 +136,7 @@ def test_the_secular_prototype_finds_every_eigenvalue_and_certifies_it(script, p
     red = _reduce(paper_rotor, paper_rotor.K, 1e-10)
     speeds = np.linspace(0.0, 1500.0, 50)
     sec = script.Secular(script.Symmetric(red))
-    assert sec.p == 4  # the four AMBs' damping
+    assert sec.p == len(msds.paper_model().bearings) == 4  # one per damped bearing (3 AMBs, the inter-shaft one)
     z, rad, certified = sec.discs(speeds, 16)
     assert certified.all()
     dense = _eigenvalues(red, speeds)

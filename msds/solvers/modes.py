@@ -40,14 +40,14 @@ How they are computed
         (``benchmarks/campbell_methods.py``, on the book's benchmarks page): continuation between
         dense anchors by Rayleigh quotient iteration, a reduced basis of modes at a few speeds, and
         the roots of a secular equation on the undamped modes (for a definite stiffness and a
-        low-rank semidefinite damping, as the AMBs give).  With NumPy on a two-core machine none
+        low-rank semidefinite damping, as bearings give).  With NumPy on a two-core machine none
         beats the threaded dense solve by much at equal accuracy: forming the continuation's
         matrices and its many small operations around the solves cost about as much as the solves,
         and the small ones contend for the GIL, so two threads do not speed it up (its batched LU
         solves and the dense eigen-solves do run in parallel); the reduced basis is accurate only
         once refined on the full problem, and neither can show that no mode was missed.  The
-        secular method does (each eigenvalue in a disc that holds exactly one) and is the fastest
-        on one thread, but its root-finding is a run of array passes that two threads barely
+        secular method does (each eigenvalue in a disc that holds exactly one) and beats the dense
+        solve on one thread, but its root-finding is a run of array passes that two threads barely
         split, and it covers only that class of rotors.
 
 Rigid-body modes
