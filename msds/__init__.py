@@ -30,6 +30,7 @@ _NAMES = {
     "first_bending_critical": "msds.solvers",
     "Unbalance": "msds.solvers.harmonic", "unbalance_set": "msds.solvers.harmonic",
     "harmonic_response": "msds.solvers.harmonic", "steady_state": "msds.solvers.harmonic",
+    "journal_amplitudes": "msds.solvers.harmonic",
     "runup": "msds.solvers.runup", "transient": "msds.solvers.runup", "envelope": "msds.solvers.runup",
     # uncertainty
     "Interval": "msds.uncertainty", "uncertain": "msds.uncertainty", "interval_analysis": "msds.uncertainty",

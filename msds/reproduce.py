@@ -22,10 +22,12 @@ import numpy as np
 
 from . import _validate as v
 
-__all__ = ["compute", "rows", "reproduction", "write", "PAPER", "LAMBDA_TOLERANCE"]
+__all__ = ["compute", "rows", "reproduction", "write", "PAPER", "LAMBDA_TOLERANCE", "SPEED_TOLERANCE"]
 
 #: Relative tolerance under which a predicted lambda "agrees" with the paper's.
 LAMBDA_TOLERANCE = 0.25
+#: Relative tolerance under which a predicted speed "agrees" with the paper's 580 rad/s.
+SPEED_TOLERANCE = 0.05
 
 #: The paper's numbers and claims: (key, figure, quantity, paper value, unit, kind).
 PAPER = [
@@ -225,6 +227,18 @@ def _lambda_verdict(ours, paper):
             f"differs ({rel:+.0%}, beyond ±{LAMBDA_TOLERANCE:.0%})")
 
 
+def _speed_verdict(speed):
+    """``"agrees: ..."`` or ``"differs: ..."`` for a predicted speed against the paper's 580 rad/s.
+
+    Every prediction's verdict starts with its word, so that the book can count the agreements."""
+    from .calibration import TARGET_PEAK
+
+    rel = speed / TARGET_PEAK - 1
+    ok = abs(rel) <= SPEED_TOLERANCE
+    return (f"agrees: {rel:+.1%} from 580 rad/s (within ±{SPEED_TOLERANCE:.0%})" if ok else
+            f"differs: {rel:+.1%} from 580 rad/s (beyond ±{SPEED_TOLERANCE:.0%})")
+
+
 def rows(d):
     """The reproduction table from :func:`compute`'s results: a list of dicts
     ``{key, figure, quantity, paper, ours, unit, kind, verdict, model, note}``."""
@@ -245,13 +259,13 @@ def rows(d):
                     "tolerance ±1 %)", reading, "a target of the calibration, not a prediction"))
     mb, near = d["mode"]["behind"], d["mode"]["crossing"]
     if near is not None:
-        out.append(_row("crossing", float(near.speed), f"{near.speed / TARGET_PEAK - 1:+.1%} from 580 rad/s",
+        out.append(_row("crossing", float(near.speed), _speed_verdict(near.speed),
                         reading, f"{mb.whirl} mode at {mb.frequency:.0f} rad/s driven by the {mb.excitation} shaft's "
                         f"unbalance ({mb.excitation_frequency:.0f} rad/s at the peak); the run-up peak lags the "
                         "crossing"))
     bending = mb.shaft_energy_fraction > 0.5
-    out.append(_row("bending", f"{mb.shaft_energy_fraction:.2f} shaft share ({mb.sleeve_energy_fraction:.2f} in the "
-                    f"sleeves), damping ratio {mb.damping_ratio:.3f}",
+    out.append(_row("bending", f"{mb.shaft_energy_fraction:.2f} shaft share (of which "
+                    f"{mb.sleeve_energy_fraction:.2f} in the sleeves), damping ratio {mb.damping_ratio:.3f}",
                     "agrees: a bending mode" if bending else "differs: the mode is bearing-dominated", reading))
     runs = d["fig4"]
     from .solvers.runup import envelope
@@ -267,9 +281,8 @@ def rows(d):
     s60 = sweep[0.6] if 0.6 in sweep else sweep[min(sweep, key=lambda b: abs(b - 0.6))]
     width = s60["envelope"].upper - s60["envelope"].lower
     w_at = float(s60["speed"][np.argmax(width)])
-    out.append(_row("fig5_widest", w_at, f"{w_at / TARGET_PEAK - 1:+.1%} from 580 rad/s "
-                    + ("(agrees within ±5 %)" if abs(w_at / TARGET_PEAK - 1) <= 0.05 else "(differs beyond ±5 %)"),
-                    reading, "absolute band width of the per-revolution envelope"))
+    out.append(_row("fig5_widest", w_at, _speed_verdict(w_at), reading,
+                    "absolute band width of the per-revolution envelope"))
     degs = np.array(sorted(sweep))
     pk_width = np.array([sweep[b]["peak"].upper - sweep[b]["peak"].lower for b in degs])
     grows = bool(np.all(np.diff(pk_width) > 0))

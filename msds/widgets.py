@@ -664,13 +664,23 @@ def campbell_explorer():
 # ---------------------------------------------------------------- orbit
 
 
-def _orbits(rotor, speeds, unbalances, factors=None, *, disc="disc1", points_per_rev=64):
+def _amb_stations(rotor):
+    """``(name, x DOF, y DOF)`` of every AMB's journal (the shaft node it acts on), in model order."""
+    from .parameters import MagneticBearing
+
+    return [(b.name, rotor.dofs.dof(b.shaft, b.node, "x"), rotor.dofs.dof(b.shaft, b.node, "y"))
+            for b in rotor.model.bearings if isinstance(b, MagneticBearing)]
+
+
+def _orbits(rotor, speeds, unbalances, factors=None, *, disc="disc1", points_per_rev=64, stations=()):
     """Disc orbits at several speeds in one batch: x, y of shape (..., n_speeds, n_t) and the amplitudes Z.
 
     The same window (the common period of the excited shafts' frequencies), sampling and exact amplitude
     (the orbit's true largest radius, :func:`msds.solvers.harmonic.orbit_maximum`) as
     :func:`msds.solvers.harmonic.steady_state`, which takes one speed, so that a response curve and the
-    orbit at one of its speeds agree.
+    orbit at one of its speeds agree.  ``stations``: ``(x DOF, y DOF)`` pairs whose orbits are wanted too
+    (the AMBs' journals, :func:`_amb_stations`); their orbits ``(..., n_speeds, n_stations, n_t)`` and largest
+    radii ``(..., n_speeds, n_stations)`` are returned after Z (empty for none).
     """
     from .solvers.harmonic import common_period, excitation_ratios, harmonic_response, orbit_maximum
 
@@ -685,12 +695,25 @@ def _orbits(rotor, speeds, unbalances, factors=None, *, disc="disc1", points_per
         e = np.exp(1j * Om[:, None] * t)
         x = x + np.real(Q[..., ix, None] * e)
         y = y + np.real(Q[..., iy, None] * e)
+    sx = np.array([a for a, _ in stations], int)
+    sy = np.array([b for _, b in stations], int)
+    jx = jy = 0.0
+    for Om, Q in resp.values():
+        e = np.exp(1j * Om[:, None, None] * t[:, None, :])
+        jx = jx + np.real(Q[..., sx, None] * e)
+        jy = jy + np.real(Q[..., sy, None] * e)
     Z = np.empty(np.shape(x)[:-1])
+    J = np.empty(Z.shape + (len(stations),))
     for k, w in enumerate(speeds):  # the exact maximum, one speed at a time (vectorised over the samples)
+        oms, period = [float(Om[k]) for Om, _ in resp.values()], 2 * np.pi * revs / w
         X = np.stack([Q[..., k, ix] for _, Q in resp.values()], axis=-1)
         Y = np.stack([Q[..., k, iy] for _, Q in resp.values()], axis=-1)
-        Z[..., k] = orbit_maximum(X, Y, [float(Om[k]) for Om, _ in resp.values()], 2 * np.pi * revs / w)
-    return t, x, y, Z
+        Z[..., k] = orbit_maximum(X, Y, oms, period)
+        for j in range(len(stations)):
+            X = np.stack([Q[..., k, sx[j]] for _, Q in resp.values()], axis=-1)
+            Y = np.stack([Q[..., k, sy[j]] for _, Q in resp.values()], axis=-1)
+            J[..., k, j] = orbit_maximum(X, Y, oms, period)
+    return t, x, y, Z, (jx, jy), J
 
 
 def _sleeve_factors(prob, x, model=None):
@@ -720,7 +743,7 @@ class _Orbit(Explorer):
         ax2 = self.curve_ax = fig.add_axes([0.62, 0.3, 0.36, 0.6])
         ax1.set_xlabel("x (µm)")
         ax1.set_ylabel("y (µm)")
-        ax1.set_title("disc 1 orbit")
+        ax1.set_title("orbits: disc 1 and an AMB journal")
         ax1.set_aspect("equal", adjustable="box")
         from matplotlib.ticker import MaxNLocator
 
@@ -730,6 +753,8 @@ class _Orbit(Explorer):
         self.band = [self.dynamic(ax1.plot([], [], "-", color="0.65", lw=0.7)[0]) for _ in range(8)]
         self.nominal = self.dynamic(ax1.plot([], [], "k-", lw=1.2)[0])
         self.start = self.dynamic(ax1.plot([], [], "o", mfc="none", mec="k", ms=5)[0])
+        # The deterministic orbit of the AMB journal that comes nearest its air gap: the circle bounds it.
+        self.journal = self.dynamic(ax1.plot([], [], "--", color="tab:purple", lw=1.0)[0])
         th = np.linspace(0, 2 * np.pi, 121)
         self.gap_circle = self.dynamic(ax1.plot(1e6 * self.gap * np.cos(th), 1e6 * self.gap * np.sin(th), ":",
                                                 color="tab:purple", lw=1.5)[0])
@@ -742,15 +767,15 @@ class _Orbit(Explorer):
         ax2.set_ylabel("Z (µm)")
         ax2.set_title("amplitude vs speed")
         ax2.axvline(ANCHOR, color="tab:green", ls="--", lw=0.8)
-        ax2.axhline(1e6 * self.gap, color="tab:purple", ls=":", lw=1.5)
         ax2.grid(alpha=0.3, which="major")
         self.curve = self.dynamic(ax2.plot([], [], "k-", lw=1.0)[0])
         self.here = self.dynamic(ax2.errorbar([580], [1], yerr=[[0.1], [0.1]], fmt="o", color="tab:red", ms=5,
                                               capsize=3, lw=1.5))
         handles = [ax1.plot([], [], "k-")[0], ax1.plot([], [], "-", color="0.65")[0],
+                   ax1.plot([], [], "--", color="tab:purple", lw=1.0)[0],
                    ax1.plot([], [], ":", color="tab:purple", lw=1.5)[0], ax1.plot([], [], "--", color="tab:green")[0],
                    ax1.errorbar([], [], yerr=[], fmt="o", color="tab:red", capsize=3)]
-        names = ["deterministic", "at the box vertices", "AMB air gap", f"{ANCHOR:g} rad/s (paper)",
+        names = ["deterministic", "at the box vertices", "journal at an AMB", "its air gap", f"{ANCHOR:g} rad/s (paper)",
                  "Z and its interval"]
         fig.legend(handles, names, loc="lower center", bbox_to_anchor=(0.5, 0.0), ncol=3, fontsize=FONT,
                    handlelength=1.5, columnspacing=0.8, frameon=False)
@@ -781,7 +806,7 @@ class _Orbit(Explorer):
         model = prob.model()
         rotor = prob.rotor()
         ub = prob.unbalances(rotor)
-        _, _, _, Z = _orbits(rotor, self.curve_speeds, ub)
+        Z = _orbits(rotor, self.curve_speeds, ub)[3]
         return prob, model, rotor, ub, Z
 
     def _scan_matrix(self):
@@ -822,17 +847,26 @@ class _Orbit(Explorer):
                         lambda: _sleeve_factors(replace(prob, degree=v["degree"]), X, model=model))
         n_c = (self.order + 1) ** 3 + 1
 
-        def solve():
-            t, x, y, Z = _orbits(rotor, [v["speed"]], ub, F)
-            return t[0], x[:, 0], y[:, 0], self._bounds(Z[:n_c, 0])
+        stations = _amb_stations(rotor)
 
-        t, x, y, res = self.cached(("orbit", v["speed"], v["ratio"], v["unbalance"], v["model"], v["degree"]), solve)
+        def solve():
+            t, x, y, Z, (jx, jy), J = _orbits(rotor, [v["speed"]], ub, F, stations=[s[1:] for s in stations])
+            # The journals' largest radii over every sample computed (collocation points, nominal, vertices): the
+            # air gap limits the journals at the AMBs, not the disc.
+            jmax = J[:, 0].max(axis=0)
+            w = int(np.argmax(jmax))
+            return t[0], x[:, 0], y[:, 0], self._bounds(Z[:n_c, 0]), (jmax, w, jx[n_c - 1, 0, w], jy[n_c - 1, 0, w])
+
+        t, x, y, res, (jmax, worst, jx, jy) = self.cached(
+            ("orbit", v["speed"], v["ratio"], v["unbalance"], v["model"], v["degree"]), solve)
+        jmax, jx, jy = e * jmax, e * jx, e * jy
         # Linear in the unbalance: responses at unit eccentricity, scaled.
         nom_x, nom_y = e * x[n_c - 1], e * y[n_c - 1]
         Zc, Zl, Zu = (e * z for z in res[:3])
         lam = res[3]
         self._orbit_lim = _keep_or_grow(getattr(self, "_orbit_lim", None),
-                                        1.08e6 * max(Zu, e * np.max(np.hypot(x[n_c:], y[n_c:]))))
+                                        1.08e6 * max(Zu, e * np.max(np.hypot(x[n_c:], y[n_c:])),
+                                                     np.max(np.hypot(jx, jy))))
         lim_um = self._orbit_lim
         # Micrometres up to 2 mm, then millimetres: tick labels stay short.
         k, unit = (1e6, "µm") if lim_um <= 2000 else (1e3, "mm")
@@ -858,28 +892,33 @@ class _Orbit(Explorer):
         ec = self.controls["eccentricity"]
         e_lo, e_hi = ec.base ** ec.min, ec.base ** ec.max
         self.curve_ax.set_ylim(10 ** np.floor(np.log10(0.5e6 * e_lo * Z_curve.min())),
-                               10 ** np.ceil(np.log10(max(2e6 * e_hi * Z_curve.max(), g))))
+                               10 ** np.ceil(np.log10(2e6 * e_hi * Z_curve.max())))
 
         line, caps, bars = self.here.lines
         line.set_data([v["speed"]], [1e6 * Zc])
         caps[0].set_data([v["speed"]], [1e6 * Zl])
         caps[1].set_data([v["speed"]], [1e6 * Zu])
         bars[0].set_segments([[(v["speed"], 1e6 * Zl), (v["speed"], 1e6 * Zu)]])
-        exceeds = Zu > self.gap
+        name = stations[worst][0]
+        self.journal.set_data(k * jx, k * jy)
+        self.journal.set_label(f"journal at {name}")
+        exceeds = jmax[worst] > self.gap
         if exceeds:
-            self.warnings.append(f"disc 1's orbit (Z up to {Zu * 1e3:.2f} mm) exceeds the AMB air gap "
-                                 f"{self.gap * 1e3:.3f} mm: the rotor would touch the bearing, and the linear "
-                                 "model no longer holds")
-            self.orbit_note.set_text("exceeds the\nAMB air gap!")
+            self.warnings.append(f"the journal at {name} (up to {jmax[worst] * 1e3:.2f} mm over the box's samples) "
+                                 f"exceeds the AMB air gap {self.gap * 1e3:.3f} mm: the rotor would touch that "
+                                 "bearing, and the linear model no longer holds")
+            self.orbit_note.set_text(f"{name}'s journal\nexceeds the air gap!")
             self.orbit_note.set_color("tab:red")
         else:
             self.orbit_note.set_color("tab:purple")
         self.data = {"amplitude": Zc, "lower": Zl, "upper": Zu, "lambda": float(lam),
-                     "x": nom_x.tolist(), "y": nom_y.tolist(), "air_gap": self.gap, "gap_fraction": Zu / self.gap,
-                     "exceeds_air_gap": bool(exceeds), "warnings": list(self.warnings),
+                     "x": nom_x.tolist(), "y": nom_y.tolist(), "air_gap": self.gap,
+                     "journal_max": {s[0]: float(j) for s, j in zip(stations, jmax)}, "journal_worst": name,
+                     "gap_fraction": float(jmax[worst]) / self.gap, "exceeds_air_gap": bool(exceeds),
+                     "warnings": list(self.warnings),
                      "curve_speeds": self.curve_speeds.tolist(), "curve_amplitude": (e * Z_curve).tolist()}
         return (f"Z = {Zc * 1e6:.1f} µm in [{Zl * 1e6:.1f}, {Zu * 1e6:.1f}], λ = {lam:.2%}; "
-                f"the orbit uses {Zu / self.gap:.0%} of the AMB air gap ({g:.0f} µm)")
+                f"the journal at {name} uses {jmax[worst] / self.gap:.0%} of the AMB air gap ({g:.0f} µm)")
 
     def state(self):
         v = self.values()
@@ -921,7 +960,8 @@ def orbit_explorer():
         "eccentricity over two decades: the orbit scales, λ does not. Put unbalance on two shafts: the orbit becomes "
         "a ring (two frequencies). Switch to the consistent stiffness model: the band all but vanishes.",
         "the model is linear, so λ does not depend on the eccentricity while the orbit grows with it; at "
-        "e = 2e-3 m the orbit is larger than the AMB air gap (dotted), which a real rotor could not do.",
+        "e = 2e-3 m the journal at an AMB (dashed) moves farther than its air gap (dotted), which a real rotor could "
+        "not do: the air gap limits the journals, not the disc.",
         c, figsize=(5.5, 3.5)).update()
 
 
@@ -1060,7 +1100,7 @@ class RunUpExplorer(Explorer):
             for line in self.gap_lines:
                 line.set_visible(show_gap)
             self.gap_note.set_text("" if show_gap else f"AMB air gap ±{g:.0f} µm: off this scale "
-                                                       f"(the peak uses {nominal.max() / self.gap:.0%} of it)")
+                                                       f"(disc 1's peak is {nominal.max() / self.gap:.0%} of it)")
             wide = s["envelope"]
             dev = 100 * max(np.max(wide.upper - wide.nominal), np.max(wide.nominal - wide.lower)) / wide.nominal.max()
             d_lim = _nice_ceiling(1.15 * dev)
@@ -1078,8 +1118,9 @@ class RunUpExplorer(Explorer):
                 line.set_data(w, 1e6 * np.asarray(chk[b]))
                 dline.set_data(w, 100 * (np.asarray(chk[b]) - nominal) / peak_z)
         if nominal.max() > self.gap:
-            self.warnings.append(f"the run-up envelope ({nominal.max() * 1e3:.2f} mm) exceeds the AMB air gap "
-                                 f"{self.gap * 1e3:.3f} mm")
+            self.warnings.append(f"disc 1's run-up envelope ({nominal.max() * 1e3:.2f} mm) is larger than the AMB air "
+                                 f"gap {self.gap * 1e3:.3f} mm: the journals at the AMBs may reach it (the gap limits "
+                                 "them, and this explorer follows disc 1 only)")
         lam = f"λ on the peak {peak.lambda_peak:.2%}" + (f" ({chk['lambda_peak']:.2%} direct)" if chk else "")
         self.title_text.set_text(f"β = {degree:.0%}, α = {v['alpha']:g} rad/s²: {lam}")
         self.dev_note.set_text(f"surrogate vs direct (measured): {chk['error']:.1%} of the peak" if chk else

@@ -361,3 +361,14 @@ def test_lambda_verdict_uses_the_stated_tolerance():
     assert _lambda_verdict(0.05, 0.043).startswith("agrees (+16%")
     assert _lambda_verdict(0.06, 0.043).startswith("differs (+40%")
     assert _lambda_verdict(0.03, 0.043).startswith("differs (-30%")
+
+
+def test_speed_verdict_starts_with_its_word_and_uses_the_stated_tolerance():
+    """A predicted speed agrees with the paper's 580 rad/s within SPEED_TOLERANCE (5 %), and the verdict starts with
+    "agrees" or "differs" (the book counts the agreements by that word): 600 rad/s is +3.4 %, 531 rad/s -8.4 %."""
+    from msds.reproduce import SPEED_TOLERANCE, _speed_verdict
+
+    assert SPEED_TOLERANCE == 0.05
+    assert _speed_verdict(600.0) == "agrees: +3.4% from 580 rad/s (within ±5%)"
+    assert _speed_verdict(531.0) == "differs: -8.4% from 580 rad/s (beyond ±5%)"
+    assert _speed_verdict(580.0 * 1.049).startswith("agrees") and _speed_verdict(580.0 * 0.949).startswith("differs")

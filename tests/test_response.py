@@ -470,3 +470,29 @@ def test_unbalances_of_the_wrong_type_are_named(paper_rotor, unbalances, needle)
     with pytest.raises(ParameterError, match=r"unbalance disc must be a non-empty string, got 3"):
         Unbalance(3, 1.0, 1e-5)
     assert len(unbalance_set(paper_rotor, "disc1", 1e-5)) == 1  # one name, not four letters
+
+
+def test_journal_amplitudes_are_the_orbits_of_the_amb_nodes(paper_rotor):
+    """Each AMB's journal amplitude is the largest radius of the orbit of the shaft node it acts on (looked up here
+    from the node offsets, 4 DOFs a node), over the same window as steady_state; batched over sleeve factors."""
+    from msds.parameters import MagneticBearing
+    from msds.solvers.harmonic import common_period, excitation_ratios, journal_amplitudes, orbit_maximum
+
+    ub = unbalance_set(paper_rotor, ("disc1", "disc2"), 2e-4)
+    J = journal_amplitudes(paper_rotor, 580.0, ub)
+    ambs = [b for b in paper_rotor.model.bearings if isinstance(b, MagneticBearing)]
+    assert list(J) == [b.name for b in ambs] == ["AMB1", "AMB2", "AMB3"]
+    resp = harmonic_response(paper_rotor, [580.0], ub)
+    T = 2 * np.pi * common_period(excitation_ratios(paper_rotor, ub)) / 580.0
+    oms = [float(Om[0]) for Om, _ in resp.values()]
+    for b in ambs:
+        node = paper_rotor.dofs.node_offset[paper_rotor.dofs.shaft_names.index(b.shaft)] + b.node
+        X = np.array([Q[0, 4 * node] for _, Q in resp.values()])
+        Y = np.array([Q[0, 4 * node + 1] for _, Q in resp.values()])
+        assert J[b.name] == pytest.approx(float(orbit_maximum(X, Y, oms, T)), rel=1e-9), b.name
+    # Not a disc's amplitude: disc 1 moves otherwise.
+    assert abs(J["AMB1"] / steady_state(paper_rotor, 580.0, ub).amplitude - 1) > 0.05
+    f = np.array([[0.9, 1.0, 1.1], [1.2, 0.8, 1.0]])
+    Jb = journal_amplitudes(paper_rotor, 580.0, ub, factors=f)
+    assert Jb["AMB2"].shape == (2,)
+    assert Jb["AMB2"][1] == pytest.approx(journal_amplitudes(paper_rotor, 580.0, ub, factors=f[1])["AMB2"], rel=1e-12)

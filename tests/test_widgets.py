@@ -223,18 +223,58 @@ def test_orbit_explorer_equals_the_interval_analysis_of_the_problem():
     assert e.data["curve_amplitude"][i] == pytest.approx(float(z), rel=1e-9)
 
 
-def test_orbit_warns_when_it_exceeds_the_air_gap():
+def test_orbit_warns_when_a_journal_exceeds_the_air_gap():
+    """The air gap limits the AMBs' journals, not disc 1: the warning reads the journals' largest radii over the
+    box's samples.  At e = 2e-3 m (unbalance on discs 1 and 2) AMB 2's journal moves farther than the gap; with the
+    unbalance on discs 3 and 4 at e = 2.5e-4 m disc 1's orbit is larger than the gap but no journal reaches it, so
+    there is no warning.  The dashed orbit drawn is the deterministic orbit of the worst journal, checked against
+    the harmonic response at that AMB's node."""
+    from msds.parameters import MagneticBearing
     from msds.presets import load_preset
+    from msds.solvers.harmonic import common_period, excitation_ratios, harmonic_response, orbit_maximum
 
     e = w.orbit_explorer()
     gap = load_preset()["assumptions"]["amb_air_gap"]["value"]
     e.controls["eccentricity"].value = 2e-5
     assert not e.data["exceeds_air_gap"] and "warning" not in e.status.value
     e.controls["eccentricity"].value = 2e-3
-    assert e.data["upper"] > gap and e.data["exceeds_air_gap"]
-    assert "warning" in e.status.value and "air gap" in e.status.value
+    assert e.data["journal_max"]["AMB2"] > gap and e.data["exceeds_air_gap"] and e.data["journal_worst"] == "AMB2"
+    assert e.data["gap_fraction"] == pytest.approx(e.data["journal_max"]["AMB2"] / gap, rel=1e-12)
+    assert "warning" in e.status.value and "AMB2" in e.status.value and "air gap" in e.status.value
     assert e.orbit_note.get_text() and e.gap_circle.get_visible()
     assert "air gap" in e.caption().static
+    # The drawn journal orbit: the nominal rotor's at AMB 2's node, independently looked up.
+    prob = e._problem(e.values(), e.values()["ratio"], e.values()["model"], 0.5)
+    rotor = prob.rotor()
+    b = next(b for b in rotor.model.bearings if isinstance(b, MagneticBearing) and b.name == "AMB2")
+    node = rotor.dofs.node_offset[rotor.dofs.shaft_names.index(b.shaft)] + b.node
+    ub = prob.unbalances(rotor)
+    speed = e.values()["speed"]
+    resp = harmonic_response(rotor, np.array([speed]), ub)
+    X = np.stack([Q[0, 4 * node] for _, Q in resp.values()])
+    Y = np.stack([Q[0, 4 * node + 1] for _, Q in resp.values()])
+    revs = common_period(excitation_ratios(rotor, ub))
+    r_nom = 2e-3 * float(orbit_maximum(X, Y, [float(Om[0]) for Om, _ in resp.values()], 2 * np.pi * revs / speed))
+    jx, jy = e.journal.get_data()
+    assert 1e-6 * np.hypot(jx, jy).max() == pytest.approx(r_nom, rel=2e-3)  # the drawn orbit's 64 points a turn
+    # The largest over the box's samples (collocation points, nominal, vertices), each sample's sleeves assembled.
+    from dataclasses import replace
+
+    from msds.uncertainty import collocation_points, vertices
+
+    Xs = np.vstack([collocation_points(3, e.order + 1), np.zeros((1, 3)), vertices(3)])
+    F = replace(prob, degree=e.values()["degree"]).factors(Xs)
+    resp = harmonic_response(rotor, np.array([speed]), ub, F)
+    X = np.stack([Q[:, 0, 4 * node] for _, Q in resp.values()], axis=-1)
+    Y = np.stack([Q[:, 0, 4 * node + 1] for _, Q in resp.values()], axis=-1)
+    r_all = 2e-3 * orbit_maximum(X, Y, [float(Om[0]) for Om, _ in resp.values()], 2 * np.pi * revs / speed)
+    assert r_all.min() < r_nom < r_all.max()
+    assert e.data["journal_max"]["AMB2"] == pytest.approx(float(r_all.max()), rel=1e-9)
+    # Disc 1 beyond the gap, the journals within it: no warning.
+    e.controls["unbalance"].value = "discs 3 and 4 (outer)"
+    e.controls["eccentricity"].value = 10 ** -3.6
+    assert e.data["upper"] > gap and max(e.data["journal_max"].values()) < gap
+    assert not e.data["exceeds_air_gap"] and "warning" not in e.status.value
 
 
 # ---------------------------------------------------------------- run-up

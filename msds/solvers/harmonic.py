@@ -37,7 +37,7 @@ from .. import _validate as v
 from ..fe.assembly import AssembledRotor
 
 __all__ = ["Unbalance", "unbalance_set", "unbalance_loads", "harmonic_response", "SteadyState", "steady_state",
-           "orbit_window", "common_period", "excitation_ratios", "orbit_maximum"]
+           "journal_amplitudes", "orbit_window", "common_period", "excitation_ratios", "orbit_maximum"]
 
 
 @dataclass(frozen=True)
@@ -325,6 +325,48 @@ def _first_disc(rotor):
     return rotor.disc_names[0]
 
 
+def _window(rotor, resp, revolutions):
+    """The orbit's window in reference revolutions and whether it is an exact period (see :func:`steady_state`)."""
+    if revolutions is None:
+        return _period((rotor.speed_ratios[s] for s in resp), 20, 400, 40)
+    v.positive("revolutions", revolutions)
+    return revolutions, False
+
+
+def journal_amplitudes(rotor: AssembledRotor, speed, unbalances, *, factors=None, revolutions=None):
+    """Largest orbit radius of every AMB's journal at reference speed ``speed`` (rad/s), m.
+
+    The journal is the shaft node an AMB acts on; its orbit, not a disc's, is what the AMB's air gap limits.
+    Same window and exact maximum (:func:`orbit_maximum`) as :func:`steady_state`.
+
+    Returns
+    -------
+    dict
+        AMB name -> amplitude (m), of the batch shape of ``factors`` (a float without).
+    """
+    from ..parameters import MagneticBearing
+
+    v.positive("speed", speed)
+    resp = harmonic_response(rotor, [speed], unbalances, factors)
+    revolutions, periodic = _window(rotor, resp, revolutions)
+    T = 2 * np.pi * revolutions / speed
+    batch = np.shape(rotor.stiffness(factors))[:-2]
+    out = {}
+    for b in rotor.model.bearings:
+        if not isinstance(b, MagneticBearing):
+            continue
+        ix, iy = rotor.dofs.dof(b.shaft, b.node, "x"), rotor.dofs.dof(b.shaft, b.node, "y")
+        if resp:
+            Om = np.array([o[0] for o, _ in resp.values()])
+            X = np.stack([Q[..., 0, ix] for _, Q in resp.values()], axis=-1)
+            Y = np.stack([Q[..., 0, iy] for _, Q in resp.values()], axis=-1)
+            amp = orbit_maximum(X, Y, Om, T, periodic=periodic)
+        else:
+            amp = np.zeros(batch)
+        out[b.name] = float(amp) if np.ndim(amp) == 0 else amp
+    return out
+
+
 def steady_state(rotor: AssembledRotor, speed, unbalances, *, disc=None, factors=None, points_per_rev=64,
                  revolutions=None):
     """Orbit and amplitude Z of ``disc`` at reference speed ``speed`` (rad/s) under ``unbalances``.
@@ -356,11 +398,7 @@ def steady_state(rotor: AssembledRotor, speed, unbalances, *, disc=None, factors
     i = rotor.disc_index(disc)
     ix, iy = rotor.disc_dofs[i]
     resp = harmonic_response(rotor, [speed], unbalances, factors)
-    if revolutions is None:
-        revolutions, periodic = _period((rotor.speed_ratios[s] for s in resp), 20, 400, 40)
-    else:
-        v.positive("revolutions", revolutions)
-        periodic = False
+    revolutions, periodic = _window(rotor, resp, revolutions)
     n_t = max(int(round(points_per_rev * revolutions)), 2) + 1
     T = 2 * np.pi * revolutions / speed
     t = np.linspace(0.0, T, n_t)
