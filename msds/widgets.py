@@ -680,7 +680,7 @@ def _orbits(rotor, speeds, unbalances, factors=None, *, disc="disc1", points_per
     :func:`msds.solvers.harmonic.steady_state`, which takes one speed, so that a response curve and the
     orbit at one of its speeds agree.  ``stations``: ``(x DOF, y DOF)`` pairs whose orbits are wanted too
     (the AMBs' journals, :func:`_amb_stations`); their orbits ``(..., n_speeds, n_stations, n_t)`` and largest
-    radii ``(..., n_speeds, n_stations)`` are returned after Z (empty for none).
+    sampled radii ``(..., n_speeds, n_stations)`` are returned after Z (empty for none).
     """
     from .solvers.harmonic import common_period, excitation_ratios, harmonic_response, orbit_maximum
 
@@ -709,10 +709,10 @@ def _orbits(rotor, speeds, unbalances, factors=None, *, disc="disc1", points_per
         X = np.stack([Q[..., k, ix] for _, Q in resp.values()], axis=-1)
         Y = np.stack([Q[..., k, iy] for _, Q in resp.values()], axis=-1)
         Z[..., k] = orbit_maximum(X, Y, oms, period)
-        for j in range(len(stations)):
-            X = np.stack([Q[..., k, sx[j]] for _, Q in resp.values()], axis=-1)
-            Y = np.stack([Q[..., k, sy[j]] for _, Q in resp.values()], axis=-1)
-            J[..., k, j] = orbit_maximum(X, Y, oms, period)
+    # The stations' largest radii from their sampled orbits (points_per_rev a reference revolution: within
+    # 1 - cos(pi r / points_per_rev) of the exact maximum for frequencies up to r times the reference, 0.2 % for
+    # the paper's 1.2 at 64 points), for a warning; the exact maximum would cost as much again as the disc's.
+    J[...] = np.hypot(jx, jy).max(axis=-1) if len(stations) else J
     return t, x, y, Z, (jx, jy), J
 
 

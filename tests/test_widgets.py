@@ -269,7 +269,8 @@ def test_orbit_warns_when_a_journal_exceeds_the_air_gap():
     Y = np.stack([Q[:, 0, 4 * node + 1] for _, Q in resp.values()], axis=-1)
     r_all = 2e-3 * orbit_maximum(X, Y, [float(Om[0]) for Om, _ in resp.values()], 2 * np.pi * revs / speed)
     assert r_all.min() < r_nom < r_all.max()
-    assert e.data["journal_max"]["AMB2"] == pytest.approx(float(r_all.max()), rel=1e-9)
+    # sampled at 64 points a revolution: within 1 - cos(1.2 pi / 64) = 0.17 % of the exact largest radius, below it
+    assert float(r_all.max()) * (1 - 1.8e-3) <= e.data["journal_max"]["AMB2"] <= float(r_all.max()) * (1 + 1e-12)
     # Disc 1 beyond the gap, the journals within it: no warning.
     e.controls["unbalance"].value = "discs 3 and 4 (outer)"
     e.controls["eccentricity"].value = 10 ** -3.6
