@@ -238,8 +238,8 @@ class Secular:
             active[rows, at] = on & (r > np.where(low, SECULAR_TOL, SECULAR_LOOSE) * np.abs(za))
         z = x + 1j * y
         certified = certify(z, rad, k) & ~active.any(1)
-        low = np.argsort(np.abs(y), axis=1, kind="stable")[:, :k]
-        kept_z, kept_r = np.take_along_axis(z, low, 1), np.take_along_axis(rad, low, 1)
+        lowest = np.argsort(np.abs(y), axis=1, kind="stable")[:, :k]
+        kept_z, kept_r = np.take_along_axis(z, lowest, 1), np.take_along_axis(rad, lowest, 1)
         if stats is not None:
             stats.update(rank=self.p, iterations=it + 1 if width else it, root_evaluations=evaluations,
                          roots=int(S * n), certified_speeds=int(certified.sum()),

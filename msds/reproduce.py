@@ -235,8 +235,8 @@ def _speed_verdict(speed):
 
     rel = speed / TARGET_PEAK - 1
     ok = abs(rel) <= SPEED_TOLERANCE
-    return (f"agrees: {rel:+.1%} from 580 rad/s (within ±{SPEED_TOLERANCE:.0%})" if ok else
-            f"differs: {rel:+.1%} from 580 rad/s (beyond ±{SPEED_TOLERANCE:.0%})")
+    return (f"agrees: {rel:+.1%} from {TARGET_PEAK:g} rad/s (within ±{SPEED_TOLERANCE:.0%})" if ok else
+            f"differs: {rel:+.1%} from {TARGET_PEAK:g} rad/s (beyond ±{SPEED_TOLERANCE:.0%})")
 
 
 def rows(d):

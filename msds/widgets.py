@@ -664,14 +664,6 @@ def campbell_explorer():
 # ---------------------------------------------------------------- orbit
 
 
-def _amb_stations(rotor):
-    """``(name, x DOF, y DOF)`` of every AMB's journal (the shaft node it acts on), in model order."""
-    from .parameters import MagneticBearing
-
-    return [(b.name, rotor.dofs.dof(b.shaft, b.node, "x"), rotor.dofs.dof(b.shaft, b.node, "y"))
-            for b in rotor.model.bearings if isinstance(b, MagneticBearing)]
-
-
 def _orbits(rotor, speeds, unbalances, factors=None, *, disc="disc1", points_per_rev=64, stations=()):
     """Disc orbits at several speeds in one batch: x, y of shape (..., n_speeds, n_t) and the amplitudes Z.
 
@@ -679,8 +671,9 @@ def _orbits(rotor, speeds, unbalances, factors=None, *, disc="disc1", points_per
     (the orbit's true largest radius, :func:`msds.solvers.harmonic.orbit_maximum`) as
     :func:`msds.solvers.harmonic.steady_state`, which takes one speed, so that a response curve and the
     orbit at one of its speeds agree.  ``stations``: ``(x DOF, y DOF)`` pairs whose orbits are wanted too
-    (the AMBs' journals, :func:`_amb_stations`); their orbits ``(..., n_speeds, n_stations, n_t)`` and largest
-    sampled radii ``(..., n_speeds, n_stations)`` are returned after Z (empty for none).
+    (the AMBs' journals, :func:`msds.solvers.harmonic._amb_journals`); their orbits
+    ``(..., n_speeds, n_stations, n_t)`` and largest sampled radii ``(..., n_speeds, n_stations)`` are returned
+    after Z (empty for none).
     """
     from .solvers.harmonic import common_period, excitation_ratios, harmonic_response, orbit_maximum
 
@@ -703,16 +696,14 @@ def _orbits(rotor, speeds, unbalances, factors=None, *, disc="disc1", points_per
         jx = jx + np.real(Q[..., sx, None] * e)
         jy = jy + np.real(Q[..., sy, None] * e)
     Z = np.empty(np.shape(x)[:-1])
-    J = np.empty(Z.shape + (len(stations),))
     for k, w in enumerate(speeds):  # the exact maximum, one speed at a time (vectorised over the samples)
-        oms, period = [float(Om[k]) for Om, _ in resp.values()], 2 * np.pi * revs / w
         X = np.stack([Q[..., k, ix] for _, Q in resp.values()], axis=-1)
         Y = np.stack([Q[..., k, iy] for _, Q in resp.values()], axis=-1)
-        Z[..., k] = orbit_maximum(X, Y, oms, period)
+        Z[..., k] = orbit_maximum(X, Y, [float(Om[k]) for Om, _ in resp.values()], 2 * np.pi * revs / w)
     # The stations' largest radii from their sampled orbits (points_per_rev a reference revolution: within
     # 1 - cos(pi r / points_per_rev) of the exact maximum for frequencies up to r times the reference, 0.2 % for
     # the paper's 1.2 at 64 points), for a warning; the exact maximum would cost as much again as the disc's.
-    J[...] = np.hypot(jx, jy).max(axis=-1) if len(stations) else J
+    J = np.hypot(jx, jy).max(axis=-1)
     return t, x, y, Z, (jx, jy), J
 
 
@@ -847,7 +838,9 @@ class _Orbit(Explorer):
                         lambda: _sleeve_factors(replace(prob, degree=v["degree"]), X, model=model))
         n_c = (self.order + 1) ** 3 + 1
 
-        stations = _amb_stations(rotor)
+        from .solvers.harmonic import _amb_journals
+
+        stations = _amb_journals(rotor)
 
         def solve():
             t, x, y, Z, (jx, jy), J = _orbits(rotor, [v["speed"]], ub, F, stations=[s[1:] for s in stations])
@@ -901,7 +894,6 @@ class _Orbit(Explorer):
         bars[0].set_segments([[(v["speed"], 1e6 * Zl), (v["speed"], 1e6 * Zu)]])
         name = stations[worst][0]
         self.journal.set_data(k * jx, k * jy)
-        self.journal.set_label(f"journal at {name}")
         exceeds = jmax[worst] > self.gap
         if exceeds:
             self.warnings.append(f"the journal at {name} (up to {jmax[worst] * 1e3:.2f} mm over the box's samples) "

@@ -333,6 +333,14 @@ def _window(rotor, resp, revolutions):
     return revolutions, False
 
 
+def _amb_journals(rotor):
+    """``(name, x DOF, y DOF)`` of every AMB's journal (the shaft node the AMB acts on), in model order."""
+    from ..parameters import MagneticBearing
+
+    return [(b.name, rotor.dofs.dof(b.shaft, b.node, "x"), rotor.dofs.dof(b.shaft, b.node, "y"))
+            for b in rotor.model.bearings if isinstance(b, MagneticBearing)]
+
+
 def journal_amplitudes(rotor: AssembledRotor, speed, unbalances, *, factors=None, revolutions=None):
     """Largest orbit radius of every AMB's journal at reference speed ``speed`` (rad/s), m.
 
@@ -344,27 +352,19 @@ def journal_amplitudes(rotor: AssembledRotor, speed, unbalances, *, factors=None
     dict
         AMB name -> amplitude (m), of the batch shape of ``factors`` (a float without).
     """
-    from ..parameters import MagneticBearing
-
     v.positive("speed", speed)
     resp = harmonic_response(rotor, [speed], unbalances, factors)
     revolutions, periodic = _window(rotor, resp, revolutions)
-    T = 2 * np.pi * revolutions / speed
-    batch = np.shape(rotor.stiffness(factors))[:-2]
-    out = {}
-    for b in rotor.model.bearings:
-        if not isinstance(b, MagneticBearing):
-            continue
-        ix, iy = rotor.dofs.dof(b.shaft, b.node, "x"), rotor.dofs.dof(b.shaft, b.node, "y")
-        if resp:
-            Om = np.array([o[0] for o, _ in resp.values()])
-            X = np.stack([Q[..., 0, ix] for _, Q in resp.values()], axis=-1)
-            Y = np.stack([Q[..., 0, iy] for _, Q in resp.values()], axis=-1)
-            amp = orbit_maximum(X, Y, Om, T, periodic=periodic)
-        else:
-            amp = np.zeros(batch)
-        out[b.name] = float(amp) if np.ndim(amp) == 0 else amp
-    return out
+    journals = _amb_journals(rotor)
+    sx, sy = [j[1] for j in journals], [j[2] for j in journals]
+    if resp:  # every journal in one call: a leading axis like the samples'
+        Om = np.array([o[0] for o, _ in resp.values()])
+        X = np.stack([Q[..., 0, sx] for _, Q in resp.values()], axis=-1)
+        Y = np.stack([Q[..., 0, sy] for _, Q in resp.values()], axis=-1)
+        amp = orbit_maximum(X, Y, Om, 2 * np.pi * revolutions / speed, periodic=periodic)
+    else:
+        amp = np.zeros(np.shape(rotor.stiffness(factors))[:-2] + (len(journals),))
+    return {j[0]: (float(a) if np.ndim(a) == 0 else a) for j, a in zip(journals, np.moveaxis(amp, -1, 0))}
 
 
 def steady_state(rotor: AssembledRotor, speed, unbalances, *, disc=None, factors=None, points_per_rev=64,
