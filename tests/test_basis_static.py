@@ -101,15 +101,16 @@ def test_stored_bases_and_steps_are_this_code_s(study, monkeypatch):
     # box's corners, a sample with one sleeve stiffer and one softer (1.53, 0.14, *) grew by 1.012 per step in the
     # band about 330 rad/s, and its run-up peaked at 150 m (lambda of the peak 1.5e8 %, printed by chapter 4).
     # Read off the checks the grid made (recomputing them took 5 s): each band's own matrices were checked for all
-    # the box's distinct samples at the band's two end speeds, and contracted.
+    # the box's distinct samples at each of the band's two end speeds, and contracted.
     rows = np.unique(fw, axis=0)
     for b in bands:
         half = 0.5 * 500.0 * b["h"] * b["n"]
         mine = [c for c in checks if c[0] is b["m"] and c[1].shape == rows.shape and np.array_equal(c[1], rows)]
-        assert len(mine) == 1, b["w"]
-        _, _, speeds, w_lin, rho = mine[0]
-        assert w_lin == b["w"] and np.allclose(speeds, (b["w"] - half, b["w"] + half), rtol=1e-12), b["w"]
-        assert rho <= 1 + 1e-9, b["w"]
+        assert len(mine) == 2, b["w"]
+        assert all(w_lin == b["w"] for _, _, _, w_lin, _ in mine), b["w"]
+        speeds = np.concatenate([np.atleast_1d(c[2]) for c in mine])
+        assert np.allclose(np.sort(speeds), (b["w"] - half, b["w"] + half), rtol=1e-12), b["w"]
+        assert all(rho <= 1 + 1e-9 for *_, rho in mine), b["w"]
 
 
 def test_the_problem_s_static_vectors_are_the_study_s():

@@ -742,15 +742,23 @@ def _phi_scalar(z, k_max=3):
     return out
 
 
-def _etd_matrices_eig(red, h, speed=0.0):
-    """:func:`_etd_matrices` for the linear part ``L = [[0, I], [-K(1), -(C + speed G)]]`` through one
-    eigendecomposition of ``L`` (about 20x cheaper than the augmented exponentials); falls back to those when
-    the eigenvectors are ill-conditioned."""
+def _linear_part_eig(red, speed=0.0):
+    """``(L, lam, V, V^-1)`` of the linear part ``L = [[0, I], [-K(1), -(C + speed G)]]``: what
+    :func:`_etd_matrices_eig` needs of ``L`` for every step ``h`` (a band tries many steps at one speed)."""
     r = red.basis.shape[1]
     K1 = red.K_base + red.K_sleeves.sum(axis=0)
     L = np.block([[np.zeros((r, r)), np.eye(r)], [-K1, -(red.C + speed * red.G)]])
     lam, V = np.linalg.eig(L)
-    Vi = np.linalg.inv(V)
+    return L, lam, V, np.linalg.inv(V)
+
+
+def _etd_matrices_eig(red, h, speed=0.0, eig=None):
+    """:func:`_etd_matrices` for the linear part ``L = [[0, I], [-K(1), -(C + speed G)]]`` through one
+    eigendecomposition of ``L`` (about 20x cheaper than the augmented exponentials; ``eig``, from
+    :func:`_linear_part_eig` at the same ``speed``, saves even that); falls back to those when the eigenvectors
+    are ill-conditioned."""
+    r = red.basis.shape[1]
+    L, lam, V, Vi = _linear_part_eig(red, speed) if eig is None else eig
     if np.linalg.norm(V, 1) * np.linalg.norm(Vi, 1) > 1e8:  # ill-conditioned eigenvectors
         return _etd_matrices(red, h, L=L)
     Vl = Vi[:, r:]  # N has a zero upper half: only these columns act on it
@@ -804,8 +812,9 @@ def speed_bands(red: ReducedRotor, *, speed_start, alpha, t_end, factors=None, s
         # term with the stiff modes) and at high speed: shorten the step by small increments.
         # A wide factor box (the stiffness itself uncertain, factors far from 1) needs several times the steps:
         # after 20 small increments the step shrinks geometrically, as in time_grid.
+        eig = _linear_part_eig(red, w_lin)  # the same linear part for every step tried in this band
         for it in range(60):
-            m = _etd_matrices_eig(red, (tb - ta) / n, w_lin)
+            m = _etd_matrices_eig(red, (tb - ta) / n, w_lin, eig)
             if _contracts(red, m, (corners, rows), (wa, wb), w_lin):
                 break
             n = int(np.ceil(n * (1.03 if it < 20 else 1.25)))
@@ -878,8 +887,10 @@ def _inside(fb, lo, hi):
 
 def _contracts(red, m, row_sets, speeds, w_lin=0.0):
     """Whether the free one-step maps with matrices ``m`` contract (spectral radius <= 1 + 1e-9) for every row of
-    each array in ``row_sets`` (the box's corners, then the rows to check; an empty array is skipped), in turn."""
-    return all(_etd_growth_m(red, m, rows, speeds, w_lin) <= 1 + 1e-9 for rows in row_sets if rows.shape[0])
+    each array in ``row_sets`` (the box's corners, then the rows to check; an empty array is skipped), in turn,
+    at each of ``speeds`` in turn: the first map that grows ends the check (most steps a wide box tries fail)."""
+    return all(_etd_growth_m(red, m, rows, (w,), w_lin) <= 1 + 1e-9
+               for rows in row_sets if rows.shape[0] for w in np.atleast_1d(speeds))
 
 
 def _etd_growth_m(red, m, rows, speeds, w_lin=0.0):
