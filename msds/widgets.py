@@ -349,6 +349,13 @@ class Explorer:
                   "</small></p>")
         return ContextNote(live="", static=static)
 
+    def set_notice(self, notice):
+        """Replace the "what to notice" line (live and in the static caption): for a line that states numbers read
+        off the explorer's first update, so that none of them is typed."""
+        self.notice = notice
+        self.widget.children[-1].value = f"<p><em>What to notice:</em> {notice}</p>"
+        return self
+
     def _repr_mimebundle_(self, **kwargs):
         bundle = self.widget._repr_mimebundle_(**kwargs)
         data, meta = (bundle if isinstance(bundle, tuple) else (bundle, {}))
@@ -510,15 +517,19 @@ def interference_explorer():
                                description="δ read as"),
          "sleeve_mm": W.FloatSlider(value=1e3 * a["sleeve_outer_radius"]["value"], min=c_lo, max=c_hi, step=0.5,
                                     description="sleeve outer radius c (mm)")}
-    return _Interference(
+    ex = _Interference(
         "Interference fit and bending stiffness (Sec. 3.1)",
         "Move δ: each reading of Eq. (13) changes by its own amount (each panel has its own scale), the contact "
         "pressure grows in proportion and so do both stresses. Switch δ to the diametral reading: everything halves. "
         "Thicken the sleeve (c): the pressure rises, the shaft is squeezed harder.",
-        "the printed π/64 formula raises K_i by 17 % at 20 µm, the π/4 section by under 1 %, and the "
-        "consistent model lowers it by 0.3 %: only the dimensionally inconsistent prestress term makes the fit "
-        "matter; the stresses are linear in δ, compressive in the shaft and tensile (hoop) in the sleeve.",
-        c, figsize=(5.5, 6.4)).update()
+        "", c, figsize=(5.5, 6.4)).update()
+    # The notice's numbers: the ends of the curves drawn (the initial sleeve and reading, the largest delta drawn).
+    printed, quarter, consistent = (ex.data["curves"][t][-1] for _, _, t in _FIT_MODELS)
+    return ex.set_notice(
+        f"at δ = {ex.delta_um[-1]:g} µm the printed π/64 formula changes K_i by {printed:+.0f} %, the π/4 section "
+        f"by {quarter:+.1f} % and the consistent model by {consistent:+.1f} %: only the dimensionally inconsistent "
+        "prestress term makes the fit matter; the stresses are linear in δ, compressive in the shaft and tensile "
+        "(hoop) in the sleeve.")
 
 
 # ---------------------------------------------------------------- campbell
@@ -946,15 +957,21 @@ def orbit_explorer():
                                  description="uncertain degree β"),
          "model": W.Dropdown(options=[("Eq. (13) as printed", "literal"), ("consistent (contracted)", "contracted")],
                              value="literal", description="sleeve stiffness")}
-    return _Orbit(
+    ex = _Orbit(
         "Steady orbit of disc 1 with its interval band (Sec. 4.3)",
         "Move the speed through a resonance and watch the red mark climb the response curve. Change the "
         "eccentricity over two decades: the orbit scales, λ does not. Put unbalance on two shafts: the orbit becomes "
         "a ring (two frequencies). Switch to the consistent stiffness model: the band all but vanishes.",
-        "the model is linear, so λ does not depend on the eccentricity while the orbit grows with it; at "
-        "e = 2e-3 m the journal at an AMB (dashed) moves farther than its air gap (dotted), which a real rotor could "
-        "not do: the air gap limits the journals, not the disc.",
-        c, figsize=(5.5, 3.5)).update()
+        "", c, figsize=(5.5, 3.5)).update()
+    # Linear in the unbalance: the journal nearest its gap reaches it at the eccentricity that scales its
+    # initial largest radius (over the box's samples) to the gap.
+    d = ex.data
+    e_gap = ex.controls["eccentricity"].value / d["gap_fraction"]
+    return ex.set_notice(
+        "the model is linear, so λ does not depend on the eccentricity while the orbit grows with it; from "
+        f"e = {e_gap:.1e} m on (at {ex.controls['speed'].value:g} rad/s) the journal at {d['journal_worst']} "
+        "(dashed) moves farther than its air gap (dotted), which a real rotor could not do: the air gap limits the "
+        "journals, not the disc.")
 
 
 # ---------------------------------------------------------------- run-up
@@ -1202,12 +1219,18 @@ def runup_explorer(*, order=4, degree=0.6):
                                     continuous_update=False),
          "model": W.Dropdown(options=[("Eq. (13) as printed", "literal"), ("consistent (contracted)", "contracted")],
                              value="literal", description="sleeve stiffness")}
-    return RunUpExplorer(
+    ex = RunUpExplorer(
         "Run-up with uncertain fits (Sec. 4.2)",
         "Move β: the band is read off a surrogate at once. A new acceleration or stiffness reading runs one batch of "
-        "run-ups first (a few seconds; the bar shows it). Raise α: the resonance near 580 rad/s moves to a higher "
-        "speed and drops (the rotor has less time to build up). The button computes the band at this β directly "
-        "and shows the surrogate's error.",
-        "the band is widest at the resonance near the 580 rad/s anchor, where a small change of stiffness moves the "
-        "peak; far from it the uncertain fits hardly matter.",
-        c, order=order, figsize=(5.5, 5.2)).update()
+        f"run-ups first (a few seconds; the bar shows it). Raise α: the resonance near {ANCHOR:g} rad/s moves to a "
+        "higher speed and drops (the rotor has less time to build up). The button computes the band at this β "
+        "directly and shows the surrogate's error.",
+        "", c, order=order, figsize=(5.5, 5.2)).update()
+    d, small = ex.data, 0.01
+    width = np.subtract(d["upper"], d["lower"]) / np.max(d["nominal"])  # of the nominal peak
+    widest, quiet = d["speed"][int(np.argmax(width))], d["speed"][int(np.argmax(width > small))]
+    return ex.set_notice(
+        f"the band is widest at {widest:.0f} rad/s, by the envelope's peak ({d['peak_speed']:.0f} rad/s; the paper's "
+        f"resonance: {ANCHOR:g} rad/s), where a small change of stiffness moves the resonance; below {quiet:.0f} "
+        f"rad/s, before the first resonance, it is narrower than {small:.0%} of the peak: there the uncertain fits "
+        "hardly matter.")

@@ -112,6 +112,30 @@ def test_texts_fit_where_they_are_shown(name):
     assert "What to notice" in e.widget.children[-1].value
 
 
+def test_notices_state_numbers_the_explorers_compute(runup):
+    """The "what to notice" lines type no number: each is read off the explorer's first update."""
+    import re
+
+    e = w.interference_explorer()
+    for _, _, title in w._FIT_MODELS:
+        x = e.data["curves"][title][-1]  # at the largest interference drawn
+        assert f"{x:+.1f} %" in e.notice or f"{x:+.0f} %" in e.notice
+    assert e.notice in e.widget.children[-1].value and e.notice in e.caption().static
+    o = w.orbit_explorer()
+    e_gap = float(re.search(r"from e = (\S+) m on", o.notice).group(1))
+    for factor, exceeds in ((0.97, False), (1.03, True)):  # the notice's eccentricity, to its two digits
+        o.controls["eccentricity"].value = factor * e_gap
+        assert o.data["exceeds_air_gap"] is exceeds and o.data["journal_worst"] in o.notice
+    v0 = runup.values()
+    for name, x in (("alpha", 500), ("model", "literal"), ("degree", 0.6)):  # the initial state
+        runup.controls[name].value = x
+    d = runup.data
+    widest = d["speed"][int(np.argmax(np.subtract(d["upper"], d["lower"])))]
+    assert f"widest at {widest:.0f} rad/s, by the envelope's peak ({d['peak_speed']:.0f} rad/s" in runup.notice
+    for name, x in v0.items():
+        runup.controls[name].value = x
+
+
 def test_notebook_intro_has_a_text_for_each_place():
     note = w.dashboard_intro()
     static = note._repr_mimebundle_()[0]["text/html"]
