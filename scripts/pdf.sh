@@ -2,7 +2,7 @@
 # The whole book as one PDF, offline: build the single-page HTML (reusing the notebooks' outputs from
 # Jupyter Book's cache when they are there, see `bash scripts/book.sh --cache`; otherwise every notebook
 # is executed once and cached), then print it with Debian's headless chromium through Playwright.
-# Writes _build/html/msds-book.pdf (beside the HTML book, which links to it) and _build/pdf/msds-book.pdf.
+# Writes _build/html/msds-book.pdf (beside the HTML book, whose landing page names it) and _build/pdf/msds-book.pdf.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$ROOT/scripts/env.sh"

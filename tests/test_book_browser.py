@@ -298,3 +298,21 @@ def test_no_unrendered_markdown_in_the_prose(book_html):
                                                     flags=re.S), flags=re.S)
         bad = [p for p in prose if raw.search(p)]
         assert not bad, (path.name, [re.sub(r"\s+", " ", b)[:160] for b in bad[:3]])
+
+
+def test_every_local_link_of_the_book_resolves(book_html):
+    """Every relative link (``<a href>``, ``<link href>``) of every page names a file of the build: none is broken in an
+    HTML build as it comes (the PDF of scripts/pdf.sh, for one, is not there, so no page links to it)."""
+    import re
+
+    broken, checked = [], 0
+    for path in pages(book_html):
+        for href in re.findall(r'<(?:a|link)\b[^>]*?\bhref="([^"]*)"', path.read_text()):
+            url = urlparse(href)
+            if url.scheme or url.netloc or not url.path:  # another site (the offline test checks none is loaded)
+                continue                                   # or an anchor on the page itself
+            checked += 1
+            if not (path.parent / unquote(url.path)).exists():
+                broken.append((path.relative_to(book_html).as_posix(), href))
+    assert checked > 100
+    assert broken == [], broken[:10]
