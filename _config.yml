@@ -58,5 +58,6 @@ sphinx:
     # Exercises (sphinx-exercise): every solution is a dropdown, closed until the reader opens it,
     # whether or not its author wrote `:class: dropdown`.
     togglebutton_selector: ".toggle, .admonition.dropdown, .solution"
-    # The book's own figures are "Figure N"; "Fig. N" always means the paper's figure N.
-    numfig_format: {figure: "Figure %s", table: "Table %s", code-block: "Listing %s", section: "Section %s"}
+    # The book's own figures and tables are "Book figure N" and "Book table N": the paper's are "Fig. N" or
+    # "Figure N" and "Table N" (its own words), so a book number never reads as the paper's.
+    numfig_format: {figure: "Book figure %s", table: "Book table %s", code-block: "Listing %s", section: "Section %s"}
