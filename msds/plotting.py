@@ -157,12 +157,26 @@ def runup_trace(result, ax=None, *, sample=None, label="x(t)", envelope=True, re
         Also draw +/- the largest radius per window of ``revolutions`` revolutions
         (:func:`msds.solvers.runup.envelope`).
     air_gap : float, optional
-        Mark +/- this radial clearance (m), e.g. the AMB air gap.
+        The AMB air gap, m (> 0): mark +/- it (dotted) and draw what it limits, the AMB journals' radius (the
+        shaft nodes the AMBs act on, not the disc): +/- the largest radius of any traced journal in each window of
+        ``revolutions`` revolutions (dashed; the envelope of :attr:`RunUp.journal_radius` with ``journals=True``,
+        its largest over the journals), labelled with the journal that comes nearest the gap and the fraction of
+        the gap it uses.  Needs a run-up that traced its journals (``runup(..., journals=True)``); without them
+        a ParameterError, since the disc's trace is not what the gap limits.
     anchor : float, optional
         Mark this speed (rad/s) with a vertical line, e.g. the paper's 580 rad/s.
+
+    Lines, in drawing order: the trace, the envelope (+, -), the air gap (+, -), the journals' radius (+, -).
     """
     from .solvers.runup import envelope as _envelope
 
+    if air_gap is not None:
+        from ._validate import ParameterError, positive
+
+        positive("air_gap", air_gap)
+        if result.journal_x is None or not result.journals:
+            raise ParameterError("air_gap: the AMB air gap limits the AMB journals, and this run-up did not trace "
+                                 "them; run it with journals=True (msds.runup(..., journals=True))")
     ax = _ax(ax, (9, 4))
     pick = (lambda a: a) if np.ndim(result.x) == 1 else (lambda a: a[0 if sample is None else sample])
     ax.plot(result.speed, pick(result.x) * 1e6, "-", color=colour, lw=0.4, label=label)
@@ -175,10 +189,18 @@ def runup_trace(result, ax=None, *, sample=None, label="x(t)", envelope=True, re
         for sgn in (1, -1):
             ax.axhline(sgn * air_gap * 1e6, color="tab:purple", ls=":", lw=1.0,
                        label=f"AMB air gap ±{air_gap * 1e3:.3g} mm" if sgn > 0 else None)
+        jenv = _envelope(result, revolutions=revolutions, journals=True)
+        ja = pick(jenv.amplitude)  # (n_journals, n_w)
+        worst = int(np.argmax(ja.max(axis=-1)))
+        top = ja.max(axis=0) * 1e6
+        ax.plot(jenv.speed, top, "--", color="tab:purple", lw=1.0,
+                label=f"AMB journals' largest radius ({result.journals[worst]}: "
+                      f"{ja[worst].max() / air_gap:.0%} of the gap)")
+        ax.plot(jenv.speed, -top, "--", color="tab:purple", lw=1.0)
     if anchor is not None:
         ax.axvline(anchor, color="tab:green", ls="--", lw=0.8, label=f"{anchor:g} rad/s (paper)")
     ax.set_xlabel("inner-rotor speed ω_L (rad/s)")
-    ax.set_ylabel("disc displacement x (µm)")
+    ax.set_ylabel("disc displacement x (µm)" if air_gap is None else "displacement (µm)")
     ax.legend(fontsize=8, loc="upper right")
     return ax
 

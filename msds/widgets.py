@@ -965,7 +965,8 @@ class RunUpExplorer(Explorer):
 
     For each acceleration and stiffness reading, one batch of ``(order + 1)^3 + 1`` run-ups (0 to
     ``speed_end``) at the widest uncertain degree ``beta_max`` gives the interval method's surrogate
-    of the envelope and of the peak; a degree ``beta`` is read off it on the sub-box
+    of the envelope and of the peak, and of each AMB journal's largest radius (traced in the same run-ups: the
+    air gap is checked on the journals, which it limits, not on disc 1); a degree ``beta`` is read off it on the sub-box
     ``[-beta/beta_max, beta/beta_max]^3`` (:func:`msds.uncertainty.narrower`), in milliseconds.
     :meth:`check` computes the interval analysis at the current degree directly (another batch) and
     reports the difference, which :data:`RUNUP_SURROGATE_TOLERANCE` bounds.
@@ -993,7 +994,7 @@ class RunUpExplorer(Explorer):
         self.gap = _air_gap()
         ax.set_xlim(0, self.speed_end)
         ax.tick_params(labelbottom=False)
-        ax.set_ylabel("disc 1 (µm)")
+        ax.set_ylabel("displacement (µm)")
         # The band is a few per cent of the amplitude: its width gets a panel of its own.
         dax.set_xlabel("inner-rotor speed ω_L (rad/s)")
         dax.set_ylabel("bound − Z (%)")
@@ -1013,6 +1014,8 @@ class RunUpExplorer(Explorer):
         self.trace = ax.plot([], [], "-", color="0.6", lw=0.4)[0]  # changes only with alpha or the reading
         self.env = ax.plot([], [], "k-", lw=1.0)[0]
         self.gap_lines = [ax.axhline(s * 1e6 * self.gap, color="tab:purple", ls=":", lw=1.5) for s in (1, -1)]
+        # What the gap limits: +/- the largest radius of the AMB journals per revolution (deterministic).
+        self.journal_lines = [ax.plot([], [], "--", color="tab:purple", lw=1.0)[0] for _ in (1, -1)]
         self.gap_note = ax.text(0.01, 0.97, "", transform=ax.transAxes, va="top", ha="left", fontsize=FONT,
                                 color="tab:purple")
         self.band = self.dynamic(ax.add_collection(PolyCollection([np.zeros((0, 2))], facecolor="tab:blue",
@@ -1024,9 +1027,9 @@ class RunUpExplorer(Explorer):
         handles = [ax.plot([], [], "-", color="0.6")[0], ax.plot([], [], "k-")[0],
                    ax.fill_between([], [], [], color="tab:blue", alpha=0.5, lw=0),
                    ax.plot([], [], "--", color="tab:red")[0], ax.plot([], [], ":", color="tab:purple", lw=1.5)[0],
-                   ax.plot([], [], "--", color="tab:green")[0]]
+                   ax.plot([], [], "--", color="tab:purple", lw=1.0)[0], ax.plot([], [], "--", color="tab:green")[0]]
         names = ["x(t), deterministic", "its envelope", "envelope interval (surrogate)", "direct computation",
-                 "AMB air gap", f"{ANCHOR:g} rad/s (paper)"]
+                 "AMB air gap", "AMB journals' radius", f"{ANCHOR:g} rad/s (paper)"]
         self.fig.legend(handles, names, loc="lower center", bbox_to_anchor=(0.5, -0.01), ncol=2, fontsize=FONT,
                         handlelength=1.5, columnspacing=0.8, frameon=False)
         _style(ax)
@@ -1045,15 +1048,20 @@ class RunUpExplorer(Explorer):
 
         X = interval_points(prob.r, order=self.order)
         self.progress.value = 0.0
-        res = prob.run(X, progress=lambda f: setattr(self.progress, "value", f))
+        # The AMB journals (what the air gap limits) from the same march as disc 1.
+        res = prob.run(X, progress=lambda f: setattr(self.progress, "value", f), journals=True)
         self.progress.value = 1.0
         env = envelope(res, revolutions=prob.revolutions)
         out = {}
-        for name, y in (("envelope", env.amplitude), ("peak", res.peak_amplitude)):
+        for name, y in (("envelope", env.amplitude), ("peak", res.peak_amplitude),
+                        ("journal_peak", res.journal_peak_amplitude)):  # the last (n_journals,) per sample
             out[name] = interval_from_values(y, prob.r, order=self.order)
         out["speed"] = env.speed
         out["trace_speed"] = res.speed
         out["trace"] = res.x[-1]
+        out["journals"] = res.journals
+        # The deterministic journals' largest radius per window, the largest over the journals.
+        out["journal_envelope"] = envelope(res, revolutions=prob.revolutions, journals=True).amplitude[-1].max(axis=0)
         return out
 
     def surrogate(self, v):
@@ -1069,6 +1077,13 @@ class RunUpExplorer(Explorer):
         # 10^3 scan points: the bounds agree with 5000 points to 1e-4 of the peak here, at a fifth of the cost.
         return (narrower(s["envelope"], scale, scan_max_points=1000), narrower(s["peak"], scale))
 
+    def journal_bounds(self, v, degree):
+        """The AMB journals' largest radii over the run-up at ``degree``: an IntervalResult of shape (n_journals,)
+        (in the order of ``surrogate(v)["journals"]``), read off the journals' own surrogate like the peak's."""
+        from .uncertainty import narrower
+
+        return narrower(self.surrogate(v)["journal_peak"], degree / self.beta_max)
+
     def compute_and_draw(self, v):
         from .uncertainty import intervals
 
@@ -1081,10 +1096,15 @@ class RunUpExplorer(Explorer):
         w = s["speed"]
         nominal, lo, hi = env.nominal, env.lower, env.upper
         key = (float(v["alpha"]), v["model"])
+        jpk = self.journal_bounds(v, degree)
+        names = s["journals"]
         if self.static_key != key:  # a new surrogate: the trace, its envelope and the scale change
             self.trace.set_data(s["trace_speed"], 1e6 * s["trace"])
             self.env.set_data(w, 1e6 * nominal)
-            top = 1e6 * max(s["envelope"].upper.max(), np.abs(s["trace"]).max())
+            jenv = 1e6 * s["journal_envelope"]
+            for line, sgn in zip(self.journal_lines, (1, -1)):
+                line.set_data(w, sgn * jenv)
+            top = 1e6 * max(s["envelope"].upper.max(), np.abs(s["trace"]).max(), s["journal_peak"].upper.max())
             g = 1e6 * self.gap
             show_gap = g <= 2.5 * top
             lim = _nice_ceiling(1.1 * max(top, g if show_gap else 0.0))
@@ -1092,7 +1112,7 @@ class RunUpExplorer(Explorer):
             for line in self.gap_lines:
                 line.set_visible(show_gap)
             self.gap_note.set_text("" if show_gap else f"AMB air gap ±{g:.0f} µm: off this scale "
-                                                       f"(disc 1's peak is {nominal.max() / self.gap:.0%} of it)")
+                                                       f"(the journals reach {jenv.max() / g:.0%})")
             wide = s["envelope"]
             dev = 100 * max(np.max(wide.upper - wide.nominal), np.max(wide.nominal - wide.lower)) / wide.nominal.max()
             d_lim = _nice_ceiling(1.15 * dev)
@@ -1109,10 +1129,15 @@ class RunUpExplorer(Explorer):
             if chk is not None:
                 line.set_data(w, 1e6 * np.asarray(chk[b]))
                 dline.set_data(w, 100 * (np.asarray(chk[b]) - nominal) / peak_z)
-        if nominal.max() > self.gap:
-            self.warnings.append(f"disc 1's run-up envelope ({nominal.max() * 1e3:.2f} mm) is larger than the AMB air "
-                                 f"gap {self.gap * 1e3:.3f} mm: the journals at the AMBs may reach it (the gap limits "
-                                 "them, and this explorer follows disc 1 only)")
+        # The air gap limits the AMB journals, not disc 1: their largest radius over the run-up, its upper bound at
+        # this degree (the journals' own surrogate), against the gap.
+        worst = int(np.argmax(jpk.upper))
+        exceeds = bool(jpk.upper[worst] > self.gap)
+        if exceeds:
+            self.warnings.append(f"the journal at {names[worst]} reaches up to {jpk.upper[worst] * 1e3:.3f} mm in the "
+                                 f"run-up (upper bound at β = {degree:.0%}), beyond the AMB air gap "
+                                 f"{self.gap * 1e3:.3f} mm: the rotor would touch that bearing, and the linear model "
+                                 "no longer holds")
         lam = f"λ on the peak {peak.lambda_peak:.2%}" + (f" ({chk['lambda_peak']:.2%} direct)" if chk else "")
         self.title_text.set_text(f"β = {degree:.0%}, α = {v['alpha']:g} rad/s²: {lam}")
         self.dev_note.set_text(f"surrogate vs direct (measured): {chk['error']:.1%} of the peak" if chk else
@@ -1123,9 +1148,14 @@ class RunUpExplorer(Explorer):
                      "evaluations": n_eval, "surrogate": {"order": self.order, "degree": self.beta_max,
                                                           "tolerance": self.tolerance},
                      "peak_speed": float(w[np.argmax(nominal)]), "air_gap": self.gap,
-                     "warnings": list(self.warnings), "check": chk}
+                     "journal_max": {n: float(u) for n, u in zip(names, jpk.upper)},
+                     "journal_nominal": {n: float(z) for n, z in zip(names, jpk.nominal)},
+                     "journal_worst": names[worst], "gap_fraction": float(jpk.upper[worst]) / self.gap,
+                     "exceeds_air_gap": exceeds, "warnings": list(self.warnings), "check": chk}
         note = (f"surrogate: order {self.order} over the {self.beta_max:.0%} box ({n_eval} run-ups), read at "
-                f"{degree:.0%}; peak {nominal.max() * 1e6:.1f} µm at {self.data['peak_speed']:.0f} rad/s; ")
+                f"{degree:.0%}; peak {nominal.max() * 1e6:.1f} µm at {self.data['peak_speed']:.0f} rad/s; "
+                f"the air gap is checked on the AMB journals, not disc 1: the journal at {names[worst]} uses up to "
+                f"{self.data['gap_fraction']:.0%} of it ({1e6 * self.gap:.0f} µm); ")
         if chk is not None:
             note += (f"<b>measured</b> against a direct computation at this β: bounds within {chk['error']:.2%} of "
                      f"the peak, λ on the peak {chk['lambda_peak']:.2%} direct (stated: "
@@ -1147,7 +1177,9 @@ class RunUpExplorer(Explorer):
         -------
         dict
             ``error`` (largest difference of the envelope bounds, fraction of the nominal peak), ``lower``,
-            ``upper`` (direct bounds, m), ``lambda_peak`` (direct) and ``lambda_peak_surrogate``, ``degree``.
+            ``upper`` (direct bounds, m), ``lambda_peak`` (direct) and ``lambda_peak_surrogate``, ``degree``,
+            ``journal_max`` (AMB name -> direct upper bound of its journal's largest radius, m) and
+            ``journal_error`` (largest difference of the surrogate's from those, fraction of the largest).
         """
         v = self.values()
         key = ((float(v["alpha"]), v["model"]), round(v["degree"], 6))
@@ -1161,10 +1193,13 @@ class RunUpExplorer(Explorer):
                 lower, upper = (np.interp(s["speed"], d["speed"], b) for b in (lower, upper))
             scale = float(np.max(d["envelope"].nominal))
             err = max(np.max(np.abs(env.lower - lower)), np.max(np.abs(env.upper - upper)))
+            j_direct, j_sur = d["journal_peak"].upper, self.journal_bounds(v, v["degree"]).upper
             self.checks[key] = {"degree": float(v["degree"]), "error": float(err / scale),
                                 "lower": np.asarray(lower).tolist(), "upper": np.asarray(upper).tolist(),
                                 "lambda_peak": float(d["peak"].lambda_peak),
-                                "lambda_peak_surrogate": float(peak.lambda_peak)}
+                                "lambda_peak_surrogate": float(peak.lambda_peak),
+                                "journal_max": {n: float(u) for n, u in zip(d["journals"], j_direct)},
+                                "journal_error": float(np.max(np.abs(j_sur - j_direct)) / np.max(j_direct))}
         self.update()
         return self.checks[key]
 
@@ -1195,7 +1230,11 @@ def runup_explorer(*, order=4, degree=0.6):
     RunUpExplorer
         ``data``: ``speed`` (window centres, rad/s), ``nominal``, ``lower``, ``upper`` (envelope, m),
         ``lambda_peak``, ``evaluations``, ``surrogate`` (order, degree, stated tolerance), ``check`` (the
-        direct computation at this degree, if measured), ``warnings``.
+        direct computation at this degree, if measured), ``air_gap`` (m), ``journal_max`` (AMB name -> the upper
+        bound at this degree of its journal's largest radius over the run-up, m; the journals are traced in the
+        same run-ups as disc 1 and have a surrogate of their own), ``journal_nominal`` (the same, deterministic),
+        ``journal_worst``, ``gap_fraction`` (its ``journal_max`` / air gap), ``exceeds_air_gap`` (what the warning
+        reads: a journal, not disc 1, beyond the gap), ``warnings``.
     """
     c = {"degree": W.FloatSlider(value=degree, min=0.1, max=0.9, step=0.05, description="uncertain degree β"),
          "alpha": W.SelectionSlider(options=[250, 500, 1000], value=500, description="acceleration α (rad/s²)",

@@ -44,17 +44,38 @@ def test_interval_band_fills_between_lower_and_upper():
 
 
 def test_runup_trace_draws_the_chosen_samples_trace_and_envelope():
-    """Three circular orbits of radii 1, 3 and 2 um: sample 1's trace and its envelope (+/- its radius, exactly)."""
+    """Three circular orbits of radii 1, 3 and 2 um: sample 1's trace and its envelope (+/- its radius, exactly).
+    The air gap is drawn with what it limits, the journals' radius: two journals of sample 1 on circles of 5 and
+    7 um (the other samples' larger, so a wrong sample shows), +/- the larger per window, named with its fraction
+    of the gap."""
     from msds.solvers.runup import RunUp
 
     t = np.linspace(0.0, 1.0, 2001)
     speed = 100.0 + 200.0 * t
     phase = 100.0 * t + 100.0 * t ** 2
     r = np.array([[1e-6], [3e-6], [2e-6]])
+    rj = np.array([[[9e-6], [8e-6]], [[5e-6], [7e-6]], [[9e-6], [1e-5]]])  # (sample, journal, 1)
     run = RunUp(t=t, speed=speed, x=r * np.cos(phase), y=r * np.sin(phase), dt=t[1], n_modes=1, disc="disc1",
-                phase=phase)
+                phase=phase, journals=("AMB1", "AMB2"), journal_x=rj * np.cos(phase), journal_y=rj * np.sin(phase))
     ax = plotting.runup_trace(run, ax=_ax(), sample=1, air_gap=4e-4)
     trace, env_hi, env_lo = ax.get_lines()[:3]
     assert trace.get_ydata() == pytest.approx(3.0 * np.cos(phase))
     assert env_hi.get_ydata() == pytest.approx(3.0, rel=1e-9) and env_lo.get_ydata() == pytest.approx(-3.0, rel=1e-9)
     assert sorted(ln.get_ydata()[0] for ln in ax.get_lines()[3:5]) == pytest.approx([-400.0, 400.0])
+    j_hi, j_lo = ax.get_lines()[5:7]
+    assert j_hi.get_ydata() == pytest.approx(7.0, rel=1e-9) and j_lo.get_ydata() == pytest.approx(-7.0, rel=1e-9)
+    assert "AMB2" in j_hi.get_label() and "2%" in j_hi.get_label()  # 7 um of 400 um
+
+
+def test_runup_trace_air_gap_needs_the_journals():
+    """The gap limits the journals: without their trace (the default run-up) the air gap is refused, by name."""
+    from msds._validate import ParameterError
+    from msds.solvers.runup import RunUp
+
+    t = np.linspace(0.0, 1.0, 101)
+    run = RunUp(t=t, speed=100.0 + t, x=np.cos(t), y=np.sin(t), dt=t[1], n_modes=1, disc="disc1", phase=100 * t)
+    with pytest.raises(ParameterError, match="air_gap.*journals=True"):
+        plotting.runup_trace(run, ax=_ax(), air_gap=4e-4)
+    with pytest.raises(ParameterError, match="air_gap must be > 0"):
+        plotting.runup_trace(run, ax=_ax(), air_gap=-1.0)
+    assert len(plotting.runup_trace(run, ax=_ax()).get_lines()) == 3  # no gap asked: the trace and its envelope

@@ -16,8 +16,9 @@ def ub(paper_rotor):
     return unbalance_set(paper_rotor, ("disc2", "disc3"), 2e-5)
 
 
-def full_model_ivp(rotor, ub, w0, w1, alpha, rtol=1e-9):
-    """Reference: the full model in first-order form, scipy DOP853, from the steady state at w0."""
+def full_model_ivp(rotor, ub, w0, w1, alpha, rtol=1e-9, dofs=None):
+    """Reference: the full model in first-order form, scipy DOP853, from the steady state at w0; a function of
+    time giving disc 1's x and y, or the displacement of each of ``dofs`` (an array, one row a DOF)."""
     n = rotor.n_dof
     Minv = np.linalg.inv(rotor.M)
     G = rotor.gyroscopic(1.0)
@@ -44,6 +45,8 @@ def full_model_ivp(rotor, ub, w0, w1, alpha, rtol=1e-9):
     t_end = (w1 - w0) / alpha
     sol = solve_ivp(rhs, (0, t_end), np.concatenate([q0, v0]), method="DOP853", rtol=rtol, atol=1e-14,
                     dense_output=True)
+    if dofs is not None:
+        return lambda t: sol.sol(t)[list(dofs)]
     ix, iy = rotor.disc_dofs[0]
     return lambda t: (sol.sol(t)[ix], sol.sol(t)[iy])
 
@@ -496,3 +499,134 @@ def test_journal_amplitudes_are_the_orbits_of_the_amb_nodes(paper_rotor):
     Jb = journal_amplitudes(paper_rotor, 580.0, ub, factors=f)
     assert Jb["AMB2"].shape == (2,)
     assert Jb["AMB2"][1] == pytest.approx(journal_amplitudes(paper_rotor, 580.0, ub, factors=f[1])["AMB2"], rel=1e-12)
+
+
+# ---------------------------------------------------------------- the AMB journals of a run-up
+
+
+def _journal_dofs(rotor):
+    """(name, x DOF, y DOF) of each AMB's journal, looked up from the node offsets (4 DOFs a node [x, y, ...])."""
+    from msds.parameters import MagneticBearing
+
+    out = []
+    for b in rotor.model.bearings:
+        if isinstance(b, MagneticBearing):
+            node = rotor.dofs.node_offset[rotor.dofs.shaft_names.index(b.shaft)] + b.node
+            out.append((b.name, 4 * node, 4 * node + 1))
+    return out
+
+
+@pytest.mark.parametrize("method,tol", [("rk4", 1e-8), ("etd", 5e-4), ("etd-bands", 3e-3)])
+def test_journal_traces_are_the_steady_state_at_constant_speed(paper_rotor, ub, method, tol):
+    """At a constant 580 rad/s from the steady state, every mode kept, each journal's trace is the harmonic steady
+    state of its node, x = Re(sum_k X_k exp(i Omega_k t)), at every output time, for two samples of sleeve
+    factors: within ``tol`` of the orbit's radius (measured: 1.2e-10 RK4, 8.7e-5 and 6.3e-4 the exponential
+    marches at their default steps)."""
+    f = np.array([[1.0, 1.0, 1.0], [1.2, 0.9, 1.1]])
+    res = transient(paper_rotor, ub, speed_start=580.0, alpha=0.0, t_end=0.03, initial="steady", cutoff=np.inf,
+                    factors=f, journals=True, method=method)
+    assert res.journals == ("AMB1", "AMB2", "AMB3") and res.journal_x.shape == (2, 3, res.t.size)
+    resp = harmonic_response(paper_rotor, [580.0], ub, f)
+    for k, (name, ix, iy) in enumerate(_journal_dofs(paper_rotor)):
+        x = sum(np.real(Q[:, 0, ix, None] * np.exp(1j * Om[0] * res.t)) for Om, Q in resp.values())
+        y = sum(np.real(Q[:, 0, iy, None] * np.exp(1j * Om[0] * res.t)) for Om, Q in resp.values())
+        scale = np.hypot(x, y).max()
+        assert np.abs(res.journal_x[:, k] - x).max() < tol * scale, name
+        assert np.abs(res.journal_y[:, k] - y).max() < tol * scale, name
+        assert res.journal_radius[:, k] == pytest.approx(np.hypot(x, y), abs=2 * tol * scale)
+
+
+def test_journal_traces_match_solve_ivp_through_resonance(paper_rotor, ub):
+    """The default run-up (36 modes, banded steps) from 500 to 660 rad/s through the 580 rad/s critical: each
+    journal's trace against the full model's (scipy DOP853, every DOF) at that node, within 0.5 % of the
+    journal's largest radius, and its envelope too (the disc's tolerance in the test above)."""
+    n = paper_rotor.n_dof
+    ref = full_model_ivp(paper_rotor, ub, 500.0, 660.0, 500.0, dofs=range(n))
+    res = runup(paper_rotor, ub, speed_start=500.0, speed_end=660.0, alpha=500.0, initial="steady", journals=True)
+    q = ref(res.t)
+    env = envelope(res, journals=True).amplitude
+    for k, (name, ix, iy) in enumerate(_journal_dofs(paper_rotor)):
+        x, y = q[ix], q[iy]
+        peak = np.hypot(x, y).max()
+        assert np.abs(res.journal_x[k] - x).max() < 5e-3 * peak, name
+        assert np.abs(res.journal_y[k] - y).max() < 5e-3 * peak, name
+        a_ref = envelope(RunUp(res.t, res.speed, x, y, res.dt, n, name, phase=res.phase)).amplitude
+        assert np.abs(env[k] - a_ref).max() < 5e-3 * peak, name
+    # Not the disc's trace: the journals move otherwise.
+    assert abs(res.journal_peak_amplitude[0] / res.peak_amplitude - 1) > 0.05
+
+
+@pytest.mark.parametrize("method", ["etd-bands", "etd", "rk4"])
+def test_journals_come_from_the_same_march_and_leave_the_disc_unchanged(paper_rotor, ub, method):
+    """Asking for the journals changes nothing else: the times and the final modal state are bit for bit the
+    default run's, the disc's trace too up to rounding (the output products have more columns: 1e-15 of the
+    trace measured, for the banded march); a subset of the journals, in another order, is the same traces; the
+    batch axes lead."""
+    f = np.array([[[1.0, 1.0, 1.0], [0.9, 1.1, 1.05]], [[1.1, 0.95, 1.0], [1.0, 1.2, 0.8]]])
+    kw = dict(speed_start=300.0, speed_end=360.0, alpha=500.0, factors=f, method=method)
+    a = runup(paper_rotor, ub, **kw)
+    b = runup(paper_rotor, ub, journals=True, **kw)
+    c = runup(paper_rotor, ub, journals=("AMB3", "AMB1"), **kw)
+    assert a.journals == () and a.journal_x is None and a.journal_y is None
+    for attr in ("t", "state", "speed"):
+        assert np.array_equal(getattr(a, attr), getattr(b, attr)), attr
+    for attr in ("x", "y"):
+        assert np.abs(getattr(a, attr) - getattr(b, attr)).max() <= 1e-13 * np.abs(a.x).max(), attr
+    assert b.journal_x.shape == (2, 2, 3, a.t.size) and c.journal_y.shape == (2, 2, 2, a.t.size)
+    assert c.journals == ("AMB3", "AMB1")
+    scale = np.abs(b.journal_x).max()
+    for ci, bi in ((0, 2), (1, 0)):
+        assert np.abs(c.journal_x[..., ci, :] - b.journal_x[..., bi, :]).max() <= 1e-12 * scale
+        assert np.abs(c.journal_y[..., ci, :] - b.journal_y[..., bi, :]).max() <= 1e-12 * scale
+    # The journals' envelope is each journal's trace enveloped alone.
+    from dataclasses import replace
+
+    env = envelope(b, journals=True)
+    one = envelope(replace(b, x=b.journal_x[..., 1, :], y=b.journal_y[..., 1, :]))
+    assert np.array_equal(env.amplitude[..., 1, :], one.amplitude) and np.array_equal(env.speed, one.speed)
+    assert np.array_equal(b.journal_peak_amplitude, b.journal_radius.max(axis=-1))
+
+
+def test_a_journal_at_the_output_discs_node_is_the_discs_trace(paper_model):
+    """An AMB moved to disc 1's node (inner node 2): its journal's trace is disc 1's, sample by sample, for the
+    banded march (through its dense output) and the uniform one."""
+    from dataclasses import replace
+
+    from msds.parameters import MagneticBearing
+
+    disc = next(d for d in paper_model.discs if d.name == "disc1")
+    bearings = tuple(replace(b, node=disc.node) if isinstance(b, MagneticBearing) and b.name == "AMB1" else b
+                     for b in paper_model.bearings)
+    assert next(b for b in bearings if b.name == "AMB1").shaft == disc.shaft
+    rotor = assemble(replace(paper_model, bearings=bearings))
+    u = unbalance_set(rotor, ("disc2", "disc3"), 2e-5)
+    f = np.array([[1.0, 1.0, 1.0], [0.9, 1.1, 1.05]])
+    for method in ("etd-bands", "etd"):
+        res = runup(rotor, u, speed_end=400.0, alpha=500.0, factors=f, journals=("AMB2", "AMB1"), method=method)
+        scale = np.abs(res.x).max()
+        assert np.abs(res.journal_x[:, 1] - res.x).max() <= 1e-12 * scale, method
+        assert np.abs(res.journal_y[:, 1] - res.y).max() <= 1e-12 * scale, method
+        assert np.abs(res.journal_x[:, 0] - res.x).max() > 0.05 * scale  # AMB 2's journal is elsewhere
+
+
+def test_journal_output_bad_input(paper_rotor, ub):
+    kw = dict(speed_end=50.0)
+    with pytest.raises(ParameterError, match=r"journals must name magnetic bearings .*'AMB1'.*got 'AMB9'"):
+        runup(paper_rotor, ub, journals=("AMB1", "AMB9"), **kw)
+    with pytest.raises(ParameterError, match=r"journals must name .*got 'intershaft'"):
+        runup(paper_rotor, ub, journals="intershaft", **kw)  # a bearing, but not an AMB
+    with pytest.raises(ParameterError, match=r"journals must be True, False or a sequence of AMB names.*got 3"):
+        runup(paper_rotor, ub, journals=3, **kw)
+    res = runup(paper_rotor, ub, **kw)
+    with pytest.raises(ParameterError, match="journals=True"):
+        res.journal_radius
+    with pytest.raises(ParameterError, match="journals=True"):
+        envelope(res, journals=True)
+    with pytest.raises(ParameterError, match="journals must be True or False, got 'AMB1'"):
+        envelope(res, journals="AMB1")
+    sh = Shaft("s", (0.0, 0.25, 0.5), 0.01, 0.0, Material(rho=7800.0))
+    r = assemble(RotorModel((sh,), (Disc("d", "s", 1, 1.0, 0.0, 0.0),), (),
+                            (LinearBearing("a", "s", 0, 1e6, 1e6, 100.0, 100.0),
+                             LinearBearing("b", "s", 2, 1e6, 1e6, 100.0, 100.0))))
+    with pytest.raises(ParameterError, match="no magnetic bearing"):
+        runup(r, unbalance_set(r, ("d",), 1e-5), speed_end=50.0, journals=True)

@@ -235,6 +235,28 @@ def test_dense_output_is_sixth_order():
     assert np.all(rates > 5.5), rates
 
 
+def test_dense_output_of_the_journals_is_that_of_their_columns():
+    """The journals' columns (after the disc's x, y) are interpolated as the disc's are: each journal's x and y, per
+    sample, equal the disc's dense output of the same column, and converge at sixth order to the closed form."""
+    errs = []
+    for n in (8, 16, 32):
+        t = np.linspace(0.0, 2.0, n + 1)
+        w = np.array([3.0, 2.0, 4.0, 5.0, 1.5, 2.5])  # the disc's x, y; journal 1's x, y; journal 2's x, y
+        p = np.sin(w[None, :] * t[:, None])
+        pva = np.stack([p, w * np.cos(w * t[:, None]), -w * w * p], axis=1)[:, :, None, :]  # (n + 1, 3, 1, 6)
+        pva = np.concatenate([pva, 2 * pva], axis=2)  # two samples
+        bands = [{"k0": 0, "n": n, "h": 2.0 / n}]
+        tt, xy, (jx, jy) = _dense_output(t, bands, pva, 0.01, journals=True)
+        assert jx.shape == jy.shape == (2, 2, tt.size)
+        for k in range(2):
+            _, alone = _dense_output(t, bands, np.ascontiguousarray(pva[..., [2 + 2 * k, 3 + 2 * k]]), 0.01)
+            assert np.array_equal(jx[:, k], alone[0]) and np.array_equal(jy[:, k], alone[1])
+        errs.append(max(np.abs(jx[1, k] - 2 * np.sin(w[2 + 2 * k] * tt)).max() for k in range(2)))
+        assert np.array_equal(xy, _dense_output(t, bands, np.ascontiguousarray(pva[..., :2]), 0.01)[1])
+    rates = np.log2(np.array(errs[:-1]) / np.array(errs[1:]))
+    assert np.all(rates > 5.5), rates
+
+
 def test_lambda_of_the_peak_against_every_mode(preset):
     """lambda of the peak over the 126 collocation points, 0-800 rad/s (through the peak), against every mode of
     the model with the uniform march at 3x its steps: within 1e-3 (the full 0-1500 rad/s run-up is in

@@ -392,3 +392,45 @@ def test_runup_reads_the_surrogate_at_the_right_degree(runup):
     assert c["error"] <= 5e-3
     assert c["lambda_peak_surrogate"] == pytest.approx(c["lambda_peak"], rel=1e-6)
     assert [line.get_ydata()[0] for line in e.gap_lines] == pytest.approx([1e6 * e.gap, -1e6 * e.gap], rel=1e-12)
+
+
+def test_runup_explorer_warns_on_the_journals_not_on_disc_1(monkeypatch):
+    """The air gap limits the AMBs' journals, not disc 1: the run-up explorer compares the upper bound (at the
+    chosen degree) of each journal's largest radius over the run-up with the gap.  On the preset's run-up disc 1
+    peaks at about 110 um and the journals at about 57 um (AMB 3): with a gap of 80 um only disc 1 passes it and
+    nothing is flagged; with 50 um AMB 3's journal does and is named.  The journals' values are the nominal run's
+    journal trace (computed here again, in a run of its own) and, at the box's full width, the interval method's
+    own bounds (the check's direct computation)."""
+    from msds.solvers.runup import envelope
+
+    monkeypatch.setattr(w, "_air_gap", lambda: 8e-5)
+    e = w.runup_explorer(order=RUNUP_ORDER)
+    assert max(e.data["nominal"]) > 8e-5 > max(e.data["journal_max"].values())
+    assert not e.data["exceeds_air_gap"] and e.warnings == [] and "warning" not in e.status.value
+    assert "journals" in e.status.value and "not disc 1" in e.status.value
+    # The nominal journal peaks: the nominal sample's own run-up, its journals traced.
+    prob = e.problem(e.values())
+    run = prob.run(np.zeros((1, 3)), journals=True)
+    assert run.journals == ("AMB1", "AMB2", "AMB3")
+    for k, name in enumerate(run.journals):
+        assert e.data["journal_nominal"][name] == pytest.approx(float(run.journal_peak_amplitude[0, k]), rel=1e-9)
+    assert e.data["journal_worst"] == "AMB3"
+    assert e.data["gap_fraction"] == pytest.approx(e.data["journal_max"]["AMB3"] / 8e-5, rel=1e-12)
+    # The dashed line drawn: +/- the nominal journals' largest radius per window.
+    top = envelope(run, revolutions=prob.revolutions, journals=True).amplitude[0].max(axis=0)
+    hi, lo = (line.get_ydata() for line in e.journal_lines)
+    assert np.asarray(hi) == pytest.approx(1e6 * top, rel=1e-9) and np.asarray(lo) == pytest.approx(-1e6 * top)
+    # At beta_max the surrogate's bounds are the direct computation's (the same batch).
+    e.controls["degree"].value = e.beta_max
+    c = e.check()
+    for name, u in c["journal_max"].items():
+        assert e.data["journal_max"][name] == pytest.approx(u, rel=5e-3)
+    assert e.data["journal_max"]["AMB3"] >= e.data["journal_nominal"]["AMB3"]
+
+    monkeypatch.setattr(w, "_air_gap", lambda: 5e-5)
+    e = w.runup_explorer(order=RUNUP_ORDER)
+    assert e.data["exceeds_air_gap"] and e.data["journal_worst"] == "AMB3"
+    assert e.data["journal_max"]["AMB3"] > 5e-5 > max(e.data["journal_max"]["AMB1"], e.data["journal_max"]["AMB2"])
+    assert len(e.warnings) == 1 and "AMB3" in e.warnings[0] and "air gap" in e.warnings[0]
+    assert "warning" in e.status.value and "AMB3" in e.status.value
+    assert [line.get_ydata()[0] for line in e.gap_lines] == pytest.approx([50.0, -50.0], rel=1e-12)

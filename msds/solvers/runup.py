@@ -58,6 +58,12 @@ peak (:attr:`RunUp.peak_speed`, :attr:`RunUp.peak_amplitude`) is the largest
 radius of the trace and the reference speed at that instant; its envelope
 (:func:`envelope`) the largest radius in each revolution of the reference
 shaft, which follows the peaks of the trace without steps.
+
+*AMB journals.* An AMB's air gap limits the motion of its journal (the shaft node it acts on), not a disc's.
+``journals=True`` (or the names of some AMBs) traces the journals too, in the same march: their rows of the
+Ritz basis join the output disc's in the products that give the output (and in the dense output), so they
+come from the same modal state at every step (:attr:`RunUp.journal_x`, :attr:`RunUp.journal_radius`,
+``envelope(..., journals=True)``).  Off by default: the default march computes the disc's trace only, unchanged.
 """
 
 from __future__ import annotations
@@ -379,6 +385,13 @@ class RunUp:
     steps : int
         Time steps of the march (for ``method="etd-bands"`` fewer than the trace's ``t.size - 1`` points,
         which are its dense output).
+    journals : tuple of str
+        The AMBs whose journals were traced (``transient(..., journals=...)``), in the order of the journal
+        axis of ``journal_x``; empty when they were not asked for (the default).
+    journal_x, journal_y : ndarray (..., n_journals, n_t) or None
+        Displacement of each journal (the shaft node its AMB acts on), m, from the same march as ``x, y``
+        (the same modal state, mapped through the journal's rows of the Ritz basis); None without journals.
+        The AMB air gap limits these, not the disc's.
     """
 
     t: np.ndarray
@@ -391,11 +404,29 @@ class RunUp:
     state: np.ndarray = None
     phase: np.ndarray = None
     steps: int = None
+    journals: tuple = ()
+    journal_x: np.ndarray = None
+    journal_y: np.ndarray = None
 
     @property
     def radius(self):
-        """Radial displacement sqrt(x^2 + y^2), m."""
+        """Radial displacement sqrt(x^2 + y^2) of the output disc, m."""
         return np.hypot(self.x, self.y)
+
+    @property
+    def journal_radius(self):
+        """Radial displacement of each journal, m, shape (..., n_journals, n_t).
+
+        Raises ParameterError when the run-up did not trace the journals (``journals=False``, the default)."""
+        if self.journal_x is None:
+            raise v.ParameterError("journals: this run-up has no journal output (run it with journals=True, or a "
+                                   "tuple of AMB names)")
+        return np.hypot(self.journal_x, self.journal_y)
+
+    @property
+    def journal_peak_amplitude(self):
+        """Largest radius of each journal over the trace, m, shape (..., n_journals)."""
+        return np.max(self.journal_radius, axis=-1)
 
     @property
     def peak_index(self):
@@ -457,7 +488,7 @@ def window_centres(t, speed, phase, revolutions=1.0):
     return starts, ends, centre
 
 
-def envelope(result: RunUp, *, revolutions=1.0):
+def envelope(result: RunUp, *, revolutions=1.0, journals=False):
     r"""Envelope of a run-up: the largest radius in each window of ``revolutions`` reference revolutions.
 
     The windows tile the trace without overlap, cut where the reference phase
@@ -479,14 +510,26 @@ def envelope(result: RunUp, *, revolutions=1.0):
     :math:`r_u = 1.2`, see :func:`msds.solvers.harmonic.orbit_window`) smooth the beat away at the
     price of resolution: the envelope becomes a staircase as wide as the window.
 
+    Parameters
+    ----------
+    result : RunUp
+    revolutions : float
+        Window length in reference revolutions (> 0).
+    journals : bool
+        False (default): the output disc's envelope.  True: each traced journal's
+        (:attr:`RunUp.journal_radius`, the run-up computed with ``journals=...``), the amplitude of shape
+        ``(..., n_journals, n_w)`` in the order of :attr:`RunUp.journals`; the same windows as the disc's.
+
     Returns
     -------
     Envelope
     """
     v.positive("revolutions", revolutions)
+    if not isinstance(journals, (bool, np.bool_)):
+        raise v.ParameterError(f"journals must be True or False, got {journals!r}")
     if result.phase is None:
         raise v.ParameterError("result has no phase (build it with msds.solvers.runup.transient)")
-    r = result.radius
+    r = result.journal_radius if journals else result.radius
     starts, ends, centre = window_centres(result.t, result.speed, result.phase, revolutions)
     amp = np.maximum.reduceat(r, starts, axis=-1)
     # The instant of each window's maximum: argmax within each window (windows are contiguous).
@@ -592,10 +635,11 @@ def _march_rk4(red, low_rank, F, wh, z, out, h, n_steps, progress):
 
 
 def _march_uniform(step, z, out, n_steps, progress):
-    """``n_steps`` of ``z = step(k, z)`` from ``z`` (B, 2r); returns the output disc's (n_steps + 1, B, 2) trace
-    (``z[:, :r] @ out``) and the final state, reporting ``progress(fraction)`` about 50 times."""
+    """``n_steps`` of ``z = step(k, z)`` from ``z`` (B, 2r); returns the output trace (n_steps + 1, B, n_out)
+    (``z[:, :r] @ out``, ``out`` (r, n_out): the output disc's x, y, then each journal's) and the final state,
+    reporting ``progress(fraction)`` about 50 times."""
     r = out.shape[0]
-    xy = np.empty((n_steps + 1, z.shape[0], 2))
+    xy = np.empty((n_steps + 1, z.shape[0], out.shape[1]))
     xy[0] = z[:, :r] @ out
     every = max(1, n_steps // 50)
     for k in range(n_steps):
@@ -907,8 +951,9 @@ def _march_etd_bands(red, low_rank, F, wh, z, out, bands, progress, dtype=np.flo
     ``F`` and ``wh`` are on the half-step grid of the nonuniform steps.  The explicit part of a band is
     ``F - (w - w_b) G v - sum_j (f_j - 1) K_j eta`` (``w_b`` in the band's linear part); the output disc's
     displacement and velocity come with the products of the explicit part, its acceleration from the linear
-    part and the explicit part at the step's start.  Returns them as ``(n_steps + 1, 3, B, 2)`` (for
-    :func:`_dense_output`) and the final state.  ``dtype=numpy.float32`` marches in single precision."""
+    part and the explicit part at the step's start.  Returns them as ``(n_steps + 1, 3, B, n_out)`` (for
+    :func:`_dense_output`; ``out`` (r, n_out) maps the modal coordinates to the outputs: the output disc's x, y,
+    then each journal's x, y) and the final state.  ``dtype=numpy.float32`` marches in single precision."""
     r = red.basis.shape[1]
     U_all, V_all, f_cols = low_rank
     nu = U_all.shape[1]
@@ -921,7 +966,7 @@ def _march_etd_bands(red, low_rank, F, wh, z, out, bands, progress, dtype=np.flo
     Gto = cast(np.concatenate([red.G.T, out], axis=1))  # v @ Gto = [v G^T, v out]
     Uo = cast(np.concatenate([U_all, out], axis=1))  # eta @ Uo = [eta U, eta out]
     out_c = cast(out)
-    pva = np.empty((n_steps + 1, 3, B, 2), dtype=dtype)
+    pva = np.empty((n_steps + 1, 3, B, out.shape[1]), dtype=dtype)
     every = max(1, n_steps // 50)
     for band in bands:
         m, w_lin = band["m"], band["w"]
@@ -974,15 +1019,24 @@ def _march_etd_bands(red, low_rank, F, wh, z, out, bands, progress, dtype=np.flo
     return pva, z.astype(np.float64)
 
 
-def _dense_output(t, bands, pva, dt_out):
+def _dense_output(t, bands, pva, dt_out, journals=False):
     """The output disc's trace between the steps: quintic Hermite interpolation of the displacement, velocity
     and acceleration at each step's ends (error of order (h omega)^6), ``m_b = ceil(h_b / dt_out)`` points per
-    step of band ``b``.  Returns the output times and the trace, ``(2, B, n_out + 1)``: x and y of each sample."""
-    n1, _, B, _ = pva.shape
-    P = pva.reshape(n1, 3, 2 * B)
+    step of band ``b``.  Returns the output times and the trace, ``(2, B, n_out + 1)``: x and y of each sample.
+
+    ``pva`` ``(n_steps + 1, 3, B, n_c)``: its first two output columns are the disc's x and y; with
+    ``journals=True`` the rest (x, y of each journal, in pairs) are interpolated alike and returned third, as
+    ``(journal_x, journal_y)``, each ``(B, n_journals, n_out + 1)``."""
+    n1, _, B, n_c = pva.shape
+    n_j = (n_c - 2) // 2 if journals else 0
+    P = pva.reshape(n1, 3, n_c * B)
     mbs = [_sub_steps(band, dt_out) for band in bands]
-    xy = np.empty((2, B, 1 + sum(band["n"] * mb for band, mb in zip(bands, mbs))))
-    xy[:, :, 0] = pva[0, 0].T
+    n_out = 1 + sum(band["n"] * mb for band, mb in zip(bands, mbs))
+    xy = np.empty((2, B, n_out))
+    xy[:, :, 0] = pva[0, 0, :, :2].T
+    if n_j:
+        jx, jy = np.empty((B, n_j, n_out)), np.empty((B, n_j, n_out))
+        jx[:, :, 0], jy[:, :, 0] = pva[0, 0, :, 2::2], pva[0, 0, :, 3::2]
     i = 1
     for band, mb in zip(bands, mbs):
         k0, n, h = band["k0"], band["n"], band["h"]
@@ -992,9 +1046,15 @@ def _dense_output(t, bands, pva, dt_out):
                        h * h * (th**2 / 2 - 1.5 * th**3 + 1.5 * th**4 - th**5 / 2)]).T
         He = np.array([10 * th**3 - 15 * th**4 + 6 * th**5, h * (-4 * th**3 + 7 * th**4 - 3 * th**5),
                        h * h * (th**3 / 2 - th**4 + th**5 / 2)]).T
-        x = np.matmul(Hs, P[k0:k0 + n]) + np.matmul(He, P[k0 + 1:k0 + n + 1])  # (n, mb, 2B)
-        xy[:, :, i:i + n * mb] = x.reshape(n * mb, B, 2).transpose(2, 1, 0)
+        x = np.matmul(Hs, P[k0:k0 + n]) + np.matmul(He, P[k0 + 1:k0 + n + 1])  # (n, mb, n_c B)
+        x = x.reshape(n * mb, B, n_c)
+        xy[:, :, i:i + n * mb] = x[:, :, :2].transpose(2, 1, 0)
+        if n_j:
+            jx[:, :, i:i + n * mb] = x[:, :, 2::2].transpose(1, 2, 0)
+            jy[:, :, i:i + n * mb] = x[:, :, 3::2].transpose(1, 2, 0)
         i += n * mb
+    if journals:
+        return dense_times(t, bands, dt_out), xy, ((jx, jy) if n_j else (None, None))
     return dense_times(t, bands, dt_out), xy
 
 
@@ -1019,7 +1079,8 @@ def dense_times(t, bands, dt_out):
 def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0, t_end=None, speed_end=None,
               factors=None, disc=None, forcing="exact", initial="rest", steps_per_period=None, cutoff=1.5,
               n_modes=N_MODES, reduced=None, dt=None, static_correction=None, initial_state=None, progress=None,
-              max_steps=2_000_000, max_memory=2 * 2**30, method=DEFAULT_METHOD, n_bands=None, precision="double"):
+              max_steps=2_000_000, max_memory=2 * 2**30, method=DEFAULT_METHOD, n_bands=None, precision="double",
+              journals=False):
     r"""Integrate :math:`M\ddot q + (C + \omega_L(t) G_\Sigma)\dot q + K q = F(t)` for a batch of samples.
 
     Parameters
@@ -1036,6 +1097,14 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
         Sleeve stiffness factors, one row per sample (see :meth:`AssembledRotor.stiffness`).
     disc : str, optional
         Output disc (default: the model's first disc).
+    journals : bool or sequence of str
+        Also trace the AMB journals, the shaft nodes the magnetic bearings act on (whose radius, not a
+        disc's, the AMB air gap limits): True for every AMB of the model (in model order), or the names of
+        some AMBs; False (default) for none.  They come from the same march, from the same modal state as the
+        output disc's trace (one more output column pair per journal in the march's output products and the
+        dense output), into :attr:`RunUp.journal_x`, :attr:`RunUp.journal_y` (``(..., n_journals, n_t)``, m);
+        :func:`envelope` with ``journals=True`` gives their envelopes.  Off, the march is the default's, bit for
+        bit and at its cost.
     forcing : {"exact", "paper"}
         The exact run-up force (default) or Eq. (3) as printed.
     initial : {"rest", "steady"}
@@ -1128,6 +1197,7 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
         raise v.ParameterError("the model has no disc to report (the output disc)")
     disc = rotor.disc_names[0] if disc is None else disc
     di = rotor.disc_index(disc)
+    journal_names, journal_rows = _journal_rows(rotor, journals)
     w_max = max((speed_start + alpha * t_end) * max(rotor.speed_ratios.max(), 1.0), 1.0)
     if reduced is None:
         static = tuple(u.disc for u in unbalances) + (disc,) if static_correction == "basis" else ()
@@ -1155,10 +1225,11 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
                      StepAccuracyWarning)
     t, bands, dt, n_steps, n_points = grid.t, grid.bands, grid.dt, grid.n_steps, grid.n_points
     B = fb.shape[0]
-    need = 16 * B * (n_points + 1)  # the x, y traces of every sample, bytes
+    need = 16 * B * (n_points + 1) * (1 + len(journal_names))  # the x, y traces of every sample, bytes
     if n_steps > max_steps or need > max_memory:
         raise v.ParameterError(
-            f"the run-up needs {n_steps} time steps and {need / 2**30:.2f} GiB for {B} traces (limits: max_steps="
+            f"the run-up needs {n_steps} time steps and {need / 2**30:.2f} GiB for {B} traces"
+            f"{f' (and {len(journal_names)} journals each)' if journal_names else ''} (limits: max_steps="
             f"{max_steps}, max_memory={max_memory / 2**30:.2f} GiB); shorten it, raise alpha, or raise the limits")
     r = red.basis.shape[1]
     low_rank = _sleeve_low_rank(red_m, fb_m)
@@ -1171,7 +1242,7 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
     wh = speed_start + alpha * th
     coefs, patterns = _load_history(rotor, unbalances, th, speed_start, alpha, forcing)
     F = coefs @ (patterns.T @ red.basis)  # modal forcing on the half-step grid (n_half, r)
-    rows = rotor.disc_dofs[di]
+    rows = list(rotor.disc_dofs[di]) + journal_rows  # the outputs: the disc's x, y, then each journal's
 
     z = np.zeros((B, 2 * r))  # [eta, eta_dot]
     if initial == "steady" and speed_start > 0:
@@ -1193,21 +1264,62 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
     if method == "etd-bands":
         pva, z = _march_etd_bands(red_m, low_rank, F, wh, z, red.basis[rows].T, bands, progress,
                                   np.float32 if precision == "single" else np.float64)
-        t, (xs, ys) = _dense_output(t, bands, pva, grid.dt_out)
+        if journal_names:
+            t, (xs, ys), jxy = _dense_output(t, bands, pva, grid.dt_out, journals=True)
+        else:
+            t, (xs, ys) = _dense_output(t, bands, pva, grid.dt_out)
         march_steps, n_steps = n_steps, t.size - 1
     else:
         march = _march_rk4 if method == "rk4" else _march_etd
-        xy, z = march(red_m, low_rank, F, wh, z, red.basis[rows].T, dt, n_steps, progress)
+        xy, z = march(red_m, low_rank, F, wh, z, red.basis[rows].T, dt, n_steps, progress)  # (n_t, B, n_c)
         march_steps = n_steps
         xs = np.ascontiguousarray(xy[:, :, 0].T)
         ys = np.ascontiguousarray(xy[:, :, 1].T)
+        if journal_names:
+            jxy = tuple(np.ascontiguousarray(xy[:, :, c::2].transpose(1, 2, 0)) for c in (2, 3))  # (B, n_j, n_t)
     if progress is not None:
         progress(1.0)
     if not (np.all(np.isfinite(xs)) and np.all(np.isfinite(ys))):
         raise FloatingPointError("the transient diverged; use a smaller dt or more steps_per_period")
     shape = batch + (n_steps + 1,)
+    journal_xy = (None, None)
+    if journal_names:
+        if not all(np.all(np.isfinite(a)) for a in jxy):
+            raise FloatingPointError("the transient diverged; use a smaller dt or more steps_per_period")
+        jshape = batch + (len(journal_names), n_steps + 1)
+        journal_xy = tuple(a.reshape(jshape) for a in jxy)  # (B, n_j, n_t) -> (batch..., n_journals, n_t)
     return RunUp(t, speed_start + alpha * t, xs.reshape(shape), ys.reshape(shape), float(dt), int(r), disc,
-                 z.reshape(batch + (2 * r,)), speed_start * t + 0.5 * alpha * t * t, int(march_steps))
+                 z.reshape(batch + (2 * r,)), speed_start * t + 0.5 * alpha * t * t, int(march_steps),
+                 journal_names, *journal_xy)
+
+
+def _journal_rows(rotor, journals):
+    """The traced journals of :func:`transient`'s ``journals``: ``(names, DOFs)``, the names of the AMBs (a tuple)
+    and their journals' x and y DOFs, in pairs (a list), both empty for ``journals=False``."""
+    from .harmonic import _amb_journals
+
+    if isinstance(journals, np.bool_):
+        journals = bool(journals)
+    if journals is False or journals is None:
+        return (), []
+    amb = _amb_journals(rotor)
+    known = [a[0] for a in amb]
+    if journals is True:
+        if not amb:
+            raise v.ParameterError("journals=True: the model has no magnetic bearing, so there is no journal to trace")
+        chosen = known
+    else:
+        if isinstance(journals, str):
+            journals = (journals,)
+        if isinstance(journals, (bool, np.bool_)) or not hasattr(journals, "__iter__"):
+            raise v.ParameterError(f"journals must be True, False or a sequence of AMB names {known}, got {journals!r}")
+        chosen = list(dict.fromkeys(journals))
+        for name in chosen:
+            if name not in known:
+                raise v.ParameterError(f"journals must name magnetic bearings of the model, one of {known}, got "
+                                       f"{name!r}")
+    dofs = {a[0]: a[1:] for a in amb}
+    return tuple(chosen), [d for name in chosen for d in dofs[name]]
 
 
 def runup(rotor: AssembledRotor, unbalances, *, speed_start=0.0, speed_end=1500.0, alpha=500.0, **kw):

@@ -197,12 +197,13 @@ class RotorProblem:
         every sample."""
         return reduce(self.rotor(), max_frequency=0.0, n_modes=self.n_modes, static=self.static)
 
-    def run(self, x, progress=None):
-        """The run-ups (:class:`~msds.solvers.runup.RunUp`) at normalised samples ``x`` (N, r)."""
+    def run(self, x, progress=None, *, journals=False):
+        """The run-ups (:class:`~msds.solvers.runup.RunUp`) at normalised samples ``x`` (N, r); ``journals``: also
+        trace the AMB journals in the same march (True, or AMB names; see :func:`msds.solvers.runup.transient`)."""
         red = self.reduced()
         return runup(red.rotor, self.unbalances(red.rotor), speed_start=self.speed_start, speed_end=self.speed_end,
                      alpha=self.alpha, factors=self.factors(x), disc=self.disc, reduced=red, progress=progress,
-                     method=self.method, precision=self.precision)
+                     method=self.method, precision=self.precision, journals=journals)
 
     def time(self):
         """Time steps (s) and reference speeds (rad/s) of the run-ups, as :func:`run` computes them (for
