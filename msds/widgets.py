@@ -71,9 +71,12 @@ PNG_LEVEL = 1
 #: largest difference of the envelope bounds as a fraction of the nominal peak; ``lambda_peak``, of lambda on
 #: the peak (absolute).  Measured on the preset, 0-800 rad/s, alpha = 250, 500, 1000 rad/s^2 and beta = 0.2,
 #: 0.45, 0.7 (Eq. 13 as printed): order 4 up to 4.4 % (alpha = 250; 2.5 % at 500) and 1.5e-4; order 2 up to
-#: 8.5 % and 3.7e-3; the consistent reading 1e-5.  The explorer states these bounds; :meth:`RunUpExplorer.check`
+#: 8.5 % and 3.7e-3; the consistent reading 1e-5.  ``journals``: of the upper bounds of the AMB journals' largest
+#: radii (what the air gap is checked on), as a fraction of the largest (alpha = 500 rad/s^2, beta = 0.2, 0.45, 0.7:
+#: order 2 up to 0.35 %, order 4 up to 0.15 %).  The explorer states these bounds; :meth:`RunUpExplorer.check`
 #: and the tests measure them.
-RUNUP_SURROGATE_TOLERANCE = {2: {"bounds": 0.10, "lambda_peak": 5e-3}, 4: {"bounds": 0.05, "lambda_peak": 1e-3}}
+RUNUP_SURROGATE_TOLERANCE = {2: {"bounds": 0.10, "lambda_peak": 5e-3, "journals": 0.01},
+                             4: {"bounds": 0.05, "lambda_peak": 1e-3, "journals": 0.005}}
 
 _STYLE = {"description_width": "initial"}
 

@@ -420,12 +420,17 @@ def test_runup_explorer_warns_on_the_journals_not_on_disc_1(monkeypatch):
     top = envelope(run, revolutions=prob.revolutions, journals=True).amplitude[0].max(axis=0)
     hi, lo = (line.get_ydata() for line in e.journal_lines)
     assert np.asarray(hi) == pytest.approx(1e6 * top, rel=1e-9) and np.asarray(lo) == pytest.approx(-1e6 * top)
-    # At beta_max the surrogate's bounds are the direct computation's (the same batch).
+    # At beta_max the surrogate's bounds are the direct computation's (the same batch), up to the scan; at another
+    # degree within the stated tolerance; and the bounds are read at the chosen degree (they widen with it).
     e.controls["degree"].value = e.beta_max
     c = e.check()
     for name, u in c["journal_max"].items():
         assert e.data["journal_max"][name] == pytest.approx(u, rel=5e-3)
-    assert e.data["journal_max"]["AMB3"] >= e.data["journal_nominal"]["AMB3"]
+    wide = e.data["journal_max"]["AMB3"] - e.data["journal_nominal"]["AMB3"]
+    e.controls["degree"].value = 0.2
+    assert 0 <= e.data["journal_max"]["AMB3"] - e.data["journal_nominal"]["AMB3"] < 0.5 * wide
+    e.controls["degree"].value = 0.45
+    assert e.check()["journal_error"] <= e.tolerance["journals"]
 
     monkeypatch.setattr(w, "_air_gap", lambda: 5e-5)
     e = w.runup_explorer(order=RUNUP_ORDER)
