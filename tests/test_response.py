@@ -630,3 +630,32 @@ def test_journal_output_bad_input(paper_rotor, ub):
                              LinearBearing("b", "s", 2, 1e6, 1e6, 100.0, 100.0))))
     with pytest.raises(ParameterError, match="no magnetic bearing"):
         runup(r, unbalance_set(r, ("d",), 1e-5), speed_end=50.0, journals=True)
+
+
+@pytest.mark.parametrize("case", ["fig8a", "fig8c"])
+def test_steady_time_traces_are_a_settled_march(case):
+    """The time traces of ch. 5's Fig. 8 counterpart, x(t) = Re(X exp(i Omega t)) and y(t) alike from steady_state,
+    against the default march at a constant 580 rad/s from rest, settled (the slowest excited free mode decayed by
+    e^-6, about 66 s): over the last common period, at the same times (whole periods from the start, so the same
+    phase), within 1 % of the orbit's radius (2.4e-3 measured for the inner unbalance, 4.9e-4 the outer).  A
+    flipped phase or sign of the harmonic convention (a backward whirl, a mirrored trace) is off by up to twice
+    the radius."""
+    from msds.reproduce import FIG8
+    from msds.solvers import modes
+    from msds.uncertainty import RotorProblem
+
+    discs, e, ru = FIG8[case]
+    w = 580.0
+    prob = RotorProblem(response="steady", unbalance=discs, eccentricity=e, speed_ratio=ru, speed=w)
+    rotor = prob.rotor()
+    u = prob.unbalances(rotor)
+    ss = steady_state(rotor, w, u, points_per_rev=2000)  # linear interpolation between: 1e-6 of the radius
+    T = ss.t[-1]
+    m = modes(rotor, w)
+    low = m.natural_frequencies < 3000
+    n = int(np.ceil(6.0 / np.min(m.damping_ratios[low] * m.natural_frequencies[low]) / T)) + 1
+    tr = transient(rotor, u, speed_start=w, alpha=0.0, t_end=n * T, initial="rest")
+    last = tr.t >= (n - 1) * T
+    tau = tr.t[last] - (n - 1) * T
+    assert np.abs(tr.x[last] - np.interp(tau, ss.t, ss.x)).max() < 0.01 * ss.amplitude
+    assert np.abs(tr.y[last] - np.interp(tau, ss.t, ss.y)).max() < 0.01 * ss.amplitude
