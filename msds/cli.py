@@ -711,9 +711,8 @@ def _check_runup_speeds(ns):
 
 def _run_runup(ns):
     from . import _validate as v
+    from .solvers.harmonic import _amb_journals, excitation_ratios
     from .solvers.runup import N_MODES, envelope, runup
-
-    from .solvers.harmonic import excitation_ratios
 
     _check_runup_speeds(ns)
     if ns.revolutions is not None:
@@ -726,8 +725,10 @@ def _run_runup(ns):
     revolutions = 1.0 / min(ratios) if ns.revolutions is None else ns.revolutions
     march = _march_kw(ns)
     _guard_runup(ns, rotor, 1, n_modes=n_modes, factors=factors)
+    # The AMB journals are traced too (the air gap limits them, not the disc): one run, a few tenths more time.
+    journals = bool(_amb_journals(rotor))
     res = runup(rotor, ub, speed_start=ns.speed_start, speed_end=ns.speed_end, alpha=ns.alpha, factors=factors,
-                forcing=ns.forcing, n_modes=n_modes, cutoff=1e-9, disc=disc, **march)
+                forcing=ns.forcing, n_modes=n_modes, cutoff=1e-9, disc=disc, journals=journals, **march)
     env = envelope(res, revolutions=revolutions)
     amp, at = (env.amplitude, env.speed_at_max) if factors is None else (env.amplitude[0], env.speed_at_max[0])
     peak_speed, peak_amp = float(np.ravel(res.peak_speed)[0]), float(np.ravel(res.peak_amplitude)[0])
@@ -738,7 +739,9 @@ def _run_runup(ns):
                "steps": int(res.steps), "time_points": int(res.t.size), "ritz_modes": res.n_modes}
     if ns.trace:
         payload["trace"] = {"t": res.t, "speed": res.speed, "x": np.ravel(res.x), "y": np.ravel(res.y)}
-    payload["warnings"] = _air_gap_warnings(rotor, peak_amp, f"{disc}'s run-up")
+    journal_peaks = {name: float(np.ravel(res.journal_peak_amplitude[..., k])[0]) for k, name in enumerate(res.journals)}
+    payload["journal_peak_amplitudes"] = journal_peaks
+    payload["warnings"] = _air_gap_warnings(rotor, journal_peaks, "the run-up")
     for w in payload["warnings"]:
         print(f"warning: {w}", file=sys.stderr)
     _emit(payload, ns.json, f"run-up {ns.speed_start:g}-{ns.speed_end:g} rad/s at {ns.alpha:g} rad/s^2: peak "
@@ -759,33 +762,22 @@ def _warning_line(message, category, filename, lineno, file=None, line=None):
     print(f"warning: {message}", file=sys.stderr)
 
 
-def _air_gap_warnings(rotor, radius, where):
-    """Warnings when a radius (m) exceeds the smallest AMB air gap of the model (the linearised bearing's limit)."""
-    gaps = [dict(b.physics)["air_gap"] for b in rotor.model.bearings if getattr(b, "physics", ())]
-    if not gaps:
-        return []
-    gap, r = min(gaps), float(np.max(radius))
-    if r <= gap:
-        return []
-    return [f"{where} reaches {r * 1e3:.3g} mm, beyond the AMB air gap {gap * 1e3:.3g} mm: the rotor would touch the "
-            "stator, and the linearised bearing model does not hold there"]
-
-
-def _amb_node_amplitudes(rotor, speed, ub, factors):
-    """Largest steady radius at every AMB node, m (from the harmonic response of every DOF)."""
-    from .solvers.harmonic import common_period, excitation_ratios, harmonic_response, orbit_maximum
-
-    resp = harmonic_response(rotor, [speed], ub, factors)
-    ratios = excitation_ratios(rotor, ub)
+def _air_gap_warnings(rotor, journal_radii, where):
+    """Warnings for every AMB journal whose largest radius (m; ``journal_radii``: AMB name -> radius, or an array
+    of a batch's radii) exceeds that AMB's air gap (the linearised bearing's limit).  The gap limits the journal,
+    the shaft node the AMB acts on, not a disc: a disc's orbit may be larger than the gap without any contact."""
+    gaps = {b.name: dict(b.physics)["air_gap"] for b in rotor.model.bearings
+            if "air_gap" in dict(getattr(b, "physics", ()) or ())}
     out = []
-    for b in rotor.model.bearings:
-        if getattr(b, "physics", ()):
-            ix, iy = rotor.dofs.dof(b.shaft, b.node, 0), rotor.dofs.dof(b.shaft, b.node, 1)
-            X = np.stack([Q[..., 0, ix] for _, Q in resp.values()], axis=-1)
-            Y = np.stack([Q[..., 0, iy] for _, Q in resp.values()], axis=-1)
-            freqs = [float(Om[0]) for Om, _ in resp.values()]
-            out.append(orbit_maximum(X, Y, freqs, 2 * np.pi * common_period(ratios) / speed))
-    return np.max(np.array(out), axis=0) if out else np.zeros(())
+    for name, radius in journal_radii.items():
+        if name not in gaps:
+            continue
+        r, gap = float(np.max(radius)), gaps[name]
+        if r > gap:
+            out.append(f"{where}: the journal at {name} reaches {r * 1e3:.3g} mm, beyond its AMB air gap "
+                       f"{gap * 1e3:.3g} mm: the rotor would touch the stator, and the linearised bearing model "
+                       "does not hold there")
+    return out
 
 
 def _add_steady(sub):
@@ -842,7 +834,7 @@ def _read_samples(path, n_cols):
 def _run_steady(ns):
     from . import _validate as v
     from .fe.assembly import sleeve_stiffness
-    from .solvers.harmonic import common_period, excitation_ratios, steady_state
+    from .solvers.harmonic import common_period, excitation_ratios, journal_amplitudes, steady_state
 
     _range("--speed", ns.speed, 0.0, _SPEED_MAX, low_open=True, unit="rad/s")
     v.in_range("--points-per-rev", ns.points_per_rev, 4, 10000)
@@ -877,9 +869,9 @@ def _run_steady(ns):
                    "disc": disc, "revolutions": ss.revolutions, **ns.stiffness}
         human = f"steady state at {ns.speed:g} rad/s: amplitude Z = {float(ss.amplitude) * 1e6:.4f} um"
     f_all = f if ns.samples is not None else factors
-    payload["warnings"] = (_air_gap_warnings(rotor, ss.amplitude, f"{disc}'s orbit")
-                           + _air_gap_warnings(rotor, _amb_node_amplitudes(rotor, ns.speed, ub, f_all),
-                                               "the orbit at an AMB"))
+    journals = journal_amplitudes(rotor, ns.speed, ub, factors=f_all)
+    payload["journal_amplitudes"] = journals
+    payload["warnings"] = _air_gap_warnings(rotor, journals, "the steady orbit")
     for w in payload["warnings"]:
         print(f"warning: {w}", file=sys.stderr)
     _emit(payload, ns.json, human)

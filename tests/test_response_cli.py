@@ -89,22 +89,32 @@ def test_steady_samples_of_interference(tmp_path):
     assert d["amplitudes"][1] != pytest.approx(nominal["amplitude"], rel=1e-6)
 
 
-def test_air_gap_warnings():
-    """Fig. 8b's case (e = 2e-3 m) drives disc 1 and the AMB journals beyond the air gap: the JSON says so (and
-    stderr); Fig. 8a's (e = 2e-4 m) does not."""
+def test_air_gap_warnings(preset_rotor):
+    """The air gap limits the AMB journals, not a disc. Fig. 8b's case (e = 2e-3 m) drives the journals of AMB 1 and
+    AMB 2 beyond it: the JSON and stderr name them, with the journals' radii of msds.journal_amplitudes; Fig. 8a's
+    (e = 2e-4 m) does not. A run-up whose disc 1 exceeds the gap while every journal stays inside it warns of
+    nothing; five times its unbalance takes the journals beyond it."""
     from msds.presets import load_preset
+    from msds.solvers.harmonic import journal_amplitudes, unbalance_set
 
     gap = load_preset()["assumptions"]["amb_air_gap"]["value"]
     big = run("steady", "--speed", "580", "--unbalance", "disc1,disc2", "--eccentricity", "2e-3", "--json")
     d = json.loads(big.stdout)
-    assert d["amplitude"] > gap and len(d["warnings"]) == 2
-    assert all(f"beyond the AMB air gap {gap * 1e3:.3g} mm" in w for w in d["warnings"])
+    ref = journal_amplitudes(preset_rotor, 580.0, unbalance_set(preset_rotor, ("disc1", "disc2"), 2e-3))
+    assert d["journal_amplitudes"] == pytest.approx(ref, rel=1e-12)
+    over = sorted(name for name, r in ref.items() if r > gap)
+    assert over == ["AMB1", "AMB2"] and len(d["warnings"]) == 2
+    for name, w in zip(over, d["warnings"]):
+        assert f"the journal at {name} reaches {ref[name] * 1e3:.3g} mm, beyond its AMB air gap {gap * 1e3:.3g} mm" in w
     assert big.stderr.count("warning:") == 2
     small = json.loads(run("steady", "--speed", "580", "--unbalance", "disc1,disc2", "--eccentricity", "2e-4",
                            "--json").stdout)
     assert small["warnings"] == [] and small["amplitude"] < gap
-    r = json.loads(run("runup", "--speed-end", "300", "--json").stdout)
-    assert r["warnings"] == []
+    r = json.loads(run("runup", "--speed-end", "800", "--eccentricity", "9e-5", "--json").stdout)
+    assert r["peak_amplitude"] > gap and max(r["journal_peak_amplitudes"].values()) < gap and r["warnings"] == []
+    r = json.loads(run("runup", "--speed-end", "800", "--eccentricity", "4.5e-4", "--json").stdout)
+    assert sorted(n for n, a in r["journal_peak_amplitudes"].items() if a > gap) == ["AMB1", "AMB2", "AMB3"]
+    assert len(r["warnings"]) == 3 and all("the run-up: the journal at AMB" in w for w in r["warnings"])
 
 
 def test_steady_disc_and_points_per_rev_reach_the_solver(preset_rotor):
