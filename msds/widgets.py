@@ -920,6 +920,7 @@ class _Orbit(Explorer):
         self.data = {"amplitude": Zc, "lower": Zl, "upper": Zu, "lambda": float(lam),
                      "x": nom_x.tolist(), "y": nom_y.tolist(), "air_gap": self.gap,
                      "journal_max": {s[0]: float(j) for s, j in zip(stations, jmax)}, "journal_worst": name,
+                     "journal_nominal_max": float(np.max(np.hypot(jx, jy))),  # the dashed orbit's largest radius
                      "gap_fraction": float(jmax[worst]) / self.gap, "exceeds_air_gap": bool(exceeds),
                      "warnings": list(self.warnings),
                      "curve_speeds": self.curve_speeds.tolist(), "curve_amplitude": (e * Z_curve).tolist()}
@@ -967,14 +968,16 @@ def orbit_explorer():
         "a ring (two frequencies). Switch to the consistent stiffness model: the band all but vanishes.",
         "", c, figsize=(5.5, 3.5)).update()
     # Linear in the unbalance: the journal nearest its gap reaches it at the eccentricity that scales its
-    # initial largest radius (over the box's samples) to the gap.
-    d = ex.data
-    e_gap = ex.controls["eccentricity"].value / d["gap_fraction"]
+    # initial largest radius to the gap, over the box's samples (what the warning reads) and on the nominal orbit
+    # drawn (dashed).
+    d, e0 = ex.data, ex.controls["eccentricity"].value
+    e_gap, e_nominal = e0 / d["gap_fraction"], e0 * d["air_gap"] / d["journal_nominal_max"]
     return ex.set_notice(
         "the model is linear, so λ does not depend on the eccentricity while the orbit grows with it; from "
-        f"e = {e_gap:.1e} m on (at {ex.controls['speed'].value:g} rad/s) the journal at {d['journal_worst']} "
-        "(dashed) moves farther than its air gap (dotted), which a real rotor could not do: the air gap limits the "
-        "journals, not the disc.")
+        f"e = {e_gap:.1e} m on (at {ex.controls['speed'].value:g} rad/s) the journal at {d['journal_worst']} moves "
+        f"farther than its air gap (dotted) for some of the box's samples (the warning), and on its nominal orbit "
+        f"(dashed) from e = {e_nominal:.1e} m on: a real rotor could not do that, and the air gap limits the journals, "
+        "not the disc.")
 
 
 # ---------------------------------------------------------------- run-up

@@ -122,10 +122,15 @@ def test_notices_state_numbers_the_explorers_compute(runup):
         assert f"{x:+.1f} %" in e.notice or f"{x:+.0f} %" in e.notice
     assert e.notice in e.widget.children[-1].value and e.notice in e.caption().static
     o = w.orbit_explorer()
-    e_gap = float(re.search(r"from e = (\S+) m on", o.notice).group(1))
-    for factor, exceeds in ((0.97, False), (1.03, True)):  # the notice's eccentricity, to its two digits
+    e0 = o.controls["eccentricity"].value
+    e_gap, e_nom = (float(x) for x in re.findall(r"from e = (\S+) m on", o.notice))
+    assert e_gap < e_nom  # some sample's journal reaches the gap before the nominal one does
+    for factor, exceeds in ((0.97, False), (1.03, True)):  # the notice's eccentricities, to their two digits
         o.controls["eccentricity"].value = factor * e_gap
         assert o.data["exceeds_air_gap"] is exceeds and o.data["journal_worst"] in o.notice
+        o.controls["eccentricity"].value = factor * e_nom
+        assert (o.data["journal_nominal_max"] > o.data["air_gap"]) is exceeds
+    o.controls["eccentricity"].value = e0
     v0 = runup.values()
     for name, x in (("alpha", 500), ("model", "literal"), ("degree", 0.6)):  # the initial state
         runup.controls[name].value = x
