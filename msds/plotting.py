@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 
 __all__ = ["rotor_layout", "matrix_structure", "campbell_diagram", "mode_shape", "response_curve", "orbit",
-           "runup_trace", "interval_band"]
+           "runup_trace", "interval_band", "steady_traces"]
 
 
 def _ax(ax, figsize=(7, 4)):
@@ -216,4 +216,61 @@ def interval_band(speed, lower, upper, nominal=None, ax=None, *, label="interval
     ax.set_xlabel("inner-rotor speed ω_L (rad/s)")
     ax.set_ylabel("µm")
     ax.legend(fontsize=8)
+    return ax
+
+
+def steady_traces(nominal, band=None, *, ax=None, band_label="range of x(t) over the batch", ylabel=None,
+                  xlabel="t (ms)"):
+    """A disc's steady time traces: x(t) and y(t) of one steady state, and the range of x(t) over a batch.
+
+    The time-domain half of the paper's Fig. 8 and 9 (their other half is :func:`orbit`).
+
+    Parameters
+    ----------
+    nominal : SteadyState
+        The steady state drawn (:func:`msds.solvers.harmonic.steady_state`, one sample: ``x`` and ``y`` of
+        shape (n_t,), m, at the times ``t``, s), e.g. the deterministic rotor's: x(t) solid black, y(t) dashed.
+    band : SteadyState, optional
+        A batch of steady states at the same times (``x`` of shape (..., n_t), m), e.g. the orbits at the
+        collocation points of an interval box: the range of x at each instant, from its smallest to its
+        largest over every sample, filled in grey behind the traces.
+    ax : matplotlib Axes, optional
+    band_label : str
+        The legend label of the band.
+    ylabel : str, optional
+        Default: the disc's name with its number apart ("disc 1 (µm)" for ``nominal.disc == "disc1"``).
+    xlabel : str or None
+        None leaves the axis unlabelled (e.g. above a shared one).
+
+    Returns
+    -------
+    Axes
+        Time in ms, displacement in µm.  Lines, in drawing order: x(t), y(t); the band (a PolyCollection,
+        drawn behind them) is the last legend entry.
+    """
+    import re
+
+    ax = _ax(ax, (7, 3))
+    if np.ndim(nominal.x) != 1:
+        from ._validate import ParameterError
+
+        raise ParameterError(f"nominal: one steady state (x of shape (n_t,)), got x of shape {np.shape(nominal.x)}; "
+                             "draw a batch as the band")
+    t_ms = np.asarray(nominal.t) * 1e3
+    ax.plot(t_ms, np.asarray(nominal.x) * 1e6, "k-", lw=1.0, label="x(t), nominal")
+    ax.plot(t_ms, np.asarray(nominal.y) * 1e6, "--", color="tab:blue", lw=1.0, label="y(t), nominal")
+    if band is not None:
+        bx = np.reshape(band.x, (-1, np.shape(band.x)[-1]))
+        if bx.shape[-1] != t_ms.size or not np.allclose(band.t, nominal.t, rtol=1e-12, atol=0.0):
+            from ._validate import ParameterError
+
+            raise ParameterError(f"band: its times must be nominal's ({t_ms.size} from 0 to {t_ms[-1]:.6g} ms), "
+                                 f"got {bx.shape[-1]} to {np.max(band.t) * 1e3:.6g} ms")
+        ax.fill_between(t_ms, bx.min(axis=0) * 1e6, bx.max(axis=0) * 1e6, color="0.75", lw=0, zorder=1,
+                        label=band_label)
+    disc = re.sub(r"(\D)(\d+)$", r"\1 \2", nominal.disc or "disc")
+    ax.set_ylabel(f"{disc} (µm)" if ylabel is None else ylabel)
+    if xlabel:
+        ax.set_xlabel(xlabel)
+    ax.grid(alpha=0.3)
     return ax

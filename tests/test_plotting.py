@@ -79,3 +79,45 @@ def test_runup_trace_air_gap_needs_the_journals():
     with pytest.raises(ParameterError, match="air_gap must be > 0"):
         plotting.runup_trace(run, ax=_ax(), air_gap=-1.0)
     assert len(plotting.runup_trace(run, ax=_ax()).get_lines()) == 3  # no gap asked: the trace and its envelope
+
+
+def test_steady_traces_draw_x_and_y_and_the_range_of_x_over_the_batch():
+    """A steady state on a circle of 2 um at 100 rad/s, over 0.1 s: x and y in um against t in ms; a batch of six
+    (2 x 3) of radii 1-6 um, so that at each instant the band (the range of x over all six) runs from cos to 6 cos
+    (in um) where cos > 0 and from 6 cos to cos where cos < 0, exactly; drawn behind the traces, last in the
+    legend."""
+    from msds.solvers.harmonic import SteadyState
+
+    t = np.linspace(0.0, 0.1, 201)
+    c, s = np.cos(100 * t), np.sin(100 * t)
+    nom = SteadyState(100.0, t, 2e-6 * c, 2e-6 * s, np.array(2e-6), "disc1", 1.0)
+    r = 1e-6 * np.arange(1.0, 7.0).reshape(2, 3, 1)
+    band = SteadyState(100.0, t, r * c, r * s, r[..., 0], "disc1", 1.0)
+    ax = plotting.steady_traces(nom, band, ax=_ax(), band_label="the box")
+    x, y = ax.get_lines()
+    assert x.get_xdata() == pytest.approx(1e3 * t) and x.get_ydata() == pytest.approx(2.0 * c)
+    assert y.get_xdata() == pytest.approx(1e3 * t) and y.get_ydata() == pytest.approx(2.0 * s)
+    lo, hi = np.where(c > 0, c, 6 * c), np.where(c > 0, 6 * c, c)  # radius 1 to 6 times cos, whichever sign
+    v = ax.collections[0].get_paths()[0].vertices
+    expect = {(round(tk, 9), round(b, 9)) for tk, b in zip(1e3 * t, lo)} | {(round(tk, 9), round(b, 9))
+                                                                          for tk, b in zip(1e3 * t, hi)}
+    assert {(round(a, 9), round(b, 9)) for a, b in v} == expect
+    assert ax.collections[0].get_zorder() < min(x.get_zorder(), y.get_zorder())
+    assert ax.get_legend_handles_labels()[1] == ["x(t), nominal", "y(t), nominal", "the box"]
+    assert ax.get_ylabel() == "disc 1 (µm)" and ax.get_xlabel() == "t (ms)"
+    ax = plotting.steady_traces(nom, ax=_ax(), xlabel=None, ylabel="x, y (µm)")  # no batch: the traces alone
+    assert not ax.collections and len(ax.get_lines()) == 2 and ax.get_xlabel() == "" and ax.get_ylabel() == "x, y (µm)"
+
+
+def test_steady_traces_bad_input():
+    from msds._validate import ParameterError
+    from msds.solvers.harmonic import SteadyState
+
+    t = np.linspace(0.0, 1.0, 11)
+    one = SteadyState(1.0, t, np.cos(t), np.sin(t), np.array(1.0), "disc1")
+    batch = SteadyState(1.0, t, np.cos(t) * [[1.0], [2.0]], np.sin(t) * [[1.0], [2.0]], np.ones(2), "disc1")
+    with pytest.raises(ParameterError, match=r"nominal: one steady state .*shape \(2, 11\)"):
+        plotting.steady_traces(batch, ax=_ax())
+    other = SteadyState(1.0, 2 * t, batch.x, batch.y, np.ones(2), "disc1")
+    with pytest.raises(ParameterError, match="band: its times must be nominal's"):
+        plotting.steady_traces(one, other, ax=_ax())
