@@ -635,30 +635,48 @@ def test_journal_output_bad_input(paper_rotor, ub):
         runup(r, unbalance_set(r, ("d",), 1e-5), speed_end=50.0, journals=True)
 
 
-@pytest.mark.parametrize("case", ["fig8a", "fig8c"])
-def test_steady_time_traces_are_a_settled_march(case):
-    """The time traces of ch. 5's Fig. 8 counterpart, x(t) = Re(X exp(i Omega t)) and y(t) alike from steady_state,
-    against the default march at a constant 580 rad/s from rest, settled (the slowest excited free mode decayed by
-    e^-6, about 66 s): over the last common period, at the same times (whole periods from the start, so the same
-    phase), within 1 % of the orbit's radius (2.4e-3 measured for the inner unbalance, 4.9e-4 the outer).  A
-    flipped phase or sign of the harmonic convention (a backward whirl, a mirrored trace) is off by up to twice
-    the radius."""
-    from msds.reproduce import FIG8
-    from msds.solvers import modes
+def _steady_problem(case):
+    """The steady problem of the book's case ``case`` of ``msds.reproduce.FIG8`` or ``FIG9`` (what ch. 5 and 6 plot)."""
+    from msds.presets import load_preset
+    from msds.reproduce import FIG8, FIG9
     from msds.uncertainty import RotorProblem
 
-    discs, e, ru = FIG8[case]
-    w = 580.0
-    prob = RotorProblem(response="steady", unbalance=discs, eccentricity=e, speed_ratio=ru, speed=w)
+    if case in FIG8:
+        discs, e, ru = FIG8[case]
+    else:
+        discs, ru = ("disc1", "disc2", "disc3"), FIG9[case]
+        e = load_preset()["assumptions"]["fig9_eccentricity"]["value"]
+    return RotorProblem(response="steady", unbalance=discs, eccentricity=e, speed_ratio=ru, speed=580.0)
+
+
+def _settled_march_error(prob):
+    """Largest difference of x(t) and y(t) of ``steady_state`` (``x = Re(X exp(i Omega t))``, one term a
+    frequency) from the default march at the constant speed ``prob.speed`` from rest, settled (the slowest excited
+    free mode decayed by e^-6, about 66 s), over the last of the march's whole common periods (so the same phase of
+    every frequency), at the march's times; relative to the orbit's radius Z."""
+    from msds.solvers import modes
+
+    w = prob.speed
     rotor = prob.rotor()
     u = prob.unbalances(rotor)
     ss = steady_state(rotor, w, u, points_per_rev=2000)  # linear interpolation between: 1e-6 of the radius
-    T = ss.t[-1]
+    T = ss.t[-1]  # the common period of the excited frequencies
     m = modes(rotor, w)
     low = m.natural_frequencies < 3000
     n = int(np.ceil(6.0 / np.min(m.damping_ratios[low] * m.natural_frequencies[low]) / T)) + 1
     tr = transient(rotor, u, speed_start=w, alpha=0.0, t_end=n * T, initial="rest")
     last = tr.t >= (n - 1) * T
     tau = tr.t[last] - (n - 1) * T
-    assert np.abs(tr.x[last] - np.interp(tau, ss.t, ss.x)).max() < 0.01 * ss.amplitude
-    assert np.abs(tr.y[last] - np.interp(tau, ss.t, ss.y)).max() < 0.01 * ss.amplitude
+    return (np.abs(tr.x[last] - np.interp(tau, ss.t, ss.x)).max() / ss.amplitude,
+            np.abs(tr.y[last] - np.interp(tau, ss.t, ss.y)).max() / ss.amplitude)
+
+
+@pytest.mark.parametrize("case", ["fig8a", "fig8c", "fig9b"])
+def test_steady_time_traces_are_a_settled_march(case):
+    """The time traces of ch. 5's Fig. 8 (one frequency: the inner unbalance, fig8a, or the outer, fig8c) and ch. 6's
+    Fig. 9 (both, r_u = 1.4: over their common period of five inner revolutions) counterparts, from steady_state,
+    against the default march at a constant 580 rad/s, settled from rest: within 1 % of the orbit's radius (2.4e-3
+    measured for the inner unbalance, 4.9e-4 the outer, 6.2e-4 both).  A flipped phase or sign of the harmonic
+    convention (a backward whirl, a mirrored trace) is off by up to twice the radius."""
+    ex, ey = _settled_march_error(_steady_problem(case))
+    assert ex < 0.01 and ey < 0.01
