@@ -165,6 +165,11 @@ def test_interval_notebooks_data(executed):
     assert [c9[k]["period_revolutions"] for k in ("fig9a", "fig9b", "fig9c")] == [5, 5, 5]
     beats = [c9[k]["beat_revolutions"] for k in ("fig9a", "fig9b", "fig9c")]
     assert beats == pytest.approx([5.0, 2.5, 5 / 3])                          # the beat shortens with r_u
+    tr = [c9[k]["trace"] for k in ("fig9a", "fig9b", "fig9c")]                # read off the time traces:
+    rev = 2 * np.pi / 580.0
+    assert [t["period"] / rev for t in tr] == pytest.approx([5, 5, 5], rel=1e-12)   # x repeats after 5 revolutions,
+    assert [t["beat"] / rev for t in tr] == pytest.approx(beats, rel=1e-12)         # its radius after the beat
+    assert np.all(np.diff([t["outer_period"] for t in tr]) < 0)                     # the outer period shortens
 
 
 # ---- notebook 09: the qualitative statements of its prose hold for the numbers it computes (so that a change of
