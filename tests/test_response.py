@@ -504,6 +504,29 @@ def test_journal_amplitudes_are_the_orbits_of_the_amb_nodes(paper_rotor):
     assert Jb["AMB2"][1] == pytest.approx(journal_amplitudes(paper_rotor, 580.0, ub, factors=f[1])["AMB2"], rel=1e-12)
 
 
+
+def test_steady_state_of_a_journal(paper_rotor):
+    """steady_state(journal=...) is the orbit of the AMB's node, x = Re(sum X_k e^{i Omega_k t}) from the harmonic
+    response looked up by node offset, and its amplitude is journal_amplitudes'; bad names and disc+journal refused."""
+    from msds.solvers.harmonic import journal_amplitudes
+
+    ub = unbalance_set(paper_rotor, ("disc1", "disc2", "disc3"), 2e-4)  # two frequencies
+    ss = steady_state(paper_rotor, 580.0, ub, journal="AMB3", points_per_rev=32)
+    b = next(b for b in paper_rotor.model.bearings if b.name == "AMB3")
+    node = paper_rotor.dofs.node_offset[paper_rotor.dofs.shaft_names.index(b.shaft)] + b.node
+    resp = harmonic_response(paper_rotor, [580.0], ub)
+    x = sum(np.real(Q[0, 4 * node] * np.exp(1j * Om[0] * ss.t)) for Om, Q in resp.values())
+    y = sum(np.real(Q[0, 4 * node + 1] * np.exp(1j * Om[0] * ss.t)) for Om, Q in resp.values())
+    scale = np.hypot(x, y).max()
+    assert np.abs(ss.x - x).max() < 1e-12 * scale and np.abs(ss.y - y).max() < 1e-12 * scale
+    assert ss.disc == "AMB3" and len(resp) == 2
+    assert ss.amplitude == pytest.approx(journal_amplitudes(paper_rotor, 580.0, ub)["AMB3"], rel=1e-12)
+    with pytest.raises(ValueError, match="journal must be the name of one of the model's AMBs"):
+        steady_state(paper_rotor, 580.0, ub, journal="AMB9")
+    with pytest.raises(ValueError, match="not both"):
+        steady_state(paper_rotor, 580.0, ub, journal="AMB3", disc="disc1")
+
+
 # ---------------------------------------------------------------- the AMB journals of a run-up
 
 

@@ -221,7 +221,7 @@ class SteadyState:
         Z: the largest radial displacement over the window, m (the orbit's exact maximum, see
         :func:`orbit_maximum`, not the largest of the samples ``x, y``).
     disc : str
-        The output disc.
+        The output disc (or, for ``steady_state(..., journal=...)``, the AMB whose journal this is).
     revolutions : float
         The window, in revolutions of the reference speed.
     """
@@ -368,8 +368,9 @@ def journal_amplitudes(rotor: AssembledRotor, speed, unbalances, *, factors=None
 
 
 def steady_state(rotor: AssembledRotor, speed, unbalances, *, disc=None, factors=None, points_per_rev=64,
-                 revolutions=None):
-    """Orbit and amplitude Z of ``disc`` at reference speed ``speed`` (rad/s) under ``unbalances``.
+                 revolutions=None, journal=None):
+    """Orbit and amplitude Z of ``disc`` (or of an AMB's ``journal``) at reference speed ``speed`` (rad/s) under
+    ``unbalances``.
 
     Parameters
     ----------
@@ -386,6 +387,9 @@ def steady_state(rotor: AssembledRotor, speed, unbalances, *, disc=None, factors
     revolutions : float, optional
         Window in reference revolutions; default the common period of the excited shafts' frequencies
         (:func:`common_period` of :func:`excitation_ratios`), e.g. 5 for the paper's ``{1, 1.2}``.
+    journal : str, optional
+        An AMB's name: the orbit of its journal (the shaft node the AMB acts on, whose radius its air gap limits)
+        instead of a disc's; ``SteadyState.disc`` then holds the AMB's name.  Not together with ``disc``.
 
     Returns
     -------
@@ -394,9 +398,17 @@ def steady_state(rotor: AssembledRotor, speed, unbalances, *, disc=None, factors
     """
     v.positive("speed", speed)
     v.positive("points_per_rev", points_per_rev)
-    disc = _first_disc(rotor) if disc is None else disc
-    i = rotor.disc_index(disc)
-    ix, iy = rotor.disc_dofs[i]
+    if journal is not None:
+        if disc is not None:
+            raise v.ParameterError(f"give disc or journal, not both (disc={disc!r}, journal={journal!r})")
+        found = {name: (ix, iy) for name, ix, iy in _amb_journals(rotor)}
+        if journal not in found:
+            raise v.ParameterError(f"journal must be the name of one of the model's AMBs {sorted(found)}, got "
+                                   f"{journal!r}")
+        disc, (ix, iy) = journal, found[journal]
+    else:
+        disc = _first_disc(rotor) if disc is None else disc
+        ix, iy = rotor.disc_dofs[rotor.disc_index(disc)]
     resp = harmonic_response(rotor, [speed], unbalances, factors)
     revolutions, periodic = _window(rotor, resp, revolutions)
     n_t = max(int(round(points_per_rev * revolutions)), 2) + 1
