@@ -46,8 +46,8 @@ PAPER = [
     ("fig6_below", "Fig. 6", "the band is concentrated below 1000 rad/s (share of its area)", "mostly", "-", "check"),
     ("fig7_lambda", "Fig. 7", "lambda on the peak at 90 % (the largest)", 0.05, "-", "calibrated"),
     ("fig7_power", "Fig. 7", "lambda grows like a power of the uncertain degree", "power law", "-", "check"),
-    ("inner_dominates", "Sec. 4.3.1", "inner unbalance (discs 1-2) dominates outer (discs 3-4): Z ratio",
-     "much greater", "-", "check"),
+    ("inner_dominates", "Sec. 4.3.1", "inner unbalance (discs 1-2) dominates outer (discs 3-4): Z ratio inner/outer",
+     "much greater", "ratio", "check"),
     ("fig8a", "Fig. 8a", "lambda, discs 1-2, e = 2e-4 m", 0.043, "-", "prediction"),
     ("fig8b", "Fig. 8b", "lambda, discs 1-2, e = 2e-3 m", 0.044, "-", "prediction"),
     ("fig8c", "Fig. 8c", "lambda, discs 3-4, e = 2e-4 m", 0.049, "-", "prediction"),
@@ -308,7 +308,7 @@ def rows(d):
     z8 = {k: float(x["interval"].nominal) for k, x in d["fig8"].items()}
     ratio = z8["fig8a"] / z8["fig8c"]
     out.append(_row("inner_dominates", ratio, "agrees" if ratio > 3 else "differs",
-                    reading, "steady Z at 580 rad/s, e = 2e-4 m"))
+                    reading, f"steady Z at 580 rad/s, e = 2e-4 m; outer/inner {1 / ratio:.2g}"))
     for key in FIG8:
         lam8 = float(d["fig8"][key]["interval"].lambda_peak)
         out.append(_row(key, lam8, _lambda_verdict(lam8, next(p for p in PAPER if p[0] == key)[3]), reading,
