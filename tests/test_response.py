@@ -16,9 +16,9 @@ def ub(paper_rotor):
     return unbalance_set(paper_rotor, ("disc2", "disc3"), 2e-5)
 
 
-def full_model_ivp(rotor, ub, w0, w1, alpha, rtol=1e-9, dofs=None):
+def full_model_ivp(rotor, ub, w0, w1, alpha, rtol=1e-9):
     """Reference: the full model in first-order form, scipy DOP853, from the steady state at w0; a function of
-    time giving disc 1's x and y, or the displacement of each of ``dofs`` (an array, one row a DOF)."""
+    time giving the displacement of every DOF (an array, one row a DOF)."""
     n = rotor.n_dof
     Minv = np.linalg.inv(rotor.M)
     G = rotor.gyroscopic(1.0)
@@ -45,18 +45,23 @@ def full_model_ivp(rotor, ub, w0, w1, alpha, rtol=1e-9, dofs=None):
     t_end = (w1 - w0) / alpha
     sol = solve_ivp(rhs, (0, t_end), np.concatenate([q0, v0]), method="DOP853", rtol=rtol, atol=1e-14,
                     dense_output=True)
-    if dofs is not None:
-        return lambda t: sol.sol(t)[list(dofs)]
-    ix, iy = rotor.disc_dofs[0]
-    return lambda t: (sol.sol(t)[ix], sol.sol(t)[iy])
+    return lambda t: sol.sol(t)[:n]
 
 
-def test_runup_matches_solve_ivp_through_resonance(paper_rotor, ub):
+@pytest.fixture(scope="module")
+def resonance_ivp(paper_rotor, ub):
+    """The full model's run-up 500 -> 660 rad/s through the 580 rad/s critical (every DOF), shared by the disc's and
+    the journals' tests below: one DOP853 solve (8 s) instead of one per test."""
+    return full_model_ivp(paper_rotor, ub, 500.0, 660.0, 500.0)
+
+
+def test_runup_matches_solve_ivp_through_resonance(paper_rotor, ub, resonance_ivp):
     """Segment 500 -> 660 rad/s through the 580 rad/s critical: within 0.5 % of the peak."""
     r = paper_rotor
-    ref_xy = full_model_ivp(r, ub, 500.0, 660.0, 500.0)
     ours = runup(r, ub, speed_start=500.0, speed_end=660.0, alpha=500.0, initial="steady")
-    x, y = ref_xy(ours.t)  # the reference's dense output at our time points
+    ix, iy = r.disc_dofs[0]
+    q = resonance_ivp(ours.t)  # the reference's dense output at our time points
+    x, y = q[ix], q[iy]
     peak = np.hypot(x, y).max()
     assert np.abs(np.hypot(ours.x, ours.y) - np.hypot(x, y)).max() < 0.005 * peak
     assert np.abs(ours.x - x).max() < 0.005 * peak and np.abs(ours.y - y).max() < 0.005 * peak
@@ -562,14 +567,13 @@ def test_journal_traces_are_the_steady_state_at_constant_speed(paper_rotor, ub, 
         assert res.journal_radius[:, k] == pytest.approx(np.hypot(x, y), abs=2 * tol * scale)
 
 
-def test_journal_traces_match_solve_ivp_through_resonance(paper_rotor, ub):
+def test_journal_traces_match_solve_ivp_through_resonance(paper_rotor, ub, resonance_ivp):
     """The default run-up (36 modes, banded steps) from 500 to 660 rad/s through the 580 rad/s critical: each
     journal's trace against the full model's (scipy DOP853, every DOF) at that node, within 0.5 % of the
     journal's largest radius, and its envelope too (the disc's tolerance in the test above)."""
     n = paper_rotor.n_dof
-    ref = full_model_ivp(paper_rotor, ub, 500.0, 660.0, 500.0, dofs=range(n))
     res = runup(paper_rotor, ub, speed_start=500.0, speed_end=660.0, alpha=500.0, initial="steady", journals=True)
-    q = ref(res.t)
+    q = resonance_ivp(res.t)
     env = envelope(res, journals=True).amplitude
     for k, (name, ix, iy) in enumerate(_journal_dofs(paper_rotor)):
         x, y = q[ix], q[iy]
