@@ -250,10 +250,10 @@ def steady_traces(nominal, band=None, *, ax=None, band_label="range of x(t) over
     """
     import re
 
+    from ._validate import ParameterError
+
     ax = _ax(ax, (7, 3))
     if np.ndim(nominal.x) != 1:
-        from ._validate import ParameterError
-
         raise ParameterError(f"nominal: one steady state (x of shape (n_t,)), got x of shape {np.shape(nominal.x)}; "
                              "draw a batch as the band")
     t_ms = np.asarray(nominal.t) * 1e3
@@ -262,8 +262,6 @@ def steady_traces(nominal, band=None, *, ax=None, band_label="range of x(t) over
     if band is not None:
         bx = np.reshape(band.x, (-1, np.shape(band.x)[-1]))
         if bx.shape[-1] != t_ms.size or not np.allclose(band.t, nominal.t, rtol=1e-12, atol=0.0):
-            from ._validate import ParameterError
-
             raise ParameterError(f"band: its times must be nominal's ({t_ms.size} from 0 to {t_ms[-1]:.6g} ms), "
                                  f"got {bx.shape[-1]} to {np.max(band.t) * 1e3:.6g} ms")
         ax.fill_between(t_ms, bx.min(axis=0) * 1e6, bx.max(axis=0) * 1e6, color="0.75", lw=0, zorder=1,

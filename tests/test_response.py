@@ -483,31 +483,40 @@ def test_unbalances_of_the_wrong_type_are_named(paper_rotor, unbalances, needle)
     assert len(unbalance_set(paper_rotor, "disc1", 1e-5)) == 1  # one name, not four letters
 
 
+def _journal_dofs(rotor):
+    """(name, x DOF, y DOF) of each AMB's journal, looked up from the node offsets (4 DOFs a node [x, y, ...])."""
+    from msds.parameters import MagneticBearing
+
+    out = []
+    for b in rotor.model.bearings:
+        if isinstance(b, MagneticBearing):
+            node = rotor.dofs.node_offset[rotor.dofs.shaft_names.index(b.shaft)] + b.node
+            out.append((b.name, 4 * node, 4 * node + 1))
+    return out
+
+
 def test_journal_amplitudes_are_the_orbits_of_the_amb_nodes(paper_rotor):
     """Each AMB's journal amplitude is the largest radius of the orbit of the shaft node it acts on (looked up here
     from the node offsets, 4 DOFs a node), over the same window as steady_state; batched over sleeve factors."""
-    from msds.parameters import MagneticBearing
     from msds.solvers.harmonic import common_period, excitation_ratios, journal_amplitudes, orbit_maximum
 
     ub = unbalance_set(paper_rotor, ("disc1", "disc2"), 2e-4)
     J = journal_amplitudes(paper_rotor, 580.0, ub)
-    ambs = [b for b in paper_rotor.model.bearings if isinstance(b, MagneticBearing)]
-    assert list(J) == [b.name for b in ambs] == ["AMB1", "AMB2", "AMB3"]
+    ambs = _journal_dofs(paper_rotor)
+    assert list(J) == [name for name, _, _ in ambs] == ["AMB1", "AMB2", "AMB3"]
     resp = harmonic_response(paper_rotor, [580.0], ub)
     T = 2 * np.pi * common_period(excitation_ratios(paper_rotor, ub)) / 580.0
     oms = [float(Om[0]) for Om, _ in resp.values()]
-    for b in ambs:
-        node = paper_rotor.dofs.node_offset[paper_rotor.dofs.shaft_names.index(b.shaft)] + b.node
-        X = np.array([Q[0, 4 * node] for _, Q in resp.values()])
-        Y = np.array([Q[0, 4 * node + 1] for _, Q in resp.values()])
-        assert J[b.name] == pytest.approx(float(orbit_maximum(X, Y, oms, T)), rel=1e-9), b.name
+    for name, ix, iy in ambs:
+        X = np.array([Q[0, ix] for _, Q in resp.values()])
+        Y = np.array([Q[0, iy] for _, Q in resp.values()])
+        assert J[name] == pytest.approx(float(orbit_maximum(X, Y, oms, T)), rel=1e-9), name
     # Not a disc's amplitude: disc 1 moves otherwise.
     assert abs(J["AMB1"] / steady_state(paper_rotor, 580.0, ub).amplitude - 1) > 0.05
     f = np.array([[0.9, 1.0, 1.1], [1.2, 0.8, 1.0]])
     Jb = journal_amplitudes(paper_rotor, 580.0, ub, factors=f)
     assert Jb["AMB2"].shape == (2,)
     assert Jb["AMB2"][1] == pytest.approx(journal_amplitudes(paper_rotor, 580.0, ub, factors=f[1])["AMB2"], rel=1e-12)
-
 
 
 def test_steady_state_of_a_journal(paper_rotor):
@@ -517,11 +526,10 @@ def test_steady_state_of_a_journal(paper_rotor):
 
     ub = unbalance_set(paper_rotor, ("disc1", "disc2", "disc3"), 2e-4)  # two frequencies
     ss = steady_state(paper_rotor, 580.0, ub, journal="AMB3", points_per_rev=32)
-    b = next(b for b in paper_rotor.model.bearings if b.name == "AMB3")
-    node = paper_rotor.dofs.node_offset[paper_rotor.dofs.shaft_names.index(b.shaft)] + b.node
+    ix, iy = next(d for name, *d in _journal_dofs(paper_rotor) if name == "AMB3")
     resp = harmonic_response(paper_rotor, [580.0], ub)
-    x = sum(np.real(Q[0, 4 * node] * np.exp(1j * Om[0] * ss.t)) for Om, Q in resp.values())
-    y = sum(np.real(Q[0, 4 * node + 1] * np.exp(1j * Om[0] * ss.t)) for Om, Q in resp.values())
+    x = sum(np.real(Q[0, ix] * np.exp(1j * Om[0] * ss.t)) for Om, Q in resp.values())
+    y = sum(np.real(Q[0, iy] * np.exp(1j * Om[0] * ss.t)) for Om, Q in resp.values())
     scale = np.hypot(x, y).max()
     assert np.abs(ss.x - x).max() < 1e-12 * scale and np.abs(ss.y - y).max() < 1e-12 * scale
     assert ss.disc == "AMB3" and len(resp) == 2
@@ -533,18 +541,6 @@ def test_steady_state_of_a_journal(paper_rotor):
 
 
 # ---------------------------------------------------------------- the AMB journals of a run-up
-
-
-def _journal_dofs(rotor):
-    """(name, x DOF, y DOF) of each AMB's journal, looked up from the node offsets (4 DOFs a node [x, y, ...])."""
-    from msds.parameters import MagneticBearing
-
-    out = []
-    for b in rotor.model.bearings:
-        if isinstance(b, MagneticBearing):
-            node = rotor.dofs.node_offset[rotor.dofs.shaft_names.index(b.shaft)] + b.node
-            out.append((b.name, 4 * node, 4 * node + 1))
-    return out
 
 
 @pytest.mark.parametrize("method,tol", [("rk4", 1e-8), ("etd", 5e-4), ("etd-bands", 3e-3)])

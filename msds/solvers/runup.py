@@ -1322,7 +1322,7 @@ def _journal_rows(rotor, journals):
     else:
         if isinstance(journals, str):
             journals = (journals,)
-        if isinstance(journals, (bool, np.bool_)) or not hasattr(journals, "__iter__"):
+        if not hasattr(journals, "__iter__"):  # (True and False, numpy's too, are handled above)
             raise v.ParameterError(f"journals must be True, False or a sequence of AMB names {known}, got {journals!r}")
         chosen = list(dict.fromkeys(journals))
         for name in chosen:
