@@ -22,12 +22,17 @@ import numpy as np
 
 from . import _validate as v
 
-__all__ = ["compute", "rows", "reproduction", "write", "PAPER", "LAMBDA_TOLERANCE", "SPEED_TOLERANCE"]
+__all__ = ["compute", "rows", "reproduction", "write", "PAPER", "LAMBDA_TOLERANCE", "SPEED_TOLERANCE",
+           "POWER_LAW_DEVIATION"]
 
 #: Relative tolerance under which a predicted lambda "agrees" with the paper's.
 LAMBDA_TOLERANCE = 0.25
 #: Relative tolerance under which a predicted speed "agrees" with the paper's 580 rad/s.
 SPEED_TOLERANCE = 0.05
+#: Fig. 7's "power-function relationship" holds for a reading of lambda (the table's criterion) when the power law
+#: fitted on log-log axes is within this relative deviation of every degree's lambda.  The local slopes are reported
+#: beside it, not judged: between neighbouring degrees 0.1 apart a 5 % scatter moves them by about 0.8.
+POWER_LAW_DEVIATION = 0.1
 
 #: The paper's numbers and claims: (key, figure, quantity, paper value, unit, kind).
 PAPER = [
@@ -220,6 +225,19 @@ def _row(key, ours, verdict, model, note=""):
             "kind": base[5], "verdict": verdict, "model": model, "note": note}
 
 
+def _power_law(beta, lam):
+    """The least-squares power law ``lam = a beta^p`` of the log-log points: ``(a, p, deviation, slopes)``, with the
+    largest relative deviation of a point from it and the local slopes between neighbouring degrees."""
+    p, c = np.polyfit(np.log(beta), np.log(lam), 1)
+    a = float(np.exp(c))
+    return a, float(p), float(np.max(np.abs(lam / (a * beta ** p) - 1))), np.diff(np.log(lam)) / np.diff(np.log(beta))
+
+
+def _is_power_law(deviation):
+    """Whether points follow one power law: the fitted law within :data:`POWER_LAW_DEVIATION` of each of them."""
+    return bool(deviation <= POWER_LAW_DEVIATION)
+
+
 def _lambda_verdict(ours, paper):
     rel = ours / paper - 1
     ok = abs(rel) <= LAMBDA_TOLERANCE
@@ -301,10 +319,15 @@ def rows(d):
                     f"of the same run-ups: peak of the envelope's bounds {last['envelope'].lambda_peak:.2%}, of "
                     f"x(t)'s {last['trace'].lambda_peak:.2%}; inclusion bounds on the peak "
                     f"{last['peak'].alternatives['inclusion']['lambda_peak']:.2%}"))
-    p, a = np.polyfit(np.log(degs), np.log(lam), 1)
-    resid = float(np.max(np.abs(np.log(lam) - (a + p * np.log(degs)))))
-    out.append(_row("fig7_power", f"lambda = {np.exp(a):.3f} beta^{p:.2f} (largest log residual {resid:.2f})",
-                    "agrees" if resid < 0.25 else "differs: not a single power law", reading))
+    law = {t: _power_law(degs, np.array([sweep[b][t].lambda_peak for b in degs])) for t in ("peak", "envelope", "trace")}
+    a, p, dev, slopes = law["peak"]
+    others = "; ".join(f"{t}'s reading: off by up to {law[t][2]:.0%}, local slopes {law[t][3].min():.2f} to "
+                       f"{law[t][3].max():.2f}{'' if _is_power_law(law[t][2]) else ', not one'}"
+                       for t in ("envelope", "trace"))
+    out.append(_row("fig7_power", f"lambda = {a:.3f} beta^{p:.2f} (off by up to {dev:.0%}, local slopes "
+                    f"{slopes.min():.2f} to {slopes.max():.2f})",
+                    "agrees" if _is_power_law(dev) else "differs: not a single power law", reading,
+                    f"a power law: the fit within {POWER_LAW_DEVIATION:.0%} of every degree's lambda; {others}"))
     z8 = {k: float(x["interval"].nominal) for k, x in d["fig8"].items()}
     ratio = z8["fig8a"] / z8["fig8c"]
     out.append(_row("inner_dominates", ratio, "agrees" if ratio > 3 else "differs",

@@ -372,3 +372,25 @@ def test_speed_verdict_starts_with_its_word_and_uses_the_stated_tolerance():
     assert _speed_verdict(600.0) == "agrees: +3.4% from 580 rad/s (within ±5%)"
     assert _speed_verdict(531.0) == "differs: -8.4% from 580 rad/s (beyond ±5%)"
     assert _speed_verdict(580.0 * 1.049).startswith("agrees") and _speed_verdict(580.0 * 0.949).startswith("differs")
+
+
+def test_power_law_criterion_is_the_fit_s_deviation():
+    """Fig. 7's power-law row: an exact power law passes, and one with 5 % scatter; a law whose local slope falls from
+    2.4 to 0.45 (like the envelope's reading in ch. 4, whose fit is off by 17 %) does not, nor one with a 25 % kink at
+    the top; the fitted exponent and prefactor are the law's."""
+    from msds.reproduce import POWER_LAW_DEVIATION, _is_power_law, _power_law
+
+    assert POWER_LAW_DEVIATION == 0.1
+    beta = np.array([0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9])
+    a, p, dev, slopes = _power_law(beta, 0.05 * beta ** 1.3)
+    assert (a, p) == (pytest.approx(0.05, rel=1e-12), pytest.approx(1.3, rel=1e-12)) and dev < 1e-12
+    np.testing.assert_allclose(slopes, 1.3, rtol=1e-12)
+    assert _is_power_law(dev)
+    scatter = 1 + 0.05 * np.cos(np.arange(beta.size) * 2.0)
+    assert _is_power_law(_power_law(beta, 0.05 * beta * scatter)[2])
+    bent = 0.05 * np.exp(np.cumsum(np.r_[0.0, np.array([1.1, 1.5, 2.4, 1.4, 1.2, 1.0, 0.75, 0.45]) *
+                                     np.diff(np.log(beta))]))
+    dev_b = _power_law(beta, bent)[2]
+    assert 0.1 < dev_b < 0.2 and not _is_power_law(dev_b)
+    dev_k = _power_law(beta, 0.05 * beta * np.where(beta > 0.85, 1.25, 1.0))[2]
+    assert dev_k > POWER_LAW_DEVIATION and not _is_power_law(dev_k)
