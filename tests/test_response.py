@@ -382,6 +382,30 @@ def test_envelope_reads_a_window_at_its_edges():
     assert np.all(env.amplitude[:-1] > plain[:-1])  # the samples alone read every window low
 
 
+@pytest.mark.parametrize("revolutions", [1.0, 5.0])
+def test_window_centres_are_the_windows_own_and_not_the_samples(revolutions):
+    """A window's centre is the speed at the mean of its edges' phases (the trace's ends for the partial first and
+    last windows), exact against omega(phi) = sqrt(omega_0^2 + 2 alpha phi) and the same on a coarse and on a fine
+    grid of samples, started and ended off the edges: a run-up marched on other steps has the same centres."""
+    w0, alpha, t_end = 30.0, 40.0, 2.0
+    width = 2 * np.pi * revolutions
+    cents = []
+    for h in (0.0131, 0.0017):
+        t = np.arange(0.0, t_end + h / 2, h)
+        phase = w0 * t + 0.5 * alpha * t * t
+        starts, ends, centre = window_centres(t, w0 + alpha * t, phase, revolutions)
+        k = np.floor(phase[starts] / width + 1e-12)
+        lo, hi = np.maximum(k * width, phase[0]), np.minimum((k + 1) * width, phase[-1])
+        exact = np.sqrt(w0 ** 2 + alpha * (lo + hi))  # omega at the mean phase (lo + hi) / 2
+        np.testing.assert_allclose(centre, exact, rtol=0, atol=0.5 * alpha * h * (alpha * h / w0))
+        assert lo[0] == 0.0 and hi[-1] == phase[-1] and np.all(hi[:-1] == lo[1:])
+        cents.append((centre[:-1], k[:-1]))  # the last window ends with each grid's own last sample
+    (c1, k1), (c2, k2) = cents
+    np.testing.assert_array_equal(k1, k2)
+    h = 0.0131
+    np.testing.assert_allclose(c1, c2, rtol=0, atol=alpha * h * (alpha * h / w0))  # both within the bound above
+
+
 def test_sample_independent_of_batch(paper_rotor, ub):
     """A sample's run-up does not depend on the batch it is computed in (same basis, same step)."""
     f = np.array([[1.0, 1.0, 1.0], [0.9, 1.1, 1.0], [1.2, 0.95, 0.92]])

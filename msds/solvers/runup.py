@@ -476,14 +476,20 @@ def window_centres(t, speed, phase, revolutions=1.0):
     """Windows of ``revolutions`` reference revolutions on a trace: ``(starts, ends, centres)``.
 
     ``starts``/``ends`` are index bounds (half-open) of consecutive windows; ``centres`` the reference
-    speed (rad/s) at each window's mean phase, or the time (s) at constant speed.
+    speed (rad/s) at each window's mean phase, or the time (s) at constant speed: the mean of the window's own
+    edges (multiples of ``2 pi revolutions``; the trace's ends for the first and last, partial windows), so that a
+    window's centre does not depend on where the march put its samples (a run-up marched to a higher final speed,
+    on other steps, has the same windows with the same centres).
     """
     v.positive("revolutions", revolutions)
     axis = t if np.ptp(speed) == 0 else speed
     k = _window_index(phase, revolutions)
     starts = np.concatenate([[0], np.nonzero(np.diff(k))[0] + 1])
     ends = np.concatenate([starts[1:], [t.size]])
-    mid_phase = 0.5 * (phase[starts] + phase[ends - 1])
+    width = 2 * np.pi * revolutions
+    lo = np.maximum(k[starts] * width, phase[0])
+    hi = np.minimum((k[starts] + 1) * width, phase[-1])
+    mid_phase = 0.5 * (lo + hi)
     centre = np.interp(mid_phase, phase, axis) if np.all(np.diff(phase) > 0) else axis[(starts + ends - 1) // 2]
     return starts, ends, centre
 
