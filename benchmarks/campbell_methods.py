@@ -11,7 +11,9 @@ writes ``book/data/campbell_methods.json`` (``--out`` another path), which the b
 a. ``timings``: ``msds.campbell`` on two threads (the default) and on one, and its modal solve alone on one
    (``modes_serial``: eigenvalues, kept modes' eigenvectors, back to the DOFs; the rest of ``campbell_serial`` is
    the classification and the tracking); its floor, the batched dense
-   eigenvalues of every speed (``numpy.linalg.eigvals``, serial and on the same two threads); and two
+   eigenvalues of every speed (``numpy.linalg.eigvals``, serial and on the same two threads), and the same
+   eigenvalues of the state matrices formed beforehand, in double and in single precision (``stack_eigenvalues``,
+   ``_single``: whether single precision, refined afterwards, could lower the floor); and three
    alternatives, measured as prototypes kept in this file (not in the package):
 
    * ``continuation``: the dense eigenvalues at every ``EVERY``-th speed only (the anchors); between them every
@@ -57,8 +59,8 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 import numpy as np  # noqa: E402
 
 import msds  # noqa: E402
-from msds.solvers.modes import (_RESIDUAL_TOL, _eigenvalues, _full_state, _in_parallel, _reduce, _solve,  # noqa: E402
-                                _speed_blocks)
+from msds.solvers.modes import (_RESIDUAL_TOL, _damping, _eigenvalues, _full_state, _in_parallel, _reduce,  # noqa: E402
+                                _solve, _speed_blocks)
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_scaling import log, machine, slope, timed  # noqa: E402
@@ -403,6 +405,24 @@ def reference(sym, speeds, k, dense):
     return out
 
 
+def state_stack(red, speeds, dtype=complex):
+    """The state matrices ``[[0, I], [-K, -(C + w G)]]`` of every speed, (S, 2m, 2m) (no rigid-body modes: the preset)."""
+    if red.N.shape[1]:
+        raise ValueError("state_stack is for a rotor without rigid-body modes")
+    m = red.K.shape[0]
+    Z = np.zeros((speeds.size, 2 * m, 2 * m), complex)
+    Z[:, :m, m:] = np.eye(m)
+    Z[:, m:, :m] = -red.K
+    Z[:, m:, m:] = -_damping(red, speeds)
+    return Z.astype(dtype)
+
+
+def nearest(lam, ref):
+    """``lam`` (S, n) reordered to match ``ref`` (S, k) row by row: each reference eigenvalue's nearest (S, k)."""
+    at = np.argmin(np.abs(lam[:, None, :] - ref[:, :, None]), axis=2)
+    return np.take_along_axis(lam, at, axis=1)
+
+
 def errors(lam, ref):
     e = np.abs(lam - ref) / np.abs(ref)
     return {"max_relative_error": float(e.max()), "wrong": int(np.sum(e > WRONG))}
@@ -445,8 +465,12 @@ def main(argv=None):
     lam_s2, cert2 = sec.threaded(speeds, k)
     assert cert.all() and cert2.all(), "the secular prototype certifies every speed of the preset"
     assert np.allclose(lam_s2, lam_s, rtol=1e-9, atol=0), "the threaded secular prototype computes the same"
+    Z2, Z1 = state_stack(red, speeds), state_stack(red, speeds, np.complex64)
+    assert np.array_equal(np.linalg.eigvals(Z2), _eigenvalues(red, speeds)), "the stack is _eigenvalues' own matrices"
+    single = nearest(np.linalg.eigvals(Z1).astype(complex), ref)  # each kept eigenvalue's single-precision one
     accuracy = {"dense": errors(dense, ref), "continuation": errors(cont, ref),
-                "continuation_tight": errors(cont_tight, ref), "secular": errors(lam_s, ref)}
+                "continuation_tight": errors(cont_tight, ref), "secular": errors(lam_s, ref),
+                "single": errors(single, ref)}
     bases = []
     for anchors, tol in cfg["bases"]:
         r, projected, refined = reduced_basis(sym, red, speeds, k, anchors, tol)
@@ -474,6 +498,8 @@ def main(argv=None):
         "modes_serial": lambda: _solve(rotor, speeds, k, workers=1),
         "dense_eigenvalues": lambda: _eigenvalues(red, speeds),
         "dense_eigenvalues_threaded": lambda: _in_parallel(lambda b: _eigenvalues(red, speeds[b]), blocks, 2),
+        "stack_eigenvalues": lambda: np.linalg.eigvals(Z2),
+        "stack_eigenvalues_single": lambda: np.linalg.eigvals(Z1),
         "continuation": lambda: continuation(sym, red, speeds, k),
         "continuation_threaded": lambda: continuation_threaded(sym, red, speeds, k),
         "continuation_tight": lambda: continuation(sym, red, speeds, k, lambda_tol=LAMBDA_TOL),

@@ -25,7 +25,7 @@ STORED = ROOT / "book" / "data" / "campbell_methods.json"
 SCRIPT = ROOT / "benchmarks" / "campbell_methods.py"
 TIMINGS = ("campbell", "campbell_serial", "modes_serial", "dense_eigenvalues", "dense_eigenvalues_threaded",
            "continuation", "continuation_threaded", "continuation_tight", "secular", "secular_threaded",
-           "secular_undamped", "secular_undamped_threaded")
+           "secular_undamped", "secular_undamped_threaded", "stack_eigenvalues", "stack_eigenvalues_single")
 
 
 def check(d):
@@ -56,6 +56,8 @@ def check(d):
     assert acc["dense"]["max_relative_error"] <= 1e-10
     assert c["failed_intervals"] == 0 and acc["continuation"]["max_relative_error"] <= 1e-8
     assert acc["continuation_tight"]["max_relative_error"] <= 1e-10
+    # Single precision: the same eigenvalues to its own rounding (each the nearest of a reference one), far less exact.
+    assert acc["single"]["wrong"] == 0 and 1e3 * acc["dense"]["max_relative_error"] < acc["single"]["max_relative_error"]
     sec = d["secular"]
     assert sec["rank"] == 4 and sec["roots"] == 50 * u["state_size"] and sec["certified_speeds"] == 50
     assert sec["root_evaluations"] >= sec["roots"] and 1 <= sec["iterations"] < 40
