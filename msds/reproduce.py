@@ -142,7 +142,7 @@ def _compute(quick, progress):
     from .fe import assemble
     from .fit import InterferenceFit, bending_stiffness, fit_state
     from .presets.paper_rotor import paper_model, paper_stiffness
-    from .solvers import campbell, critical_speeds
+    from .solvers import campbell, critical_speeds, modes
     from .solvers.harmonic import orbit_window, steady_state, unbalance_set
     from .solvers.participation import mode_behind
     from .solvers.runup import N_MODES, runup
@@ -178,7 +178,11 @@ def _compute(quick, progress):
     crits = [c for c in critical_speeds(cmp, forward_only=True) if mb.excitation in getattr(c, "shafts", (c.excitation,))
              or c.excitation == mb.excitation]
     near = min(crits, key=lambda c: abs(c.frequency - mb.frequency)) if crits else None
-    d["mode"] = {"behind": mb, "crossing": near, "campbell": cmp}
+    at_peak = modes(rotor, peak_speed)
+    bending_forward = [f for f, w, s in zip(at_peak.natural_frequencies, at_peak.whirl, at_peak.shaft_energy_fraction)
+                       if w == "forward" and s > 0.5]
+    d["mode"] = {"behind": mb, "crossing": near, "campbell": cmp,
+                 "lowest_forward_bending": float(min(bending_forward)) if bending_forward else None}
     # Fig. 5-7: one problem, every degree
     base = RotorProblem(response="runup", target="envelope", degree=0.6, unbalance=FIG4["unbalance"],
                         eccentricity=FIG4["eccentricity"], alpha=FIG4["alpha"], speed_end=speed_end)
@@ -282,9 +286,15 @@ def rows(d):
                         f"unbalance ({mb.excitation_frequency:.0f} rad/s at the peak); the run-up peak lags the "
                         "crossing"))
     bending = mb.shaft_energy_fraction > 0.5
+    lowest = d["mode"]["lowest_forward_bending"]
+    first = bending and lowest is not None and abs(mb.frequency / lowest - 1) < 1e-6
     out.append(_row("bending", f"{mb.shaft_energy_fraction:.2f} shaft share (of which "
-                    f"{mb.sleeve_energy_fraction:.2f} in the sleeves), damping ratio {mb.damping_ratio:.3f}",
-                    "agrees: a bending mode" if bending else "differs: the mode is bearing-dominated", reading))
+                    f"{mb.sleeve_energy_fraction:.2f} in the sleeves), damping ratio {mb.damping_ratio:.3f}, at "
+                    f"{mb.frequency:.0f} rad/s",
+                    "agrees: the lowest forward bending mode" if first else
+                    f"differs: a bending mode, but not the first-order one (the lowest forward mode with a shaft share "
+                    f"above 0.5 is at {lowest:.0f} rad/s)" if bending else
+                    "differs: the mode is bearing-dominated", reading))
     runs = d["fig4"]
     from .solvers.runup import envelope
 
@@ -349,8 +359,8 @@ def rows(d):
     dec = bool(np.all(np.diff(wins) < 0))
     out.append(_row("fig9_period", f"common period {', '.join(str(w) for w in wins)} inner revolutions; beat "
                     f"{', '.join(f'{b:.2f}' for b in beats)}",
-                    "agrees" if dec else "agrees for the beat 1/(r_u - 1), the ring's lobes; the orbit's exact period "
-                    "is 5 inner revolutions for all three (6/5, 7/5, 8/5)", reading))
+                    "agrees" if dec else "differs: the orbit's exact period is 5 inner revolutions for all three "
+                    "(6/5, 7/5, 8/5); only the beat 1/(r_u - 1), the ring's lobes, decreases", reading))
     return out
 
 
