@@ -242,6 +242,18 @@ def _is_power_law(deviation):
     return bool(deviation <= POWER_LAW_DEVIATION)
 
 
+def _bending_verdict(mode, lowest):
+    """The Sec. 4.2 claim "the first-order bending mode" for the mode behind the peak (a ``ModeContribution``):
+    bending when more than half its strain energy is in the shafts; first-order when it is also the lowest forward
+    mode that is (``lowest``, rad/s, or None when there is none)."""
+    if mode.shaft_energy_fraction <= 0.5:
+        return "differs: the mode is bearing-dominated"
+    if lowest is not None and mode.whirl == "forward" and abs(mode.frequency / lowest - 1) < 1e-6:
+        return "agrees: the lowest forward bending mode"
+    at = "" if lowest is None else f" (the lowest forward mode with a shaft share above 0.5 is at {lowest:.0f} rad/s)"
+    return f"differs: a bending mode, but not the first-order one{at}"
+
+
 def _lambda_verdict(ours, paper):
     rel = ours / paper - 1
     ok = abs(rel) <= LAMBDA_TOLERANCE
@@ -285,16 +297,9 @@ def rows(d):
                         reading, f"{mb.whirl} mode at {mb.frequency:.0f} rad/s driven by the {mb.excitation} shaft's "
                         f"unbalance ({mb.excitation_frequency:.0f} rad/s at the peak); the run-up peak lags the "
                         "crossing"))
-    bending = mb.shaft_energy_fraction > 0.5
-    lowest = d["mode"]["lowest_forward_bending"]
-    first = bending and lowest is not None and abs(mb.frequency / lowest - 1) < 1e-6
     out.append(_row("bending", f"{mb.shaft_energy_fraction:.2f} shaft share (of which "
                     f"{mb.sleeve_energy_fraction:.2f} in the sleeves), damping ratio {mb.damping_ratio:.3f}, at "
-                    f"{mb.frequency:.0f} rad/s",
-                    "agrees: the lowest forward bending mode" if first else
-                    f"differs: a bending mode, but not the first-order one (the lowest forward mode with a shaft share "
-                    f"above 0.5 is at {lowest:.0f} rad/s)" if bending else
-                    "differs: the mode is bearing-dominated", reading))
+                    f"{mb.frequency:.0f} rad/s", _bending_verdict(mb, d["mode"]["lowest_forward_bending"]), reading))
     runs = d["fig4"]
     from .solvers.runup import envelope
 
@@ -359,8 +364,8 @@ def rows(d):
     dec = bool(np.all(np.diff(wins) < 0))
     out.append(_row("fig9_period", f"common period {', '.join(str(w) for w in wins)} inner revolutions; beat "
                     f"{', '.join(f'{b:.2f}' for b in beats)}",
-                    "agrees" if dec else "differs: the orbit's exact period is 5 inner revolutions for all three "
-                    "(6/5, 7/5, 8/5); only the beat 1/(r_u - 1), the ring's lobes, decreases", reading))
+                    "agrees" if dec else f"differs: the orbit's exact period is {', '.join(str(w) for w in wins)} inner "
+                    "revolutions, not decreasing; only the beat 1/(r_u - 1), the ring's lobes, decreases", reading))
     return out
 
 

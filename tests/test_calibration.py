@@ -394,3 +394,22 @@ def test_power_law_criterion_is_the_fit_s_deviation():
     assert 0.1 < dev_b < 0.2 and not _is_power_law(dev_b)
     dev_k = _power_law(beta, 0.05 * beta * np.where(beta > 0.85, 1.25, 1.0))[2]
     assert dev_k > POWER_LAW_DEVIATION and not _is_power_law(dev_k)
+
+
+def test_bending_verdict_names_the_first_order_mode():
+    """The Sec. 4.2 row: a bending mode that is the lowest forward one agrees; a higher one differs and names the
+    lowest (the preset's case: 533 against 348 rad/s); a bearing-dominated mode differs; a backward one is not
+    first-order."""
+    from types import SimpleNamespace
+
+    from msds.reproduce import _bending_verdict
+
+    mode = SimpleNamespace(shaft_energy_fraction=0.79, whirl="forward", frequency=533.2)
+    assert _bending_verdict(mode, 533.2) == "agrees: the lowest forward bending mode"
+    assert _bending_verdict(mode, 348.4) == ("differs: a bending mode, but not the first-order one (the lowest forward "
+                                             "mode with a shaft share above 0.5 is at 348 rad/s)")
+    assert _bending_verdict(SimpleNamespace(shaft_energy_fraction=0.3, whirl="forward", frequency=533.2), 348.4) == (
+        "differs: the mode is bearing-dominated")
+    assert _bending_verdict(SimpleNamespace(shaft_energy_fraction=0.79, whirl="backward", frequency=348.4),
+                            348.4).startswith("differs: a bending mode")
+    assert _bending_verdict(mode, None) == "differs: a bending mode, but not the first-order one"
