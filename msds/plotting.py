@@ -8,7 +8,15 @@ from __future__ import annotations
 import numpy as np
 
 __all__ = ["rotor_layout", "matrix_structure", "campbell_diagram", "mode_shape", "response_curve", "orbit",
-           "runup_trace", "interval_band", "steady_traces"]
+           "runup_trace", "interval_band", "steady_traces", "stiffness_readings", "STIFFNESS_READINGS"]
+
+#: The readings of Eq. (13) that :func:`stiffness_readings` draws: (label, keyword arguments of
+#: :func:`msds.fit.bending_stiffness`).
+STIFFNESS_READINGS = (
+    ("Eq. (13) as printed (π/64 section)", {"model": "literal", "section": "pi/64"}),
+    ("Eq. (13) with the π/4 section", {"model": "literal", "section": "pi/4"}),
+    ("consistent: contracted section", {"model": "contracted"}),
+)
 
 
 def _ax(ax, figsize=(7, 4)):
@@ -271,4 +279,29 @@ def steady_traces(nominal, band=None, *, ax=None, band_label="range of x(t) over
     if xlabel:
         ax.set_xlabel(xlabel)
     ax.grid(alpha=0.3)
+    return ax
+
+
+def stiffness_readings(deltas=None, ax=None, readings=STIFFNESS_READINGS):
+    """The paper's Fig. 3 under several readings of Eq. (13): the relative change of the sleeve span's bending
+    stiffness coefficient K_i (%) from its value at the smallest interference, against the interference (mm).
+
+    ``deltas`` are diametral interferences in m (default 0.005-0.02 mm, the paper's range, 61 points); ``readings``
+    pairs of (label, keyword arguments of :func:`msds.fit.bending_stiffness`).  The title gives the bare shaft's
+    EI, for scale.  Returns the Axes (the book's landing figure and ``scripts/readme_figure.py``).
+    """
+    from .fit import InterferenceFit, bending_stiffness
+
+    ax = _ax(ax, (6.4, 3.6))
+    deltas = np.linspace(0.005e-3, 0.02e-3, 61) if deltas is None else np.asarray(deltas, dtype=float)
+    fit = InterferenceFit(delta=deltas)
+    ei = float(bending_stiffness(InterferenceFit(delta=float(deltas[0])), "shaft"))
+    for label, kw in readings:
+        k = bending_stiffness(fit, **kw)
+        ax.plot(deltas * 1e3, 100 * (k / k[0] - 1), label=label)
+    ax.set_xlabel("interference δ (mm)")
+    ax.set_ylabel(f"change of K_i from δ = {deltas[0] * 1e3:g} mm (%)")
+    ax.set_title(f"Fig. 3 recomputed: the reading decides the effect (EI = {ei:.0f} N m²)", fontsize=9)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
     return ax

@@ -121,3 +121,35 @@ def test_steady_traces_bad_input():
     other = SteadyState(1.0, 2 * t, batch.x, batch.y, np.ones(2), "disc1")
     with pytest.raises(ParameterError, match="band: its times must be nominal's"):
         plotting.steady_traces(one, other, ax=_ax())
+
+
+def test_stiffness_readings_draws_each_reading_s_relative_change():
+    """The landing figure: one line per reading, the relative change of K_i (%) from the first interference, against
+    the interference in mm; the title's EI is the bare shaft's."""
+    from msds.fit import InterferenceFit, bending_stiffness
+
+    d = np.array([0.01e-3, 0.015e-3, 0.02e-3])
+    ax = plotting.stiffness_readings(deltas=d, ax=_ax())
+    lines = ax.get_lines()
+    assert [ln.get_label() for ln in lines] == [label for label, _ in plotting.STIFFNESS_READINGS]
+    for ln, (_, kw) in zip(lines, plotting.STIFFNESS_READINGS):
+        k = bending_stiffness(InterferenceFit(delta=d), **kw)
+        np.testing.assert_allclose(ln.get_xdata(), d * 1e3, rtol=1e-15)
+        np.testing.assert_allclose(ln.get_ydata(), 100 * (k / k[0] - 1), rtol=1e-12, atol=1e-12)
+    assert ln.get_ydata()[0] == 0 and "δ = 0.01 mm" in ax.get_ylabel()
+    ei = float(bending_stiffness(InterferenceFit(delta=d[0]), "shaft"))
+    assert f"EI = {ei:.0f} N m²" in ax.get_title()
+
+
+def test_the_readme_figure_is_what_its_script_writes(tmp_path):
+    """book/_static/readme_figure.png (the README's figure) is, byte for byte, what scripts/readme_figure.py writes
+    with the pinned matplotlib: regenerate it with that command after a change of the figure."""
+    import importlib.util
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parent.parent
+    spec = importlib.util.spec_from_file_location("readme_figure", root / "scripts" / "readme_figure.py")
+    script = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(script)
+    out = script.main(tmp_path / "figure.png")
+    assert out.read_bytes() == (root / "book" / "_static" / "readme_figure.png").read_bytes()
