@@ -893,7 +893,7 @@ def _add_interval(sub):
         q.add_argument("--points", type=int, default=None, help="points per variable m >= n + 1 (default n + 1); "
                        "a tensor study makes m^r + 1 solves (r = 3 variables, 1 for --variables shared)")
         q.add_argument("--grid", choices=("tensor", "sparse"), default="tensor")
-        q.add_argument("--level", type=int, default=2, help="sparse-grid level (default 2)")
+        q.add_argument("--level", type=int, default=None, help="sparse-grid level (with --grid sparse; default 2)")
         q.add_argument("--bounds", choices=("scan", "inclusion"), default="scan")
         q.add_argument("--delta", type=float, default=None, help="nominal interference, m (default: the preset's "
                        "1.5e-5)")
@@ -929,12 +929,15 @@ def _run_interval(ns):
     from .uncertainty import RotorProblem, interval_analysis, n_evaluations, vertices
 
     v.in_range("--uncertainty", ns.uncertainty, 0.0, 1.0, low_open=True, high_open=True)
-    v.in_range("--order", ns.order, 0, 63)
+    v.in_range("--order", ns.order, 1, 63)
     points = ns.order + 1 if ns.points is None else ns.points
     if points < ns.order + 1:
         raise v.ParameterError(f"--points must be >= --order + 1 = {ns.order + 1}, got {points}")
     v.in_range("--points", points, 1, 64)
-    v.in_range("--level", ns.level, 0, 6)
+    if ns.level is not None and ns.grid != "sparse":
+        raise v.ParameterError("--level needs --grid sparse (the tensor grid has --order and --points)")
+    ns.level = 2 if ns.level is None else ns.level
+    v.in_range("--level", ns.level, 1, 6)
     v.in_range("--max-solves", ns.max_solves, 1, 10**9)
     if ns.delta is not None:
         _range("--delta", ns.delta, 0.0, _INTERFERENCE_MAX, low_open=True, unit="m")
@@ -1153,11 +1156,23 @@ def _run_identifiability(ns):
     from .presets import calibration_record
 
     v.in_range("--window", ns.window, 0.0, 1.0, low_open=True)
-    record = calibration_record() if ns.candidates is None else json.loads(Path(ns.candidates).read_text())
+    out = Path(ns.out)
+    if not out.parent.is_dir():  # before the study, which takes minutes, not after it
+        raise v.ParameterError(f"--out: the folder {str(out.parent)!r} does not exist")
+    if ns.candidates is None:
+        record = calibration_record()
+    else:
+        try:
+            record = json.loads(Path(ns.candidates).read_text())
+        except json.JSONDecodeError as exc:
+            raise v.ParameterError(f"--candidates: {ns.candidates!r} is not JSON ({exc})") from None
+        if not isinstance(record, dict) or "candidates" not in record:
+            raise v.ParameterError(f"--candidates: {ns.candidates!r} must hold an object with a \"candidates\" list "
+                                   "(as the calibration record does)")
     rows = study(record["candidates"], peak_window=ns.window,
                  progress=lambda msg: print(msg, file=sys.stderr, flush=True))
     table = {"window": ns.window, "rows": rows, "sensitivity": sensitivity(rows) if len(rows) >= 3 else {}}
-    Path(ns.out).write_text(json.dumps(_jsonable(table), indent=1) + "\n")
+    out.write_text(json.dumps(_jsonable(table), indent=1) + "\n")
     _emit(table, ns.json, f"{len(rows)} models within {ns.window:.0%} of 580 rad/s; table written to {ns.out}")
 
 

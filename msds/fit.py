@@ -97,6 +97,9 @@ class InterferenceFit:
                 f"got {self.sleeve_outer_radius!r}"
             )
         v.choice("reading", self.reading, ("radial", "diametral"))
+        for name in ("shaft", "sleeve"):
+            if not isinstance(getattr(self, name), Material):
+                raise v.ParameterError(f"{name} must be a Material (E, nu, rho), got {getattr(self, name)!r}")
         # A radial interference of a sizeable fraction of the radius is no longer small-strain.
         rad = np.asarray(self.radial_interference)
         if np.any(rad >= 0.01 * self.shaft_outer_radius):
@@ -147,9 +150,16 @@ class FitState:
     u_sleeve: np.ndarray
 
 
+def _fit_args(fit):
+    """The generated functions' arguments of ``fit``, refused unless it is an :class:`InterferenceFit`."""
+    if not isinstance(fit, InterferenceFit):
+        raise v.ParameterError(f"fit must be an InterferenceFit (e.g. InterferenceFit(delta=1.5e-5)), got {fit!r}")
+    return fit._args()
+
+
 def fit_state(fit: InterferenceFit) -> FitState:
     """Contact pressure, signed stress and displacements of ``fit`` (Eq. 5-7, signs restored)."""
-    k = fit._args()
+    k = _fit_args(fit)
     P = g.contact_pressure(**k)
     a, b = k["a"], k["b"]
     return FitState(
@@ -193,7 +203,7 @@ def stress_field(fit: InterferenceFit, n_points: int = 41) -> StressField:
     StressField
     """
     v.in_range("n_points", n_points, 2, 100000)
-    k = fit._args()
+    k = _fit_args(fit)
     P = np.asarray(g.contact_pressure(**k))[..., None]
     a, b, c = k["a"], k["b"], k["c"]
     r1 = np.linspace(float(a), float(b), int(n_points))
@@ -228,7 +238,7 @@ def bending_stiffness(fit: InterferenceFit, model: str = "contracted", *, eta=0.
         K_i shaped like ``fit.delta``.
     """
     v.choice("model", model, STIFFNESS_MODELS)
-    k = fit._args()
+    k = _fit_args(fit)
     shape = np.shape(k["delta"])
     zero = np.zeros(shape)
     if model == "shaft":

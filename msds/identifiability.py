@@ -89,6 +89,12 @@ def study(candidates, *, peak_window=0.03, n_modes=None, progress=None):
     from .calibration import TARGET_PEAK
 
     v.in_range("peak_window", peak_window, 0.0, 1.0, low_open=True)
+    if isinstance(candidates, (str, dict)) or not hasattr(candidates, "__len__"):
+        raise v.ParameterError(f"candidates must be a list of objects with \"values\", got {type(candidates).__name__}")
+    for i, c in enumerate(candidates):
+        if not (isinstance(c, dict) and isinstance(c.get("values"), dict)):
+            raise v.ParameterError(f"candidates[{i}] must be an object with \"values\" (register names -> values), "
+                                   f"got {c!r}"[:300])
     say = progress or (lambda msg: None)
     rows = []
     for i, c in enumerate(candidates):

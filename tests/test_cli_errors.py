@@ -40,6 +40,8 @@ def files(tmp_path_factory, paper_model):
     (d / "long.csv").write_text("1.0\n" * 10_001)
     (d / "folder.npz").mkdir()
     (d / "afile").write_text("not a folder")
+    (d / "list.json").write_text("[1, 2]")
+    (d / "novalues.json").write_text('{"candidates": [{"x": 1}]}')
     return d
 
 
@@ -101,6 +103,14 @@ PROBES = [
     ("interval steady --uncertainty 0.5 --eccentricity 0", "--eccentricity (m) must be in (0.0, 1.0], got 0.0"),
     ("interval steady --uncertainty 0.5 --disc nope", "--disc: unknown disc 'nope'"),
     ("interval runup --uncertainty 0.5 --alpha 1e300", "--alpha (rad/s^2) must be in (0.0, 1000000.0]"),
+    ("interval steady --uncertainty 0.5 --order 0", "--order must be in [1, 63], got 0"),
+    ("interval steady --uncertainty 0.5 --level 3", "--level needs --grid sparse"),
+    ("interval steady --uncertainty 0.5 --grid sparse --level 0", "--level must be in [1, 6], got 0"),
+    # identifiability: the candidates file and --out are checked before the study
+    ("identifiability --candidates {d}/paper.toml --out {d}/t.json", "--candidates: '{d}/paper.toml' is not JSON"),
+    ("identifiability --candidates {d}/list.json --out {d}/t.json", "must hold an object with a \"candidates\" list"),
+    ("identifiability --candidates {d}/novalues.json --out {d}/t.json", "candidates[0] must be an object with \"values\""),
+    ("identifiability --out {d}/afile/t.json", "--out: the folder '{d}/afile' does not exist"),
     # model / modes / reproduce
     ("model --matrices {d}/folder.npz", "--matrices: '{d}/folder.npz' is a folder, not a file"),
     ("model --matrices {d}/afile/m.npz", "--matrices: folder '{d}/afile' does not exist"),

@@ -167,6 +167,9 @@ def sleeve_stiffness(model: RotorModel, stiffness_model="contracted", *, interfe
     """
     v.choice("stiffness_model", stiffness_model, STIFFNESS_MODELS)
     out = []
+    if interference is not None and (np.ndim(interference) == 0 or isinstance(interference, str)):
+        raise v.ParameterError(f"interference must have one value per sleeve ({len(model.sleeves)}: "
+                               f"{', '.join(s.name for s in model.sleeves)}), m, got {interference!r}")
     deltas = [s.interference for s in model.sleeves] if interference is None else list(interference)
     if len(deltas) != len(model.sleeves):
         raise v.ParameterError(f"interference must have one value per sleeve ({len(model.sleeves)}), got {len(deltas)}")

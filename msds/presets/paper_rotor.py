@@ -4,18 +4,24 @@ Layout
 ------
 The paper numbers nine nodes (Eq. 1, Eq. 3) but gives no positions and no sleeve
 geometry.  Every AMB rotor (sleeve) is a 40 mm ring whose bending stiffness acts over
-its own length, so each sleeve gets a node at each end and the AMB force acts at its
-middle node.  The inner shaft then has nodes (increasing z)::
+its own length, so each sleeve gets a node at each end.  By default (the register's
+``amb_position = "end"``, the paper's "AMB 1 at node 1") the AMB force acts at the sleeve's
+shaft-end node, and the inner shaft has 7 nodes (increasing z)::
 
-    0  sleeve 1 end (shaft end)      1  AMB 1 (paper node 1)      2  sleeve 1 end
-    3  disc 1 (paper node 2)         4  inter-shaft bearing (paper node 3)
-    5  disc 2 (paper node 4)         6  sleeve 2 end
-    7  AMB 2 (paper node 5)          8  sleeve 2 end (shaft end)
+    0  AMB 1 (paper node 1), shaft end   1  sleeve 1 inner end      2  disc 1 (paper node 2)
+    3  inter-shaft bearing (paper node 3)                            4  disc 2 (paper node 4)
+    5  sleeve 2 inner end                6  AMB 2 (paper node 5), shaft end
 
-and the outer shaft, from the inter-shaft bearing to its AMB at the far end::
+and the outer shaft 5, from the inter-shaft bearing to its AMB at the far end::
 
     0  inter-shaft bearing (paper node 9)   1  disc 4 (paper node 8)   2  disc 3 (paper node 7)
-    3  sleeve 3 end                         4  AMB 3 (paper node 6)    5  sleeve 3 end (shaft end)
+    3  sleeve 3 inner end                   4  AMB 3 (paper node 6), shaft end
+
+(:data:`PAPER_NODES_END`).  With ``amb_position = "centre"`` the AMB acts at a middle node of its
+sleeve instead: 9 nodes on the inner shaft (0 sleeve 1 end, 1 AMB 1, 2 sleeve 1 end, 3 disc 1,
+4 inter-shaft bearing, 5 disc 2, 6 sleeve 2 end, 7 AMB 2, 8 sleeve 2 end) and 6 on the outer
+(0 inter-shaft bearing, 1 disc 4, 2 disc 3, 3 sleeve 3 end, 4 AMB 3, 5 sleeve 3 end;
+:data:`PAPER_NODES`).
 
 Positions come from the register (``z_disc1``, ``z_intershaft``, ``z_disc2_from_end``,
 ``outer_disc4_offset``, ``outer_disc3_offset``, ``sleeve_length``); :func:`paper_model`
@@ -96,8 +102,8 @@ def paper_model(overrides=None, *, preset="paper"):
     Returns
     -------
     RotorModel
-        Shafts ``"inner"`` (9 nodes, speed ratio 1) and ``"outer"`` (6 nodes, speed ratio
-        ``speed_ratio``), discs ``disc1``-``disc4``, sleeves ``amb1``-``amb3`` (each spanning its
+        Shafts ``"inner"`` (7 nodes, speed ratio 1) and ``"outer"`` (5 nodes, speed ratio
+        ``speed_ratio``; 9 and 6 nodes with ``amb_position = "centre"``), discs ``disc1``-``disc4``, sleeves ``amb1``-``amb3`` (each spanning its
         own length) and bearings ``AMB1``-``AMB3`` and ``intershaft``; see the module docstring.
     """
     t, a = _register(preset, overrides)

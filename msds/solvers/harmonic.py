@@ -87,7 +87,10 @@ def unbalance_set(rotor: AssembledRotor, discs, eccentricity, phases=None):
 
 
 def _shaft_of_disc(rotor, name):
-    return rotor.model.shaft(next(d.shaft for d in rotor.model.discs if d.name == name)).name
+    for d in rotor.model.discs:
+        if d.name == name:
+            return rotor.model.shaft(d.shaft).name
+    raise v.ParameterError(f"unknown disc {name!r} in an unbalance (discs: {', '.join(d.name for d in rotor.model.discs)})")
 
 
 def unbalance_loads(rotor, unbalances):
@@ -397,7 +400,10 @@ def steady_state(rotor: AssembledRotor, speed, unbalances, *, disc=None, factors
         ``amplitude`` is the exact maximum radius of the orbit over the window (:func:`orbit_maximum`).
     """
     v.positive("speed", speed)
-    v.positive("points_per_rev", points_per_rev)
+    if np.ndim(speed) != 0:
+        raise v.ParameterError(f"speed must be a single number (rad/s), got shape {np.shape(speed)}; use "
+                               "harmonic_response for many speeds")
+    v.integer("points_per_rev", points_per_rev, 2, 10_000)
     if journal is not None:
         if disc is not None:
             raise v.ParameterError(f"give disc or journal, not both (disc={disc!r}, journal={journal!r})")

@@ -1181,6 +1181,11 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
     """
     v.nonnegative("speed_start", speed_start)
     v.nonnegative("alpha", alpha)
+    v.integer("n_modes", n_modes, 1)
+    if progress is not None and not callable(progress):
+        raise v.ParameterError(f"progress must be a callable of the fraction done (or None), got {progress!r}")
+    if speed_end is not None:
+        v.finite("speed_end", speed_end)
     v.choice("forcing", forcing, ("exact", "paper"))
     v.choice("initial", initial, ("rest", "steady"))
     v.choice("static_correction", static_correction, ("basis", None))
@@ -1272,9 +1277,14 @@ def transient(rotor: AssembledRotor, unbalances, *, speed_start=0.0, alpha=500.0
         z[:, :r] = np.asarray(q) @ Mphi
         z[:, r:] = np.asarray(qd) @ Mphi
     if initial_state is not None:
-        q0, v0 = (np.asarray(a, dtype=float) for a in initial_state)
-        if q0.shape[-1] != rotor.n_dof or v0.shape[-1] != rotor.n_dof:
+        try:
+            q0, v0 = (np.asarray(a, dtype=float) for a in initial_state)
+        except (TypeError, ValueError):
+            raise v.ParameterError(f"initial_state must be (q0, v0), two arrays of length n_dof={rotor.n_dof} "
+                                   f"(m or rad, and per second), got {initial_state!r}") from None
+        if q0.shape[-1:] != (rotor.n_dof,) or v0.shape[-1:] != (rotor.n_dof,):
             raise v.ParameterError(f"initial_state must hold two arrays of length n_dof={rotor.n_dof}")
+        v.finite("initial_state", np.concatenate([q0.ravel(), v0.ravel()]))
         Mphi = rotor.M @ red.basis
         z[:, :r] = q0 @ Mphi
         z[:, r:] = v0 @ Mphi

@@ -38,10 +38,11 @@ def n_evaluations(r, *, order=4, points=None, grid="tensor", level=None):
     v.integer("r", r, 1, 20)
     v.choice("grid", grid, ("tensor", "sparse"))
     if grid == "tensor":
-        v.integer("order", order, 0)
+        # Order 0 is a constant: its bounds are the nominal and every lambda 0, which would read as "certain".
+        v.integer("order", order, 1)
         points = order + 1 if points is None else v.integer("points", points, 1)
         return int(points) ** int(r) + 1
-    level = 2 if level is None else v.integer("level", level, 0, 8)
+    level = 2 if level is None else v.integer("level", level, 1, 8)  # level 0 is the nominal alone
     return len(sparse_points(r, level)) + 1
 
 
@@ -53,10 +54,31 @@ def evaluate(f, x, executor=None, chunks=None, progress=None):
     """
     x = np.atleast_2d(np.asarray(x, dtype=float))
     if executor is None:
-        return np.asarray(f(x) if progress is None else f(x, progress=progress))
-    n = chunks or max(1, getattr(executor, "_max_workers", 2))
-    parts = np.array_split(x, min(n, len(x)))
-    return np.concatenate([np.asarray(p) for p in executor.map(f, parts)], axis=0)
+        y = np.asarray(f(x) if progress is None else f(x, progress=progress))
+    else:
+        n = chunks or max(1, getattr(executor, "_max_workers", 2))
+        parts = np.array_split(x, min(n, len(x)))
+        y = np.concatenate([np.asarray(p) for p in executor.map(f, parts)], axis=0)
+    return _finite_responses(y, x)
+
+
+def _finite_responses(y, x):
+    """``y`` (the model's responses at the points ``x``), refused when it is not one finite number (or array) per
+    point: a NaN would otherwise come out of the bounds as lambda = 0, an interval that reads as certain."""
+    try:
+        y = np.asarray(y, dtype=float)
+    except (TypeError, ValueError):
+        raise v.ParameterError(f"the model must return numbers, got {type(y).__name__}") from None
+    if y.shape[:1] != (len(x),):
+        raise v.ParameterError(f"the model must return one response per point: {len(x)} rows for x of shape "
+                               f"{x.shape}, got shape {y.shape}")
+    bad = ~np.isfinite(y.reshape(len(x), -1)).all(axis=1)
+    if bad.any():
+        i = int(np.argmax(bad))
+        raise v.ParameterError(f"the model returned non-finite responses (NaN or inf) at {int(bad.sum())} of "
+                               f"{len(x)} points, the first at x = {np.round(x[i], 6).tolist()}; an interval needs "
+                               "finite responses")
+    return y
 
 
 def lambda_metrics(nominal, lower, upper, *, signed=False):
@@ -103,6 +125,7 @@ def _scan(s, r, max_points, scale=1.0):
     """Min and max of surrogate ``s`` over ``scale`` times the scan grid of :func:`scan_points`: sum-factorised
     for a tensor surrogate (:meth:`ChebyshevSurrogate.grid_bounds`, the same grid and numbers; point by point
     the scan of a long time series cost more than its run-ups), point by point otherwise."""
+    v.integer("scan_max_points", max_points, 2)
     if hasattr(s, "grid_bounds"):
         return s.grid_bounds(scale * scan_nodes(r, max_points=max_points))
     return surrogate_bounds(s, scale * scan_points(r, max_points=max_points))
@@ -222,6 +245,7 @@ def interval_from_values(values, r, *, order=4, points=None, grid="tensor", leve
     if Y.shape[:1] != (len(X),):
         raise v.ParameterError(f"values must have {len(X)} rows (the points of interval_points, the nominal last), "
                                f"got shape {Y.shape}")
+    Y = _finite_responses(Y, X)
     return _analyse(Y, X[:-1], r, order, points, grid, level, bounds, scan_max_points, signed)
 
 
@@ -264,7 +288,8 @@ def scan_model(f, r, *, per_dim=5, executor=None, signed=False):
 
 def monte_carlo(f, r, *, n=200, seed=0, executor=None, signed=False):
     """Inner bounds from ``n`` uniform random samples plus the vertices (fixed seed)."""
-    v.in_range("n", n, 1, 10**7)
+    v.integer("n", n, 1, 10**7)
+    v.integer("seed", seed, 0)
     rng = np.random.default_rng(seed)
     X = np.vstack([rng.uniform(-1, 1, (int(n), r)), vertices(r), np.zeros((1, r))])
     Y = evaluate(f, X, executor)

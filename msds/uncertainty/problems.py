@@ -43,6 +43,10 @@ __all__ = ["VARIABLES", "TARGETS", "RotorProblem", "runup_bands"]
 
 VARIABLES = ("fits", "shared", "stiffness")
 TARGETS = ("envelope", "trace", "peak")
+#: Largest interference ``delta`` a problem accepts, m (as the command line's ``--delta``).
+DELTA_MAX = 1e-2
+#: The keyword options of :func:`msds.fe.assembly.sleeve_stiffness` that ``stiffness_options`` may set.
+STIFFNESS_OPTIONS = ("eta", "section", "units", "reading")
 
 
 @dataclass(frozen=True)
@@ -126,20 +130,29 @@ class RotorProblem:
             object.__setattr__(self, "stiffness_model", st.pop("stiffness_model"))
             object.__setattr__(self, "stiffness_options", tuple(sorted({**st, **dict(self.stiffness_options)}.items())))
         v.choice("stiffness_model", self.stiffness_model, STIFFNESS_MODELS)
+        unknown = sorted(set(dict(self.stiffness_options)) - set(STIFFNESS_OPTIONS))
+        if unknown:
+            raise v.ParameterError(f"stiffness_options may set {', '.join(STIFFNESS_OPTIONS)}, got {unknown}")
         if self.delta is None:
             object.__setattr__(self, "delta", float(self.model().sleeves[0].interference))
-        v.positive("delta", self.delta)
+        # Interference, m: the command line's bound too (a centimetre, far beyond any shrink fit on these shafts).
+        v.in_range("delta", self.delta, 0.0, DELTA_MAX, low_open=True)
         v.nonnegative("eccentricity", self.eccentricity)
         v.positive("speed_ratio", self.speed_ratio)
-        if not self.unbalance:
-            raise v.ParameterError("unbalance must name at least one disc")
+        if isinstance(self.unbalance, str) or not self.unbalance:
+            raise v.ParameterError(f"unbalance must be a tuple of one or more disc names, got {self.unbalance!r}")
+        discs = [d.name for d in self.model().discs]
+        for name in tuple(self.unbalance) + (() if self.disc is None else (self.disc,)):
+            if name not in discs:
+                raise v.ParameterError(f"unknown disc {name!r} (discs: {', '.join(discs)})")
         if self.response == "runup":
             v.positive("alpha", self.alpha)
             v.nonnegative("speed_start", self.speed_start)
+            v.finite("speed_end", self.speed_end)
             if not self.speed_end > self.speed_start:
                 raise v.ParameterError(f"speed_end must be > speed_start={self.speed_start!r}, got {self.speed_end!r}")
             v.positive("revolutions", self.revolutions)
-            v.in_range("n_modes", self.n_modes, 1, 10000)
+            v.integer("n_modes", self.n_modes, 1, 10000)
             if isinstance(self.static, str):
                 raise v.ParameterError(f"static must be a tuple of names (e.g. ('sleeves',)), got {self.static!r}")
             object.__setattr__(self, "static", tuple(dict.fromkeys(self.static)))
