@@ -1106,7 +1106,7 @@ def _run_reproduce(ns):
 def _add_calibrate(sub):
     p = sub.add_parser("calibrate", help="calibrate the preset to the paper's run-up peak and lambda (or check it)",
                        description="Calibrate the unknown layout, AMB physics and inter-shaft bearing so that disc 1's "
-                       "run-up peak sits at 580 rad/s and lambda of that peak at a 90 %% uncertain degree is 5 %% "
+                       "run-up peak sits at 580 rad/s and lambda of that peak at a 90 % uncertain degree is 5 % "
                        "(msds.calibration).  --check evaluates both targets at the register's values (about 10 s); "
                        "the full run (Sobol screen, run-ups, lambda ranking, Nelder-Mead) takes about 30-60 min.")
     p.add_argument("--check", action="store_true", help="only evaluate the targets at the register's values")
@@ -1138,7 +1138,7 @@ def _run_calibrate(ns):
 def _add_identifiability(sub):
     p = sub.add_parser("identifiability", help="how far the paper's numbers pin the model down",
                        description="Evaluate every calibration candidate whose converged run-up peak lies within "
-                       "--window of 580 rad/s: lambda of the peak at 90 %%, the Fig. 8-9 lambdas, the mode behind "
+                       "--window of 580 rad/s: lambda of the peak at 90 %, the Fig. 8-9 lambdas, the mode behind "
                        "the peak (msds.identifiability); write the table to --out.")
     p.add_argument("--candidates", metavar="FILE.json", default=None,
                    help="a calibration record (python -m msds calibrate --json); default: the preset's")

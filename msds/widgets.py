@@ -52,6 +52,7 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from . import _validate as _v
 from ._validate import ParameterError
 
 __all__ = ["Explorer", "RunUpExplorer", "ContextNote", "show", "dashboard_intro", "interference_explorer",
@@ -1259,6 +1260,7 @@ def runup_explorer(*, order=4, degree=0.6):
         ``journal_worst``, ``gap_fraction`` (its ``journal_max`` / air gap), ``exceeds_air_gap`` (what the warning
         reads: a journal, not disc 1, beyond the gap), ``warnings``.
     """
+    _v.integer("order", order, 1, 8)
     c = {"degree": W.FloatSlider(value=degree, min=0.1, max=0.9, step=0.05, description="uncertain degree β"),
          "alpha": W.SelectionSlider(options=[250, 500, 1000], value=500, description="acceleration α (rad/s²)",
                                     continuous_update=False),

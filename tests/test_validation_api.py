@@ -59,3 +59,12 @@ def test_unknown_discs_and_wrong_types_are_named(paper_rotor):
 ])
 def test_a_rotor_problem_is_checked_when_made_not_when_solved(kw, match):
     _raises(match, lambda: RotorProblem(**kw))
+
+
+def test_speeds_and_explorer_orders_are_checked(paper_rotor):
+    from msds import widgets
+
+    ub = msds.unbalance_set(paper_rotor, ("disc1",), 1e-5)
+    _raises("speeds must be one speed or a 1-D array", lambda: msds.harmonic_response(paper_rotor, [[1.0, 2.0]], ub))
+    _raises("speed must be a single number", lambda: msds.journal_amplitudes(paper_rotor, [1.0, 2.0], ub))
+    _raises(r"order must be an integer in \[1, 8\], got -1", lambda: widgets.runup_explorer(order=-1))

@@ -134,6 +134,8 @@ def harmonic_response(rotor: AssembledRotor, speeds, unbalances, factors=None):
         ``(..., n_speeds, n_dof)`` (complex, m).
     """
     v.nonnegative("speeds", speeds)
+    if np.ndim(speeds) > 1:
+        raise v.ParameterError(f"speeds must be one speed or a 1-D array of speeds (rad/s), got shape {np.shape(speeds)}")
     w = np.atleast_1d(np.asarray(speeds, dtype=float))
     K = rotor.stiffness(factors)[..., None, :, :]  # (..., 1, n, n)
     Gs = rotor.gyroscopic(1.0)
@@ -356,6 +358,8 @@ def journal_amplitudes(rotor: AssembledRotor, speed, unbalances, *, factors=None
         AMB name -> amplitude (m), of the batch shape of ``factors`` (a float without).
     """
     v.positive("speed", speed)
+    if np.ndim(speed) != 0:
+        raise v.ParameterError(f"speed must be a single number (rad/s), got shape {np.shape(speed)}")
     resp = harmonic_response(rotor, [speed], unbalances, factors)
     revolutions, periodic = _window(rotor, resp, revolutions)
     journals = _amb_journals(rotor)
