@@ -95,15 +95,15 @@ class Campbell:
 
 @dataclass(frozen=True)
 class CriticalSpeed:
-    """A crossing of a tracked branch with an excitation line."""
+    """A crossing of a tracked branch with an excitation line (located by linear interpolation on the grid)."""
 
     speed: float  #: inner-rotor speed, rad/s
     frequency: float  #: natural frequency there, rad/s
     excitation: str  #: the line's label: the name(s) of the shaft(s) at its ratio, e.g. "inner"
-    branch: int
-    whirl: str
-    mode_type: str
-    shaft_energy_fraction: float
+    branch: int  #: the tracked branch (column of ``Campbell.frequencies``)
+    whirl: str  #: "forward" or "backward" at the crossing
+    mode_type: str  #: "bending", "rigid" or "rigid-body" (see :class:`~msds.solvers.modes.Modes`)
+    shaft_energy_fraction: float  #: share of the mode's strain energy in the shafts' bending (0-1)
     ratio: float = None  #: the line's speed ratio (frequency = ratio * speed)
     shafts: tuple = ()  #: names of the shafts whose unbalance excites the line
 

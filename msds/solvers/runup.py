@@ -456,7 +456,7 @@ class Envelope:
     amplitude : ndarray (..., n_w)
         Largest radius in each window, m.
     speed_at_max : ndarray (..., n_w)
-        Reference speed (or time) at which each window's largest radius occurs.
+        Reference speed at which each window's largest radius occurs, rad/s (at constant speed the time, s).
     revolutions : float
         Window length in reference revolutions.
     """

@@ -133,14 +133,21 @@ def _scan(s, r, max_points, scale=1.0):
 
 @dataclass(frozen=True)
 class IntervalResult:
-    """Bounds of a response over the interval box.
+    r"""Bounds of a response over the interval box.
 
     Attributes
     ----------
     nominal, lower, upper : ndarray
         Response at the midpoint and its bounds (output shape), by the selected bounding method.
     lambda_pointwise : ndarray
-    lambda_max, lambda_peak : float
+        Eq. (22) at every output point: the larger one-sided deviation of the bounds from the nominal over the
+        nominal's magnitude, a fraction (0.05 is 5 %), output shape; 0 where the nominal is 0.
+    lambda_max : float
+        The largest of ``lambda_pointwise`` (a fraction).
+    lambda_peak : float
+        Eq. (22) on the peak: with :math:`Z^c`, :math:`\underline Z`, :math:`\bar Z` the largest nominal, lower
+        and upper value over the outputs, :math:`\max(Z^c - \underline Z, \bar Z - Z^c) / Z^c` (a fraction;
+        :func:`lambda_metrics`).
     evaluations : int
         Deterministic solves (collocation points + the nominal).
     method : str
