@@ -103,8 +103,9 @@ def paper_model(overrides=None, *, preset="paper"):
     -------
     RotorModel
         Shafts ``"inner"`` (7 nodes, speed ratio 1) and ``"outer"`` (5 nodes, speed ratio
-        ``speed_ratio``; 9 and 6 nodes with ``amb_position = "centre"``), discs ``disc1``-``disc4``, sleeves ``amb1``-``amb3`` (each spanning its
-        own length) and bearings ``AMB1``-``AMB3`` and ``intershaft``; see the module docstring.
+        ``speed_ratio``; 9 and 6 nodes with ``amb_position = "centre"``), discs ``disc1``-``disc4``,
+        sleeves ``amb1``-``amb3`` (each spanning its own length) and bearings ``AMB1``-``AMB3`` and
+        ``intershaft``; see the module docstring.
     """
     t, a = _register(preset, overrides)
     Li, Lo, Ls = t["inner_shaft_length"], t["outer_shaft_length"], a["sleeve_length"]

@@ -90,7 +90,8 @@ def _shaft_of_disc(rotor, name):
     for d in rotor.model.discs:
         if d.name == name:
             return rotor.model.shaft(d.shaft).name
-    raise v.ParameterError(f"unknown disc {name!r} in an unbalance (discs: {', '.join(d.name for d in rotor.model.discs)})")
+    discs = ", ".join(d.name for d in rotor.model.discs)
+    raise v.ParameterError(f"unknown disc {name!r} in an unbalance (discs: {discs})")
 
 
 def unbalance_loads(rotor, unbalances):
@@ -135,7 +136,8 @@ def harmonic_response(rotor: AssembledRotor, speeds, unbalances, factors=None):
     """
     v.nonnegative("speeds", speeds)
     if np.ndim(speeds) > 1:
-        raise v.ParameterError(f"speeds must be one speed or a 1-D array of speeds (rad/s), got shape {np.shape(speeds)}")
+        raise v.ParameterError(f"speeds must be one speed or a 1-D array of speeds (rad/s), got shape "
+                               f"{np.shape(speeds)}")
     w = np.atleast_1d(np.asarray(speeds, dtype=float))
     K = rotor.stiffness(factors)[..., None, :, :]  # (..., 1, n, n)
     Gs = rotor.gyroscopic(1.0)
