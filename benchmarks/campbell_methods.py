@@ -59,8 +59,8 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 import numpy as np  # noqa: E402
 
 import msds  # noqa: E402
-from msds.solvers.modes import (_RESIDUAL_TOL, _damping, _eigenvalues, _full_state, _in_parallel, _reduce,  # noqa: E402
-                                _solve, _speed_blocks)
+from msds.solvers.modes import (_RESIDUAL_TOL, _eigenvalues, _full_state, _in_parallel, _reduce,  # noqa: E402
+                                _solve, _speed_blocks, _state_matrices)
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_scaling import log, machine, slope, timed  # noqa: E402
@@ -405,18 +405,6 @@ def reference(sym, speeds, k, dense):
     return out
 
 
-def state_stack(red, speeds, dtype=complex):
-    """The state matrices ``[[0, I], [-K, -(C + w G)]]`` of every speed, (S, 2m, 2m) (no rigid-body modes: the preset)."""
-    if red.N.shape[1]:
-        raise ValueError("state_stack is for a rotor without rigid-body modes")
-    m = red.K.shape[0]
-    Z = np.zeros((speeds.size, 2 * m, 2 * m), complex)
-    Z[:, :m, m:] = np.eye(m)
-    Z[:, m:, :m] = -red.K
-    Z[:, m:, m:] = -_damping(red, speeds)
-    return Z.astype(dtype)
-
-
 def nearest(lam, ref):
     """``lam`` (S, n) reordered to match ``ref`` (S, k) row by row: each reference eigenvalue's nearest (S, k)."""
     at = np.argmin(np.abs(lam[:, None, :] - ref[:, :, None]), axis=2)
@@ -465,7 +453,8 @@ def main(argv=None):
     lam_s2, cert2 = sec.threaded(speeds, k)
     assert cert.all() and cert2.all(), "the secular prototype certifies every speed of the preset"
     assert np.allclose(lam_s2, lam_s, rtol=1e-9, atol=0), "the threaded secular prototype computes the same"
-    Z2, Z1 = state_stack(red, speeds), state_stack(red, speeds, np.complex64)
+    Z2 = _state_matrices(red, speeds)  # _eigenvalues' own matrices, formed beforehand (one chunk: the same numbers)
+    Z1 = Z2.astype(np.complex64)
     assert np.array_equal(np.linalg.eigvals(Z2), _eigenvalues(red, speeds)), "the stack is _eigenvalues' own matrices"
     single = nearest(np.linalg.eigvals(Z1).astype(complex), ref)  # each kept eigenvalue's single-precision one
     accuracy = {"dense": errors(dense, ref), "continuation": errors(cont, ref),

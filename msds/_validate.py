@@ -93,6 +93,19 @@ def integer(name, value, low=None, high=None):
     return int(value)
 
 
+#: Largest interference accepted, m (RotorProblem's ``delta`` and the command line's ``--delta``): a centimetre, far
+#: beyond any shrink fit on shafts of a few centimetres.
+INTERFERENCE_MAX = 1e-2
+
+
+def single(name, value, unit, hint=None):
+    """One number, not an array (``unit`` for the message; ``hint``, e.g. the function to use for many)."""
+    if np.ndim(value) != 0:
+        raise ParameterError(f"{name} must be a single number ({unit}), got shape {np.shape(value)}"
+                             + (f"; {hint}" if hint else ""))
+    return value
+
+
 def text(name, value):
     """A non-empty string (names of shafts, discs, bearings)."""
     if not isinstance(value, str) or not value:

@@ -24,7 +24,7 @@ import warnings
 
 import numpy as np
 
-from ._validate import ParameterError
+from ._validate import INTERFERENCE_MAX, ParameterError
 
 __all__ = ["main", "MAX_DOFS", "MAX_STEPS", "MAX_MEMORY_GIB", "MAX_SAMPLES"]
 
@@ -45,7 +45,7 @@ _SPEED_MAX = 1e5          # rad/s (about 955,000 rpm)
 _ALPHA_MAX = 1e6          # rad/s^2
 _LENGTH_MAX = 10.0        # m: radii
 _ECCENTRICITY_MAX = 1.0   # m
-_INTERFERENCE_MAX = 1e-2  # m
+_INTERFERENCE_MAX = INTERFERENCE_MAX  # m
 _MODULUS_MAX = 1e13       # Pa (diamond: 1.2e12)
 _RATIO_MAX = 100.0        # speed ratio
 _FACTOR_MAX = 1e6         # sleeve stiffness factor

@@ -32,7 +32,7 @@ def test_interval_analysis_refuses_non_finite_responses_and_empty_expansions():
 
 def test_unknown_discs_and_wrong_types_are_named(paper_rotor):
     ub = msds.unbalance_set(paper_rotor, ("disc1",), 1e-5)
-    _raises(r"unknown disc 'nodisc' in an unbalance \(discs: disc1", lambda: msds.steady_state(
+    _raises(r"unknown disc 'nodisc' \(discs: disc1, disc2, disc3, disc4\)", lambda: msds.steady_state(
         paper_rotor, 580.0, [msds.Unbalance("nodisc", 1.0, 1e-5)]))
     _raises("speed must be a single number", lambda: msds.steady_state(paper_rotor, [500.0, 600.0], ub))
     _raises("points_per_rev must be an integer", lambda: msds.steady_state(paper_rotor, 500.0, ub, points_per_rev=2.5))

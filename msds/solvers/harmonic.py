@@ -87,11 +87,8 @@ def unbalance_set(rotor: AssembledRotor, discs, eccentricity, phases=None):
 
 
 def _shaft_of_disc(rotor, name):
-    for d in rotor.model.discs:
-        if d.name == name:
-            return rotor.model.shaft(d.shaft).name
-    discs = ", ".join(d.name for d in rotor.model.discs)
-    raise v.ParameterError(f"unknown disc {name!r} in an unbalance (discs: {discs})")
+    """The shaft a disc sits on; an unknown disc is refused by :meth:`AssembledRotor.disc_index`."""
+    return rotor.model.shaft(rotor.model.discs[rotor.disc_index(name)].shaft).name
 
 
 def unbalance_loads(rotor, unbalances):
@@ -360,8 +357,7 @@ def journal_amplitudes(rotor: AssembledRotor, speed, unbalances, *, factors=None
         AMB name -> amplitude (m), of the batch shape of ``factors`` (a float without).
     """
     v.positive("speed", speed)
-    if np.ndim(speed) != 0:
-        raise v.ParameterError(f"speed must be a single number (rad/s), got shape {np.shape(speed)}")
+    v.single("speed", speed, "rad/s")
     resp = harmonic_response(rotor, [speed], unbalances, factors)
     revolutions, periodic = _window(rotor, resp, revolutions)
     journals = _amb_journals(rotor)
@@ -406,9 +402,7 @@ def steady_state(rotor: AssembledRotor, speed, unbalances, *, disc=None, factors
         ``amplitude`` is the exact maximum radius of the orbit over the window (:func:`orbit_maximum`).
     """
     v.positive("speed", speed)
-    if np.ndim(speed) != 0:
-        raise v.ParameterError(f"speed must be a single number (rad/s), got shape {np.shape(speed)}; use "
-                               "harmonic_response for many speeds")
+    v.single("speed", speed, "rad/s", "use harmonic_response for many speeds")
     v.integer("points_per_rev", points_per_rev, 2, 10_000)
     if journal is not None:
         if disc is not None:

@@ -316,31 +316,38 @@ def _eigenvalues(red, speeds):
     defective (Jordan) zeros, whose rounding noise would be of order sqrt(machine epsilon).
     Batched over the speeds (in chunks of bounded memory).
     """
-    N, E = red.N, red.E
-    m, mr = red.K.shape[0], N.shape[1]
-    me = m - mr
-    size = 2 * me + mr
-    dtype = red.K.dtype if mr == 0 else complex
-    if mr:
-        Eh, Nh = E.conj().T, N.conj().T
-        Ke = Eh @ red.K @ E
+    m, size = red.K.shape[0], _state_size(red)
     out = np.empty((speeds.size, size), complex)
     for sl in _chunks(speeds.size, size * size + m * m):
-        D = _damping(red, speeds[sl])
-        Z = np.zeros((D.shape[0], size, size), dtype)
-        if mr == 0:
-            Z[:, :m, m:] = np.eye(m)
-            Z[:, m:, :m] = -red.K
-            Z[:, m:, m:] = -D
-        else:
-            Z[:, :me, me:2 * me] = np.eye(me)
-            Z[:, me:2 * me, :me] = -Ke
-            Z[:, me:2 * me, me:2 * me] = -(Eh @ D @ E)
-            Z[:, me:2 * me, 2 * me:] = -(Eh @ D @ N)
-            Z[:, 2 * me:, me:2 * me] = -(Nh @ D @ E)
-            Z[:, 2 * me:, 2 * me:] = -(Nh @ D @ N)
-        out[sl] = np.linalg.eigvals(Z)
+        out[sl] = np.linalg.eigvals(_state_matrices(red, speeds[sl]))
     return out
+
+
+def _state_size(red):
+    """Size of :func:`_state_matrices`' matrices: ``2 (m - m_r) + m_r``."""
+    return 2 * red.K.shape[0] - red.N.shape[1]
+
+
+def _state_matrices(red, speeds):
+    """The first-order matrices whose eigenvalues :func:`_eigenvalues` computes, (S, size, size), for ``speeds``."""
+    N, E = red.N, red.E
+    m, mr = red.K.shape[0], N.shape[1]
+    me, size = m - mr, _state_size(red)
+    D = _damping(red, speeds)
+    Z = np.zeros((D.shape[0], size, size), red.K.dtype if mr == 0 else complex)
+    if mr == 0:
+        Z[:, :m, m:] = np.eye(m)
+        Z[:, m:, :m] = -red.K
+        Z[:, m:, m:] = -D
+    else:
+        Eh, Nh = E.conj().T, N.conj().T
+        Z[:, :me, me:2 * me] = np.eye(me)
+        Z[:, me:2 * me, :me] = -(Eh @ red.K @ E)
+        Z[:, me:2 * me, me:2 * me] = -(Eh @ D @ E)
+        Z[:, me:2 * me, 2 * me:] = -(Eh @ D @ N)
+        Z[:, 2 * me:, me:2 * me] = -(Nh @ D @ E)
+        Z[:, 2 * me:, 2 * me:] = -(Nh @ D @ N)
+    return Z
 
 
 def _full_state(red, speed):
@@ -634,9 +641,7 @@ def modes(rotor: AssembledRotor, speed=0.0, *, n_modes=None, factors=None, bendi
     Modes
     """
     v.nonnegative("speed", speed)
-    if np.ndim(speed) != 0:
-        raise v.ParameterError(f"speed must be a single number (rad/s), got shape {np.shape(speed)}; "
-                               "use campbell() for many speeds")
+    v.single("speed", speed, "rad/s", "use campbell() for many speeds")
     _options(bending_threshold, min_frequency, rigid_body_tolerance)
     wanted = None if n_modes is None else _count("n_modes", n_modes)
     n_keep = 2 * rotor.n_dof if wanted is None else wanted

@@ -43,8 +43,6 @@ __all__ = ["VARIABLES", "TARGETS", "RotorProblem", "runup_bands"]
 
 VARIABLES = ("fits", "shared", "stiffness")
 TARGETS = ("envelope", "trace", "peak")
-#: Largest interference ``delta`` a problem accepts, m (as the command line's ``--delta``).
-DELTA_MAX = 1e-2
 #: The keyword options of :func:`msds.fe.assembly.sleeve_stiffness` that ``stiffness_options`` may set.
 STIFFNESS_OPTIONS = ("eta", "section", "units", "reading")
 
@@ -133,15 +131,15 @@ class RotorProblem:
         unknown = sorted(set(dict(self.stiffness_options)) - set(STIFFNESS_OPTIONS))
         if unknown:
             raise v.ParameterError(f"stiffness_options may set {', '.join(STIFFNESS_OPTIONS)}, got {unknown}")
+        model = self.model()
         if self.delta is None:
-            object.__setattr__(self, "delta", float(self.model().sleeves[0].interference))
-        # Interference, m: the command line's bound too (a centimetre, far beyond any shrink fit on these shafts).
-        v.in_range("delta", self.delta, 0.0, DELTA_MAX, low_open=True)
+            object.__setattr__(self, "delta", float(model.sleeves[0].interference))
+        v.in_range("delta", self.delta, 0.0, v.INTERFERENCE_MAX, low_open=True)
         v.nonnegative("eccentricity", self.eccentricity)
         v.positive("speed_ratio", self.speed_ratio)
         if isinstance(self.unbalance, str) or not self.unbalance:
             raise v.ParameterError(f"unbalance must be a tuple of one or more disc names, got {self.unbalance!r}")
-        discs = [d.name for d in self.model().discs]
+        discs = [d.name for d in model.discs]
         for name in tuple(self.unbalance) + (() if self.disc is None else (self.disc,)):
             if name not in discs:
                 raise v.ParameterError(f"unknown disc {name!r} (discs: {', '.join(discs)})")
